@@ -1,0 +1,68 @@
+"""What every command shares: error reporting at the CLI edge, JSON output, consoles.
+
+Library code raises :class:`~workbench.errors.WorkbenchError`; :func:`cli_errors` turns it into one
+message on stderr and the exit code (2 bad input, 1 no result). Rich is imported lazily so that
+``wb --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import sys
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, TypeVar
+
+import typer
+
+from workbench.errors import WorkbenchError
+
+if TYPE_CHECKING:
+    from rich.console import Console
+
+__all__ = ["cli_errors", "emit_json", "stdout", "stderr", "fail"]
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def stdout() -> "Console":
+    from rich.console import Console
+
+    return Console()
+
+
+def stderr() -> "Console":
+    from rich.console import Console
+
+    return Console(stderr=True)
+
+
+def fail(error: WorkbenchError) -> typer.Exit:
+    """Print ``error`` on stderr and return the Exit to raise."""
+    message = error.render()
+    # Plain write: file paths and ASP text contain brackets that Rich would read as markup.
+    sys.stderr.write(f"error: {message}\n")
+    sys.stderr.flush()
+    return typer.Exit(code=error.exit_code)
+
+
+def cli_errors(function: F) -> F:
+    """Decorate a command so workbench errors and Ctrl-C end it cleanly with the right exit code."""
+
+    @functools.wraps(function)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return function(*args, **kwargs)
+        except WorkbenchError as error:
+            raise fail(error) from None
+        except KeyboardInterrupt:
+            sys.stderr.write("interrupted\n")
+            raise typer.Exit(code=130) from None
+
+    return wrapper  # type: ignore[return-value]
+
+
+def emit_json(payload: Any) -> None:
+    """One JSON object on stdout, nothing else, so scripts can parse it."""
+    sys.stdout.write(json.dumps(payload, indent=2, sort_keys=False) + "\n")
+    sys.stdout.flush()

@@ -1,0 +1,121 @@
+"""Thin, error-translating layer over clingo's Control.
+
+Every clingo failure (syntax error, unsafe variable, missing file) becomes an :class:`AspError`
+carrying clingo's own message and the file/line/column it names, so the CLI can print one clear line.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterable, Sequence
+from pathlib import Path
+
+import clingo
+
+from workbench.errors import AspError, BadInputError, Position
+
+__all__ = ["Solver", "solve_all", "symbols_text"]
+
+_LOCATION = re.compile(r"^(?P<path>.*?):(?P<line>\d+):(?P<col>\d+)(?:-\d+(?::\d+)?)?:\s*(?P<msg>.*)$")
+
+# Messages clingo logs that are warnings about perfectly good programs; kept out of error reports.
+_IGNORED = (clingo.MessageCode.AtomUndefined, clingo.MessageCode.GlobalVariable)
+
+
+class Solver:
+    """A clingo Control that collects clingo's messages and raises :class:`AspError` on failure."""
+
+    def __init__(self, arguments: Sequence[str] = ()) -> None:
+        self.messages: list[tuple[clingo.MessageCode, str]] = []
+        self.control = clingo.Control(list(arguments), logger=self._log, message_limit=20)
+
+    def _log(self, code: clingo.MessageCode, message: str) -> None:
+        if code not in _IGNORED:
+            self.messages.append((code, message))
+
+    def _raise(self, fallback_path: str | None, error: Exception) -> None:
+        text = " ".join(m for _, m in self.messages) if self.messages else str(error)
+        for _, message in self.messages:
+            first = message.strip().splitlines()[0]
+            match = _LOCATION.match(first)
+            if match:
+                path = match.group("path")
+                if path == "<block>" and fallback_path:
+                    path = fallback_path
+                raise AspError(
+                    _clean(match.group("msg")),
+                    Position(path, int(match.group("line")), int(match.group("col"))),
+                    excerpt=_excerpt(message),
+                ) from None
+        raise AspError(text.strip() or "clingo failed", Position(fallback_path) if fallback_path else None) from None
+
+    def load(self, path: str | Path) -> None:
+        """Load an .lp file; a missing file or a syntax error becomes a :class:`BadInputError`."""
+        path = Path(path)
+        if not path.is_file():
+            raise BadInputError.missing_file(path, "ASP file")
+        self.messages.clear()
+        try:
+            self.control.load(str(path))
+        except RuntimeError as error:
+            self._raise(str(path), error)
+
+    def load_all(self, paths: Iterable[str | Path]) -> None:
+        for path in paths:
+            self.load(path)
+
+    def add(self, text: str, name: str = "base", parameters: Sequence[str] = (), origin: str | None = None) -> None:
+        """Add program text; ``origin`` names where it came from in error messages."""
+        self.messages.clear()
+        try:
+            self.control.add(name, list(parameters), text)
+        except RuntimeError as error:
+            self._raise(origin, error)
+
+    def ground(self, parts: Sequence[tuple[str, Sequence[clingo.Symbol]]] = (("base", ()),)) -> None:
+        self.messages.clear()
+        try:
+            self.control.ground([(name, list(args)) for name, args in parts])
+        except RuntimeError as error:
+            self._raise(None, error)
+
+    def solve(self, on_model: Callable[[clingo.Model], bool | None] | None = None,
+              assumptions: Sequence[tuple[clingo.Symbol, bool]] = ()) -> clingo.SolveResult:
+        self.messages.clear()
+        try:
+            result = self.control.solve(on_model=on_model, assumptions=list(assumptions))
+        except RuntimeError as error:
+            self._raise(None, error)
+            raise  # unreachable: _raise always raises
+        return result  # type: ignore[return-value]
+
+
+def _excerpt(message: str) -> str | None:
+    lines = [line for line in message.strip().splitlines()[1:] if line.strip() and not set(line.strip()) <= {"^", " "}]
+    return lines[0] if lines else None
+
+
+def symbols_text(symbols: Iterable[clingo.Symbol]) -> list[str]:
+    """Symbols as sorted text, the form tests and reports compare."""
+    return sorted(str(s) for s in symbols)
+
+
+def solve_all(program: str = "", files: Iterable[str | Path] = (), arguments: Sequence[str] = ("0",),
+              shown: bool = True) -> list[list[str]]:
+    """All answer sets of ``files`` + ``program`` as a sorted list of sorted atom strings."""
+    solver = Solver(arguments)
+    solver.load_all(files)
+    if program:
+        solver.add(program, origin="<program>")
+    solver.ground()
+    models: list[list[str]] = []
+    solver.solve(on_model=lambda m: models.append(symbols_text(m.symbols(shown=shown, atoms=not shown))) and None)
+    return sorted(models)
+
+
+def _clean(message: str) -> str:
+    message = message.strip()
+    for prefix in ("error: ", "info: "):
+        if message.startswith(prefix):
+            message = message[len(prefix):]
+    return message
