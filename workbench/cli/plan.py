@@ -1,0 +1,72 @@
+"""``wb plan``: shortest plans from a scenario or a state file, with any theory."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from workbench.cli.app import app
+from workbench.cli.common import cli_errors, emit_json, stdout
+
+__all__ = ["plan_command"]
+
+
+@app.command("plan")
+@cli_errors
+def plan_command(
+    scenario: Annotated[Optional[str], typer.Option("--scenario", "-s", help="Scenario name or number (see --list).")] = None,
+    theory: Annotated[Optional[list[Path]], typer.Option("--theory", help="Theory .lp file(s); default: the ground truth.")] = None,
+    state: Annotated[Optional[Path], typer.Option("--state", help="Initial state as fluent facts (.lp); overrides the scenario's.")] = None,
+    max_steps: Annotated[int, typer.Option("--max-steps", min=0, help="Longest plan searched.")] = 60,
+    list_: Annotated[bool, typer.Option("--list", help="List the scenarios and exit.")] = False,
+    json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Plan from an initial state to the goal and print a shortest plan."""
+    from workbench.domain import read_state
+    from workbench.errors import BadInputError
+    from workbench.planning import plan
+    from workbench.scenarios import list_scenarios, load_scenario
+
+    if list_:
+        scenarios = list_scenarios()
+        if json_:
+            emit_json([{"name": s.name, "number": s.number, "title": s.title, "file": str(s.path)} for s in scenarios])
+            return
+        from rich.table import Table
+
+        table = Table(title="Scenarios")
+        for column in ("number", "name", "description"):
+            table.add_column(column)
+        for s in scenarios:
+            table.add_row("" if s.number is None else str(s.number), s.name, s.title)
+        stdout().print(table)
+        return
+    if state is None and scenario is None:
+        raise BadInputError("give --scenario NAME_OR_NUMBER or --state FILE.lp (wb plan --list names the scenarios)")
+    chosen = load_scenario(scenario) if scenario is not None else None
+    initial = read_state(state) if state is not None else chosen.state  # type: ignore[union-attr]
+    result = plan(initial, theory or None, max_steps=max_steps)
+    if json_:
+        emit_json({
+            "scenario": chosen.name if chosen else None,
+            "initial_state": list(initial),
+            "plan": result.actions,
+            "length": result.length,
+            "seconds": round(result.seconds, 4),
+        })
+        return
+    from rich.table import Table
+
+    console = stdout()
+    title = f"Plan for {chosen.name if chosen else state}: {result.length} actions in {result.seconds:.2f} s"
+    table = Table(title=title)
+    table.add_column("step", justify="right")
+    table.add_column("action")
+    table.add_column("changes")
+    for step, action in enumerate(result.actions, start=1):
+        before, after = set(result.states[step - 1]), set(result.states[step])
+        changes = [f"+{f}" for f in sorted(after - before)] + [f"-{f}" for f in sorted(before - after)]
+        table.add_row(str(step), action, " ".join(changes))
+    console.print(table)

@@ -1,0 +1,264 @@
+"""Theories over one state, and their translation into a timed planning program.
+
+A theory file (the ground truth or a learned one) speaks about ONE state, in the vocabulary of the
+recordings: a precondition is ``ACTION :- BODY.``, a constraint ``:- ACTION, BODY.``, an effect
+``initiated(F) :- ACTION, BODY.`` or ``terminated(F) :- ...``.  For planning, clingo parses the file and
+each rule is rewritten on its AST (never on its text) into the ``step(t)`` part: fluents in bodies
+become ``holds(F,t-1)``, actions ``occurs(A,t)``, precondition heads the choice ``{occurs(A,t)}``
+(aggregate preconditions, eq. agg_trans), effect heads ``initiated(F,t)``/``terminated(F,t)``.
+Goal files are rewritten the same way into ``check(t)`` with every atom at time ``t``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from clingo import ast
+
+from workbench.domain import Domain, load_domain
+from workbench.errors import AspError, BadInputError, Position
+
+__all__ = ["Theory", "TheoryRule", "load_theory", "compile_goal", "EFFECT_HEADS"]
+
+EFFECT_HEADS = ("initiated", "terminated")
+_ROLES = ("precondition", "constraint", "effect")
+
+
+@dataclass(frozen=True)
+class TheoryRule:
+    """One rule of a theory, with its role and where it came from."""
+
+    role: str  # precondition | constraint | effect
+    head: str  # predicate/arity of the head ("" for constraints)
+    text: str
+    statement: ast.AST = field(compare=False, repr=False)
+    position: Position = field(compare=False)
+
+
+@dataclass
+class Theory:
+    """A theory's rules, by role; ``files`` is where they were read from."""
+
+    files: tuple[Path, ...]
+    rules: list[TheoryRule]
+    domain: Domain
+
+    def by_role(self, role: str) -> list[TheoryRule]:
+        return [r for r in self.rules if r.role == role]
+
+    def timed_statements(self, roles: Sequence[str] = _ROLES, alternative: bool = False) -> list[ast.AST]:
+        """The ``#program step(t).`` statements for the selected roles.
+
+        Every action's preconditions, constraints and effects are evaluated for ALL ground actions
+        (``possible(A,t)``, ``blocked(A,t)``, ``init_by(A,F,t)``, ``term_by(A,F,t)``); the planner's
+        encodings decide which action occurs.  With ``alternative`` the same rules are evaluated
+        over the state ``alt(F,t)`` into ``alt_possible/2`` etc. (used by partial-order reduction).
+        """
+        if alternative:
+            rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "alt", [f, _t(loc)]), prefix="alt_")
+        else:
+            rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "holds", [f, _t_minus_1(loc)]))
+        statements: list[ast.AST] = [ast.Program(_LOC, "step", [ast.Id(_LOC, "t")])]
+        for rule in self.rules:
+            if rule.role in roles:
+                statements.append(rewriter.rule(rule))
+        return statements
+
+
+_LOC = ast.Location(ast.Position("<theory>", 1, 1), ast.Position("<theory>", 1, 1))
+
+
+def _t(location: ast.Location) -> ast.AST:
+    return ast.Function(location, "t", [], 0)
+
+
+def _t_minus_1(location: ast.Location) -> ast.AST:
+    return ast.BinaryOperation(location, ast.BinaryOperator.Minus, _t(location),
+                               ast.SymbolicTerm(location, _number(1)))
+
+
+def _number(value: int):  # type: ignore[no-untyped-def]
+    from clingo import Number
+
+    return Number(value)
+
+
+def _position(location: ast.Location) -> Position:
+    return Position(location.begin.filename, location.begin.line, location.begin.column)
+
+
+def _signature(atom: ast.AST) -> tuple[str, int] | None:
+    """name/arity of a symbolic atom whose term is a function or constant, else None."""
+    term = atom.symbol
+    if term.ast_type == ast.ASTType.Function and not term.external:
+        return term.name, len(term.arguments)
+    if term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type.name == "Function":
+        return term.symbol.name, len(term.symbol.arguments)
+    return None
+
+
+class _Rewriter(ast.Transformer):
+    """Rewrites the atoms of one-state rules into their timed form.
+
+    Fluents become ``state(F, loc)`` atoms; an action in a body becomes the range atom
+    ``action(A)`` (the rule then says what holds *for* that action, whether or not it occurs).
+    """
+
+    def __init__(self, domain: Domain, state: Callable[[ast.AST, ast.Location], ast.AST],
+                 prefix: str = "", stamp_derived: bool = False) -> None:
+        self.domain = domain
+        self.state = state
+        self.prefix = prefix
+        self.stamp_derived = stamp_derived  # goal files: other atoms get the time as last argument
+        self.actions: list[ast.AST] = []
+
+    def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:  # noqa: N802 - clingo's visitor naming
+        sig = _signature(atom)
+        loc = atom.symbol.location
+        if sig is None:
+            return atom
+        if sig in self.domain.fluent_signatures:
+            return self.state(atom.symbol, loc)
+        if sig in self.domain.action_signatures:
+            self.actions.append(atom.symbol)
+            return _atom(loc, "action", [atom.symbol])
+        if sig in self.domain.static_signatures:
+            return atom
+        if self.stamp_derived:
+            term = atom.symbol
+            arguments = list(term.arguments) if term.ast_type == ast.ASTType.Function else []
+            name = term.name if term.ast_type == ast.ASTType.Function else term.symbol.name
+            return _atom(loc, name, arguments + [_t(loc)])
+        raise BadInputError(
+            f"{sig[0]}/{sig[1]} is neither a fluent, an action nor a static predicate of the "
+            f"{self.domain.name} domain", _position(loc))
+
+    def rule(self, rule: TheoryRule) -> ast.AST:
+        statement = rule.statement
+        loc = statement.location
+        self.actions = []
+        body = [self(literal) for literal in statement.body]
+        head = statement.head
+        positive = ast.Sign.NoSign
+        if rule.role == "precondition":
+            head = ast.Literal(loc, positive, _atom(loc, self.prefix + "possible", [head.atom.symbol, _t(loc)]))
+        elif rule.role == "constraint":
+            if len({str(a) for a in self.actions}) != 1:
+                raise BadInputError("a constraint of a theory must mention exactly one action "
+                                    "(one action happens per step)", rule.position, rule.text)
+            head = ast.Literal(loc, positive, _atom(loc, self.prefix + "blocked", [self.actions[0], _t(loc)]))
+        else:
+            if len({str(a) for a in self.actions}) != 1:
+                raise BadInputError("an effect rule must mention exactly one action", rule.position, rule.text)
+            name = "init_by" if head.atom.symbol.name == "initiated" else "term_by"
+            fluent = head.atom.symbol.arguments[0]
+            head = ast.Literal(loc, positive, _atom(loc, self.prefix + name, [self.actions[0], fluent, _t(loc)]))
+        return ast.Rule(loc, head, body)
+
+
+def _atom(location: ast.Location, name: str, arguments: list[ast.AST]) -> ast.AST:
+    return ast.SymbolicAtom(ast.Function(location, name, arguments, 0))
+
+
+def _classify(statement: ast.AST, domain: Domain) -> TheoryRule:
+    loc = statement.location
+    where = _position(loc)
+    head = statement.head
+    text = str(statement)
+    if head.ast_type == ast.ASTType.Literal and head.atom.ast_type == ast.ASTType.BooleanConstant:
+        if not _mentions_action(statement, domain):
+            raise BadInputError("a constraint of a theory must mention an action", where, text)
+        return TheoryRule("constraint", "", text, statement, where)
+    if head.ast_type != ast.ASTType.Literal or head.sign != ast.Sign.NoSign or \
+            head.atom.ast_type != ast.ASTType.SymbolicAtom:
+        raise BadInputError("theory heads must be plain atoms (an action, initiated(F) or terminated(F))", where, text)
+    sig = _signature(head.atom)
+    if sig in domain.action_signatures:
+        return TheoryRule("precondition", f"{sig[0]}/{sig[1]}", text, statement, where)
+    if sig is not None and sig[0] in EFFECT_HEADS and sig[1] == 1:
+        inner = head.atom.symbol.arguments[0]
+        inner_sig = _signature(ast.SymbolicAtom(inner)) if inner.ast_type in (
+            ast.ASTType.Function, ast.ASTType.SymbolicTerm) else None
+        if inner_sig not in domain.fluent_signatures:
+            raise BadInputError(f"{sig[0]}/1 must have a fluent of the domain as argument", where, text)
+        if not _mentions_action(statement, domain):
+            raise BadInputError("an effect rule must mention the action that causes it", where, text)
+        return TheoryRule("effect", f"{sig[0]}/1", text, statement, where)
+    name = f"{sig[0]}/{sig[1]}" if sig else str(head)
+    raise BadInputError(f"head {name} is neither an action nor initiated/terminated of a fluent", where, text)
+
+
+def _mentions_action(statement: ast.AST, domain: Domain) -> bool:
+    found = False
+
+    class Finder(ast.Transformer):
+        def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:  # noqa: N802
+            nonlocal found
+            if _signature(atom) in domain.action_signatures:
+                found = True
+            return atom
+
+    finder = Finder()
+    for literal in statement.body:
+        finder(literal)
+    return found
+
+
+def load_theory(files: Iterable[str | Path], domain: Domain | None = None) -> Theory:
+    """Parse theory files with clingo and classify every rule; bad rules raise with file and line."""
+    domain = domain or load_domain()
+    paths = tuple(Path(f) for f in files)
+    rules: list[TheoryRule] = []
+    for path in paths:
+        if not path.is_file():
+            raise BadInputError.missing_file(path, "theory file")
+        statements: list[ast.AST] = []
+        _parse(path, statements.append)
+        for statement in statements:
+            kind = statement.ast_type
+            if kind == ast.ASTType.Program:
+                if statement.name != "base" or statement.parameters:
+                    raise BadInputError("theory files are one-state programs: no #program parts",
+                                        _position(statement.location))
+                continue
+            if kind in (ast.ASTType.ShowSignature, ast.ASTType.ShowTerm, ast.ASTType.Comment):
+                continue
+            if kind != ast.ASTType.Rule:
+                raise BadInputError(f"unsupported statement in a theory ({kind.name})",
+                                    _position(statement.location), str(statement))
+            rules.append(_classify(statement, domain))
+    if not rules:
+        raise BadInputError("the theory has no rules", Position(str(paths[0])) if paths else None)
+    return Theory(paths, rules, domain)
+
+
+def _parse(path: Path, callback: Callable[[ast.AST], None]) -> None:
+    messages: list[str] = []
+    try:
+        ast.parse_files([str(path)], callback, logger=lambda _code, message: messages.append(message),
+                        message_limit=5)
+    except RuntimeError:
+        from workbench.solving import Solver
+
+        # Let the Solver produce clingo's message with file, line and column.
+        solver = Solver()
+        solver.load(path)
+        raise AspError("clingo could not parse the theory", Position(str(path))) from None
+
+
+def compile_goal(domain: Domain | None = None, files: Sequence[Path] | None = None) -> list[ast.AST]:
+    """The goal files as ``#program check(t).`` statements with every atom at time ``t``."""
+    domain = domain or load_domain()
+    rewriter = _Rewriter(domain, state=lambda f, loc: _atom(loc, "holds", [f, _t(loc)]), stamp_derived=True)
+    statements: list[ast.AST] = [ast.Program(_LOC, "check", [ast.Id(_LOC, "t")])]
+    for path in files or [domain.goal_file]:
+        collected: list[ast.AST] = []
+        _parse(Path(path), collected.append)
+        for statement in collected:
+            if statement.ast_type == ast.ASTType.Rule:
+                statements.append(ast.Rule(statement.location, rewriter(statement.head),
+                                           [rewriter(b) for b in statement.body]))
+    return statements
+
