@@ -32,7 +32,7 @@ def _root(
 
 def _register() -> None:
     # Imported here so each command module can attach itself to `app` (or to a sub-app).
-    from workbench.cli import bench, plan  # noqa: F401
+    from workbench.cli import bench, evaluate, plan  # noqa: F401
 
     app.add_typer(bench.bench_app, name="bench")
 

@@ -1,0 +1,126 @@
+"""``wb eval`` (Table 2 for a theory) and ``wb diff`` (two theories, rule by rule and in behaviour)."""
+
+from __future__ import annotations
+
+import csv
+import io
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from workbench.cli.app import app
+from workbench.cli.common import cli_errors, emit_json, stdout
+
+__all__ = ["eval_command", "diff_command"]
+
+TheoryFile = Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, help="Theory .lp file.")]
+
+
+def _table(title: str, rows: dict[str, dict[str, object]], first: str):  # type: ignore[no-untyped-def]
+    from rich.table import Table
+
+    table = Table(title=title)
+    table.add_column(first)
+    for column in ("precision", "recall", "F1"):
+        table.add_column(f"{column} median (IQR)", justify="right")
+    table.add_column("n", justify="right")
+
+    def cell(value: object) -> str:
+        median, iqr = value  # type: ignore[misc]
+        return "–" if median is None else f"{median:.2f} ({iqr:.2f})"
+
+    for head, scores in rows.items():
+        table.add_row(head, cell(scores["precision"]), cell(scores["recall"]), cell(scores["f1"]), str(scores["n"]))
+    return table
+
+
+@app.command("eval")
+@cli_errors
+def eval_command(
+    theory: TheoryFile,
+    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts.")] = 1000,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the random contexts.")] = 0,
+    json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    csv_path: Annotated[Optional[Path], typer.Option("--csv", dir_okay=False, help="Also write the table as CSV.")] = None,
+) -> None:
+    """Compare a theory's feasible actions and effects with the ground truth (paper, Table 2)."""
+    from workbench.errors import BadInputError
+    from workbench.evaluation import evaluate
+    from workbench.io import write_text_atomic
+    from workbench.planning import ground_truth
+    from workbench.theory import load_theory
+
+    if csv_path is not None and csv_path.exists():
+        raise BadInputError("refusing to overwrite an existing file", None, str(csv_path))
+    result = evaluate(load_theory([theory]), ground_truth(), contexts, seed)
+    if csv_path is not None:
+        buffer = io.StringIO()
+        writer = csv.writer(buffer)
+        writer.writerow(["kind", "head", "precision_median", "precision_iqr", "recall_median", "recall_iqr",
+                         "f1_median", "f1_iqr", "n"])
+        for kind, rows in (("action", result.per_head), ("effect", result.effects)):
+            for head, s in rows.items():
+                writer.writerow([kind, head, *s["precision"], *s["recall"], *s["f1"], s["n"]])  # type: ignore[misc]
+        write_text_atomic(csv_path, buffer.getvalue())
+    if json_:
+        emit_json({"theory": str(theory), **result.as_dict()})
+        return
+    console = stdout()
+    console.print(_table(f"Preconditions of {theory.name} vs ground truth ({contexts} contexts, seed {seed})",
+                         result.per_head, "action"))
+    console.print(f"mean F1 (of the per-head medians): {result.mean_f1}")
+    console.print(_table("Effects (initiated and terminated merged)", result.effects, "fluent"))
+    console.print(f"mean F1 of effects: {result.effects_mean_f1}")
+
+
+@app.command("diff")
+@cli_errors
+def diff_command(
+    first: TheoryFile,
+    second: TheoryFile,
+    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random contexts to compare behaviour on.")] = 500,
+    seed: Annotated[int, typer.Option("--seed")] = 0,
+    json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Rules added, removed and kept (equal up to renaming and body order), by head, and how often
+    the two theories' feasible actions differ over random contexts."""
+    from workbench.evaluation import batch_feasible, random_contexts
+    from workbench.theory import load_theory
+
+    a, b = load_theory([first]), load_theory([second])
+    from workbench.rules import canonical_rule
+
+    def by_head(theory):  # type: ignore[no-untyped-def]
+        grouped: dict[str, set[str]] = {}
+        for rule in theory.rules:
+            grouped.setdefault(rule.head or ":- (constraint)", set()).add(canonical_rule(rule.text))
+        return grouped
+
+    ga, gb = by_head(a), by_head(b)
+    heads = sorted(set(ga) | set(gb))
+    groups = {h: {"removed": sorted(ga.get(h, set()) - gb.get(h, set())),
+                  "added": sorted(gb.get(h, set()) - ga.get(h, set())),
+                  "kept": sorted(ga.get(h, set()) & gb.get(h, set()))} for h in heads}
+    states = random_contexts(contexts, seed)
+    fa, fb = batch_feasible(a, states), batch_feasible(b, states)
+    differing = sum(1 for x, y in zip(fa, fb) if x != y)
+    payload = {"first": str(first), "second": str(second), "heads": groups,
+               "contexts": contexts, "differing_contexts": differing,
+               "differing_fraction": round(differing / contexts, 4)}
+    if json_:
+        emit_json(payload)
+        return
+    from rich.table import Table
+
+    table = Table(title=f"{first.name} → {second.name}")
+    table.add_column("head")
+    table.add_column("change")
+    table.add_column("rule")
+    for head, g in groups.items():
+        for change, marker in (("removed", "[red]-[/red]"), ("added", "[green]+[/green]"), ("kept", " ")):
+            for rule in g[change]:
+                table.add_row(head, marker, rule.replace("[", "\\["))
+    console = stdout()
+    console.print(table)
+    console.print(f"feasible actions differ in {differing} of {contexts} random contexts ({payload['differing_fraction']:.1%})")

@@ -1,0 +1,220 @@
+"""Evaluation of a learned theory against the ground truth (the paper's section 4.1, Table 2).
+
+Random, physically legal contexts come from a state-validity program (``asp/evaluation/
+valid_state.lp``) solved with random seeds.  In each context the feasible ground actions one step
+ahead under the ground truth and under the learned theory are compared per head
+(``move(A,ring,C)``, ...): precision, recall and F1, summarised by median and IQR over contexts.
+Effects are compared the same way over random (context, feasible action) pairs: the fluents an
+action adds or removes, initiated and terminated merged, per fluent.
+
+Counting convention: a context where both sides are empty for a head says nothing about that head
+and is left out of its statistics; when one side is empty, the undefined precision (nothing
+predicted) or recall (nothing to find) counts as 0, and so does F1.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+
+import clingo
+import numpy as np
+
+from workbench.domain import Domain, load_domain
+from workbench.errors import BadInputError
+from workbench.resources import asp_path
+from workbench.solving import Solver
+from workbench.theory import Theory
+
+__all__ = [
+    "random_contexts",
+    "batch_feasible",
+    "batch_changes",
+    "Scores",
+    "Evaluation",
+    "evaluate",
+    "head_of",
+    "ACTION_HEADS",
+    "FLUENT_HEADS",
+]
+
+ACTION_HEADS = ("move(A,ring,C)", "move(A,peg,C)", "move(A,center,C)", "grasp(A,ring,C)",
+                "release(A)", "extract(A,ring,C)")
+FLUENT_HEADS = ("at(A,ring,C)", "at(A,peg,C)", "at(A,center)", "placed(ring,C1,peg,C2)",
+                "closed_gripper(A)", "reachable(A,ring,C)", "reachable(A,peg,C)")
+_PLACEHOLDER = {"ring": "ring", "peg": "peg", "center": "center"}
+
+
+def head_of(atom: str | clingo.Symbol) -> str:
+    """The schema of a ground action or fluent, e.g. ``move(psm1,peg,red)`` → ``move(A,peg,C)``."""
+    symbol = clingo.parse_term(atom) if isinstance(atom, str) else atom
+    args = [str(a) for a in symbol.arguments]
+    if symbol.name == "placed":
+        return "placed(ring,C1,peg,C2)"
+    if len(args) == 1:
+        return f"{symbol.name}(A)"
+    if len(args) == 2:
+        return f"{symbol.name}(A,{args[1]})"
+    return f"{symbol.name}(A,{_PLACEHOLDER.get(args[1], args[1])},C)"
+
+
+def random_contexts(count: int, seed: int = 0, domain: Domain | None = None) -> list[tuple[str, ...]]:
+    """``count`` legal states, each with 1–4 rings (chosen at random), reproducible from ``seed``."""
+    if count < 1:
+        raise BadInputError(f"the number of contexts must be positive, got {count}")
+    domain = domain or load_domain()
+    rng = random.Random(seed)
+    solver = Solver(["1", "--rand-freq=1", "--sign-def=rnd", f"--seed={seed}"])
+    solver.load(domain.signature_file)
+    solver.load(asp_path("evaluation", "valid_state.lp"))
+    solver.ground()
+    control = solver.control
+    contexts: list[tuple[str, ...]] = []
+    for _ in range(count):
+        rings = rng.randint(1, 4)
+        for n in range(1, 5):
+            control.assign_external(clingo.Function("rings", [clingo.Number(n)]), n == rings)
+        control.configuration.solver.seed = str(rng.randrange(1 << 30))  # type: ignore[union-attr]
+        found: list[tuple[str, ...]] = []
+        solver.solve(on_model=lambda m: found.append(tuple(sorted(str(s) for s in m.symbols(shown=True)))) and None)
+        contexts.append(found[0])
+    return contexts
+
+
+def _add_statements(solver: Solver, statements: Sequence[object]) -> None:
+    from clingo import ast
+
+    with ast.ProgramBuilder(solver.control) as builder:
+        for statement in statements:
+            builder.add(statement)  # type: ignore[arg-type]
+
+
+def _batch(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[str] | None,
+           roles: Sequence[str]) -> clingo.Model | list[clingo.Symbol]:
+    domain = theory.domain
+    solver = Solver(["1"])
+    solver.load(domain.signature_file)
+    solver.load(asp_path("planning", "transition.lp"))
+    solver.load(asp_path("evaluation", "batch.lp"))
+    facts: list[str] = []
+    for index, context in enumerate(contexts, start=1):
+        facts.extend(f"holds({clingo.parse_term(a)},{index - 1})." for a in context)
+        if actions is not None:
+            facts.append(f"occurs({clingo.parse_term(actions[index - 1])},{index}).")
+    solver.add("\n".join(facts), origin="<contexts>")
+    _add_statements(solver, theory.timed_statements(roles))
+    solver.ground([("base", [])] + [("step", [clingo.Number(i)]) for i in range(1, len(contexts) + 1)])
+    symbols: list[clingo.Symbol] = []
+    solver.solve(on_model=lambda m: symbols.extend(m.symbols(shown=True)) and None)
+    return symbols
+
+
+def batch_feasible(theory: Theory, contexts: Sequence[Iterable[str]]) -> list[set[str]]:
+    """For each context, the ground actions the theory allows (one grounding for all contexts)."""
+    result: list[set[str]] = [set() for _ in contexts]
+    for symbol in _batch(theory, contexts, None, ("precondition", "constraint")):  # type: ignore[union-attr]
+        if symbol.match("feasible", 2):
+            result[symbol.arguments[1].number - 1].add(str(symbol.arguments[0]))
+    return result
+
+
+def batch_changes(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[str]) -> list[set[str]]:
+    """For each (context, action), the fluents the effects add (``+f``) or remove (``-f``)."""
+    result: list[set[str]] = [set() for _ in contexts]
+    for symbol in _batch(theory, contexts, actions, ("effect",)):  # type: ignore[union-attr]
+        if symbol.match("added", 2):
+            result[symbol.arguments[1].number - 1].add(f"+{symbol.arguments[0]}")
+        elif symbol.match("removed", 2):
+            result[symbol.arguments[1].number - 1].add(f"-{symbol.arguments[0]}")
+    return result
+
+
+@dataclass
+class Scores:
+    """Per-context precision, recall and F1 for one head."""
+
+    precision: list[float] = field(default_factory=list)
+    recall: list[float] = field(default_factory=list)
+    f1: list[float] = field(default_factory=list)
+
+    def add(self, truth: set[str], predicted: set[str]) -> None:
+        if not truth and not predicted:
+            return
+        tp = len(truth & predicted)
+        precision = tp / len(predicted) if predicted else 0.0
+        recall = tp / len(truth) if truth else 0.0
+        f1 = 2 * precision * recall / (precision + recall) if precision + recall else 0.0
+        self.precision.append(precision)
+        self.recall.append(recall)
+        self.f1.append(f1)
+
+    @staticmethod
+    def _summary(values: list[float]) -> list[float | None]:
+        if not values:
+            return [None, None]
+        q1, median, q3 = np.percentile(values, [25, 50, 75])
+        return [round(float(median), 4), round(float(q3 - q1), 4)]
+
+    def summary(self) -> dict[str, object]:
+        return {"precision": self._summary(self.precision), "recall": self._summary(self.recall),
+                "f1": self._summary(self.f1), "n": len(self.f1)}
+
+
+@dataclass
+class Evaluation:
+    """Table 2 for one theory: per-head action scores and per-fluent effect scores."""
+
+    per_head: dict[str, dict[str, object]]
+    effects: dict[str, dict[str, object]]
+    contexts: int
+    seed: int
+
+    @property
+    def mean_f1(self) -> float | None:
+        medians = [s["f1"][0] for s in self.per_head.values() if s["f1"][0] is not None]  # type: ignore[index]
+        return round(float(np.mean(medians)), 4) if medians else None
+
+    @property
+    def effects_mean_f1(self) -> float | None:
+        medians = [s["f1"][0] for s in self.effects.values() if s["f1"][0] is not None]  # type: ignore[index]
+        return round(float(np.mean(medians)), 4) if medians else None
+
+    def as_dict(self) -> dict[str, object]:
+        return {"per_head": self.per_head, "mean_f1": self.mean_f1, "effects": self.effects,
+                "effects_mean_f1": self.effects_mean_f1, "contexts": self.contexts, "seed": self.seed}
+
+
+def _by_head(atoms: Iterable[str], heads: Sequence[str], strip_sign: bool = False) -> dict[str, set[str]]:
+    grouped: dict[str, set[str]] = {h: set() for h in heads}
+    for atom in atoms:
+        head = head_of(atom[1:] if strip_sign else atom)
+        grouped.setdefault(head, set()).add(atom)
+    return grouped
+
+
+def evaluate(learned: Theory, truth: Theory, contexts: int = 1000, seed: int = 0) -> Evaluation:
+    """Compare ``learned`` with ``truth`` over ``contexts`` random legal states (and as many
+    random feasible actions in them for the effects)."""
+    states = random_contexts(contexts, seed, truth.domain)
+    true_feasible = batch_feasible(truth, states)
+    learned_feasible = batch_feasible(learned, states)
+    per_head = {h: Scores() for h in ACTION_HEADS}
+    for t, p in zip(true_feasible, learned_feasible):
+        t_by, p_by = _by_head(t, ACTION_HEADS), _by_head(p, ACTION_HEADS)
+        for head in ACTION_HEADS:
+            per_head[head].add(t_by[head], p_by[head])
+    rng = random.Random(seed + 1)
+    pairs = [(s, rng.choice(sorted(f))) for s, f in zip(states, true_feasible) if f]
+    pair_states = [s for s, _ in pairs]
+    pair_actions = [a for _, a in pairs]
+    effects = {h: Scores() for h in FLUENT_HEADS}
+    if pairs:
+        true_changes = batch_changes(truth, pair_states, pair_actions)
+        learned_changes = batch_changes(learned, pair_states, pair_actions) if learned.by_role("effect") else [set() for _ in pairs]
+        for t, p in zip(true_changes, learned_changes):
+            t_by, p_by = _by_head(t, FLUENT_HEADS, True), _by_head(p, FLUENT_HEADS, True)
+            for head in FLUENT_HEADS:
+                effects[head].add(t_by[head], p_by[head])
+    return Evaluation({h: s.summary() for h, s in per_head.items()},
+                      {h: s.summary() for h, s in effects.items()}, contexts, seed)

@@ -1,0 +1,71 @@
+"""Rules compared as ASP: equal up to variable renaming and body order.
+
+clingo parses each rule; the canonical form renames variables in order of first appearance, over
+every order of the body, and keeps the smallest text.  Bodies are short (≤ 6 literals), so trying
+every order is cheap and exact.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable
+from pathlib import Path
+
+from clingo import ast
+
+__all__ = ["canonical_rule", "canonical_rules", "rules_of_file"]
+
+
+class _Renamer(ast.Transformer):
+    def __init__(self) -> None:
+        self.names: dict[str, str] = {}
+
+    def visit_Variable(self, variable: ast.AST) -> ast.AST:  # noqa: N802 - clingo's visitor naming
+        if variable.name == "_":
+            return variable
+        name = self.names.setdefault(variable.name, f"V{len(self.names) + 1}")
+        return ast.Variable(variable.location, name)
+
+
+def _canonical(statement: ast.AST) -> str:
+    best: str | None = None
+    body = list(statement.body)
+    orders = itertools.permutations(body) if len(body) <= 6 else [tuple(sorted(body, key=str))]
+    for order in orders:
+        renamer = _Renamer()
+        head = renamer(statement.head)
+        literals = [renamer(literal) for literal in order]
+        text = str(ast.Rule(statement.location, head, literals))
+        if best is None or text < best:
+            best = text
+    return best or str(statement)
+
+
+def canonical_rule(text: str) -> str:
+    """The canonical text of one rule (``a(X) :- b(X,Y), not c(Y).``)."""
+    found: list[str] = []
+
+    def visit(statement: ast.AST) -> None:
+        if statement.ast_type == ast.ASTType.Rule:
+            found.append(_canonical(statement))
+
+    ast.parse_string(text if text.rstrip().endswith(".") else text + ".", visit)
+    if len(found) != 1:
+        raise ValueError(f"expected one rule, got {len(found)}: {text!r}")
+    return found[0]
+
+
+def canonical_rules(texts: Iterable[str]) -> set[str]:
+    return {canonical_rule(t) for t in texts}
+
+
+def rules_of_file(path: str | Path) -> list[str]:
+    """The rules of an .lp file as text, in file order (directives and comments left out)."""
+    rules: list[str] = []
+
+    def visit(statement: ast.AST) -> None:
+        if statement.ast_type == ast.ASTType.Rule:
+            rules.append(str(statement))
+
+    ast.parse_files([str(path)], visit)
+    return rules
