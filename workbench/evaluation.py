@@ -17,6 +17,7 @@ from __future__ import annotations
 import random
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import clingo
 import numpy as np
@@ -75,9 +76,15 @@ def random_contexts(count: int, seed: int = 0, domain: Domain | None = None) -> 
         rings = rng.randint(1, 4)
         for n in range(1, 5):
             control.assign_external(clingo.Function("rings", [clingo.Number(n)]), n == rings)
-        control.configuration.solver.seed = str(rng.randrange(1 << 30))  # type: ignore[union-attr]
+        configuration = control.configuration.solver
+        assert isinstance(configuration, clingo.Configuration)
+        configuration.seed = str(rng.randrange(1 << 30))
         found: list[tuple[str, ...]] = []
-        solver.solve(on_model=lambda m: found.append(tuple(sorted(str(s) for s in m.symbols(shown=True)))) and None)
+
+        def on_model(model: clingo.Model) -> None:
+            found.append(tuple(sorted(str(s) for s in model.symbols(shown=True))))
+
+        solver.solve(on_model=on_model)
         contexts.append(found[0])
     return contexts
 
@@ -87,11 +94,11 @@ def _add_statements(solver: Solver, statements: Sequence[object]) -> None:
 
     with ast.ProgramBuilder(solver.control) as builder:
         for statement in statements:
-            builder.add(statement)  # type: ignore[arg-type]
+            builder.add(statement)
 
 
 def _batch(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[str] | None,
-           roles: Sequence[str]) -> clingo.Model | list[clingo.Symbol]:
+           roles: Sequence[str]) -> list[clingo.Symbol]:
     domain = theory.domain
     solver = Solver(["1"])
     solver.load(domain.signature_file)
@@ -106,14 +113,18 @@ def _batch(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[
     _add_statements(solver, theory.timed_statements(roles))
     solver.ground([("base", [])] + [("step", [clingo.Number(i)]) for i in range(1, len(contexts) + 1)])
     symbols: list[clingo.Symbol] = []
-    solver.solve(on_model=lambda m: symbols.extend(m.symbols(shown=True)) and None)
+
+    def on_model(model: clingo.Model) -> None:
+        symbols.extend(model.symbols(shown=True))
+
+    solver.solve(on_model=on_model)
     return symbols
 
 
 def batch_feasible(theory: Theory, contexts: Sequence[Iterable[str]]) -> list[set[str]]:
     """For each context, the ground actions the theory allows (one grounding for all contexts)."""
     result: list[set[str]] = [set() for _ in contexts]
-    for symbol in _batch(theory, contexts, None, ("precondition", "constraint")):  # type: ignore[union-attr]
+    for symbol in _batch(theory, contexts, None, ("precondition", "constraint")):
         if symbol.match("feasible", 2):
             result[symbol.arguments[1].number - 1].add(str(symbol.arguments[0]))
     return result
@@ -122,7 +133,7 @@ def batch_feasible(theory: Theory, contexts: Sequence[Iterable[str]]) -> list[se
 def batch_changes(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[str]) -> list[set[str]]:
     """For each (context, action), the fluents the effects add (``+f``) or remove (``-f``)."""
     result: list[set[str]] = [set() for _ in contexts]
-    for symbol in _batch(theory, contexts, actions, ("effect",)):  # type: ignore[union-attr]
+    for symbol in _batch(theory, contexts, actions, ("effect",)):
         if symbol.match("added", 2):
             result[symbol.arguments[1].number - 1].add(f"+{symbol.arguments[0]}")
         elif symbol.match("removed", 2):
@@ -156,7 +167,7 @@ class Scores:
         q1, median, q3 = np.percentile(values, [25, 50, 75])
         return [round(float(median), 4), round(float(q3 - q1), 4)]
 
-    def summary(self) -> dict[str, object]:
+    def summary(self) -> dict[str, Any]:
         return {"precision": self._summary(self.precision), "recall": self._summary(self.recall),
                 "f1": self._summary(self.f1), "n": len(self.f1)}
 
@@ -165,19 +176,19 @@ class Scores:
 class Evaluation:
     """Table 2 for one theory: per-head action scores and per-fluent effect scores."""
 
-    per_head: dict[str, dict[str, object]]
-    effects: dict[str, dict[str, object]]
+    per_head: dict[str, dict[str, Any]]
+    effects: dict[str, dict[str, Any]]
     contexts: int
     seed: int
 
     @property
     def mean_f1(self) -> float | None:
-        medians = [s["f1"][0] for s in self.per_head.values() if s["f1"][0] is not None]  # type: ignore[index]
+        medians = [s["f1"][0] for s in self.per_head.values() if s["f1"][0] is not None]
         return round(float(np.mean(medians)), 4) if medians else None
 
     @property
     def effects_mean_f1(self) -> float | None:
-        medians = [s["f1"][0] for s in self.effects.values() if s["f1"][0] is not None]  # type: ignore[index]
+        medians = [s["f1"][0] for s in self.effects.values() if s["f1"][0] is not None]
         return round(float(np.mean(medians)), 4) if medians else None
 
     def as_dict(self) -> dict[str, object]:

@@ -87,7 +87,7 @@ class Solver:
         except RuntimeError as error:
             self._raise(None, error)
             raise  # unreachable: _raise always raises
-        return result  # type: ignore[return-value]
+        return result
 
 
 def _excerpt(message: str) -> str | None:
@@ -109,7 +109,11 @@ def solve_all(program: str = "", files: Iterable[str | Path] = (), arguments: Se
         solver.add(program, origin="<program>")
     solver.ground()
     models: list[list[str]] = []
-    solver.solve(on_model=lambda m: models.append(symbols_text(m.symbols(shown=shown, atoms=not shown))) and None)
+
+    def on_model(model: clingo.Model) -> None:
+        models.append(symbols_text(model.symbols(shown=shown, atoms=not shown)))
+
+    solver.solve(on_model=on_model)
     return sorted(models)
 
 

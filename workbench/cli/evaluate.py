@@ -5,19 +5,24 @@ from __future__ import annotations
 import csv
 import io
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
 from workbench.cli.app import app
 from workbench.cli.common import cli_errors, emit_json, stdout
 
+if TYPE_CHECKING:
+    from rich.table import Table
+
+    from workbench.theory import Theory
+
 __all__ = ["eval_command", "diff_command"]
 
 TheoryFile = Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, help="Theory .lp file.")]
 
 
-def _table(title: str, rows: dict[str, dict[str, object]], first: str):  # type: ignore[no-untyped-def]
+def _table(title: str, rows: dict[str, dict[str, Any]], first: str) -> "Table":
     from rich.table import Table
 
     table = Table(title=title)
@@ -26,9 +31,11 @@ def _table(title: str, rows: dict[str, dict[str, object]], first: str):  # type:
         table.add_column(f"{column} median (IQR)", justify="right")
     table.add_column("n", justify="right")
 
-    def cell(value: object) -> str:
-        median, iqr = value  # type: ignore[misc]
-        return "–" if median is None else f"{median:.2f} ({iqr:.2f})"
+    def cell(value: list[float | None]) -> str:
+        median, iqr = value
+        if median is None or iqr is None:
+            return "–"
+        return f"{median:.2f} ({iqr:.2f})"
 
     for head, scores in rows.items():
         table.add_row(head, cell(scores["precision"]), cell(scores["recall"]), cell(scores["f1"]), str(scores["n"]))
@@ -61,7 +68,7 @@ def eval_command(
                          "f1_median", "f1_iqr", "n"])
         for kind, rows in (("action", result.per_head), ("effect", result.effects)):
             for head, s in rows.items():
-                writer.writerow([kind, head, *s["precision"], *s["recall"], *s["f1"], s["n"]])  # type: ignore[misc]
+                writer.writerow([kind, head, *s["precision"], *s["recall"], *s["f1"], s["n"]])
         write_text_atomic(csv_path, buffer.getvalue())
     if json_:
         emit_json({"theory": str(theory), **result.as_dict()})
@@ -91,7 +98,7 @@ def diff_command(
     a, b = load_theory([first]), load_theory([second])
     from workbench.rules import canonical_rule
 
-    def by_head(theory):  # type: ignore[no-untyped-def]
+    def by_head(theory: "Theory") -> dict[str, set[str]]:
         grouped: dict[str, set[str]] = {}
         for rule in theory.rules:
             grouped.setdefault(rule.head or ":- (constraint)", set()).add(canonical_rule(rule.text))
