@@ -143,14 +143,24 @@ def batch_changes(theory: Theory, contexts: Sequence[Iterable[str]], actions: Se
 
 @dataclass
 class Scores:
-    """Per-context precision, recall and F1 for one head."""
+    """Per-context precision, recall and F1 for one head.
 
+    ``both_empty`` says how a context where neither side has an action of the head counts:
+    ``"skip"`` (the default, left out: it says nothing about the head) or ``"agree"`` (a perfect
+    match, F1 = 1, as with zero_division=1 in common toolkits).
+    """
+
+    both_empty: str = "skip"
     precision: list[float] = field(default_factory=list)
     recall: list[float] = field(default_factory=list)
     f1: list[float] = field(default_factory=list)
 
     def add(self, truth: set[str], predicted: set[str]) -> None:
         if not truth and not predicted:
+            if self.both_empty == "agree":
+                self.precision.append(1.0)
+                self.recall.append(1.0)
+                self.f1.append(1.0)
             return
         tp = len(truth & predicted)
         precision = tp / len(predicted) if predicted else 0.0
@@ -169,7 +179,8 @@ class Scores:
 
     def summary(self) -> dict[str, Any]:
         return {"precision": self._summary(self.precision), "recall": self._summary(self.recall),
-                "f1": self._summary(self.f1), "n": len(self.f1)}
+                "f1": self._summary(self.f1), "mean_f1": round(float(np.mean(self.f1)), 4) if self.f1 else None,
+                "n": len(self.f1)}
 
 
 @dataclass
@@ -180,6 +191,7 @@ class Evaluation:
     effects: dict[str, dict[str, Any]]
     contexts: int
     seed: int
+    both_empty: str = "skip"
 
     @property
     def mean_f1(self) -> float | None:
@@ -193,7 +205,8 @@ class Evaluation:
 
     def as_dict(self) -> dict[str, object]:
         return {"per_head": self.per_head, "mean_f1": self.mean_f1, "effects": self.effects,
-                "effects_mean_f1": self.effects_mean_f1, "contexts": self.contexts, "seed": self.seed}
+                "effects_mean_f1": self.effects_mean_f1, "contexts": self.contexts, "seed": self.seed,
+                "both_empty": self.both_empty}
 
 
 def _by_head(atoms: Iterable[str], heads: Sequence[str], strip_sign: bool = False) -> dict[str, set[str]]:
@@ -204,13 +217,16 @@ def _by_head(atoms: Iterable[str], heads: Sequence[str], strip_sign: bool = Fals
     return grouped
 
 
-def evaluate(learned: Theory, truth: Theory, contexts: int = 1000, seed: int = 0) -> Evaluation:
+def evaluate(learned: Theory, truth: Theory, contexts: int = 1000, seed: int = 0,
+             both_empty: str = "skip") -> Evaluation:
     """Compare ``learned`` with ``truth`` over ``contexts`` random legal states (and as many
-    random feasible actions in them for the effects)."""
+    random feasible actions in them for the effects); see :class:`Scores` for ``both_empty``."""
+    if both_empty not in ("skip", "agree"):
+        raise BadInputError(f"unknown convention for empty sets {both_empty!r} (skip or agree)")
     states = random_contexts(contexts, seed, truth.domain)
     true_feasible = batch_feasible(truth, states)
     learned_feasible = batch_feasible(learned, states)
-    per_head = {h: Scores() for h in ACTION_HEADS}
+    per_head = {h: Scores(both_empty) for h in ACTION_HEADS}
     for t, p in zip(true_feasible, learned_feasible):
         t_by, p_by = _by_head(t, ACTION_HEADS), _by_head(p, ACTION_HEADS)
         for head in ACTION_HEADS:
@@ -219,7 +235,7 @@ def evaluate(learned: Theory, truth: Theory, contexts: int = 1000, seed: int = 0
     pairs = [(s, rng.choice(sorted(f))) for s, f in zip(states, true_feasible) if f]
     pair_states = [s for s, _ in pairs]
     pair_actions = [a for _, a in pairs]
-    effects = {h: Scores() for h in FLUENT_HEADS}
+    effects = {h: Scores(both_empty) for h in FLUENT_HEADS}
     if pairs:
         true_changes = batch_changes(truth, pair_states, pair_actions)
         learned_changes = batch_changes(learned, pair_states, pair_actions) if learned.by_role("effect") else [set() for _ in pairs]
@@ -228,4 +244,4 @@ def evaluate(learned: Theory, truth: Theory, contexts: int = 1000, seed: int = 0
             for head in FLUENT_HEADS:
                 effects[head].add(t_by[head], p_by[head])
     return Evaluation({h: s.summary() for h, s in per_head.items()},
-                      {h: s.summary() for h, s in effects.items()}, contexts, seed)
+                      {h: s.summary() for h, s in effects.items()}, contexts, seed, both_empty)

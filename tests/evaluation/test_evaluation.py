@@ -88,7 +88,12 @@ def test_scores_on_hand_checked_cases() -> None:
     assert s.precision == [0.5, 1.0, 0.0, 0.0]
     assert s.recall == [0.5, 1.0, 0.0, 0.0]
     assert s.f1 == [0.5, 1.0, 0.0, 0.0]
-    assert s.summary() == {"precision": [0.25, 0.625], "recall": [0.25, 0.625], "f1": [0.25, 0.625], "n": 4}
+    assert s.summary() == {"precision": [0.25, 0.625], "recall": [0.25, 0.625], "f1": [0.25, 0.625],
+                           "mean_f1": 0.375, "n": 4}
+    agreeing = Scores("agree")
+    agreeing.add(set(), set())
+    agreeing.add({"a"}, set())
+    assert agreeing.f1 == [1.0, 0.0]
 
 
 def test_head_of() -> None:

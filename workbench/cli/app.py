@@ -31,10 +31,11 @@ def _root(
 
 
 def _register() -> None:
-    # Imported here so each command module can attach itself to `app` (or to a sub-app).
-    from workbench.cli import bench, evaluate, plan  # noqa: F401
+    # Imported here so each command module attaches itself to `app` (or to a sub-app).
+    from workbench.cli import bench, data, evaluate, learn, offline, plan, report  # noqa: F401
 
     app.add_typer(bench.bench_app, name="bench")
+    app.add_typer(report.report_app, name="report")
 
 
 _register()

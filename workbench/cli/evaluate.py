@@ -50,6 +50,8 @@ def eval_command(
     seed: Annotated[int, typer.Option("--seed", help="Seed of the random contexts.")] = 0,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", dir_okay=False, help="Also write the table as CSV.")] = None,
+    both_empty: Annotated[str, typer.Option("--both-empty", help="A context where neither side has an action of a head: "
+                                            "'skip' it, or count it as 'agree' (F1 = 1).")] = "skip",
 ) -> None:
     """Compare a theory's feasible actions and effects with the ground truth (paper, Table 2)."""
     from workbench.errors import BadInputError
@@ -60,7 +62,7 @@ def eval_command(
 
     if csv_path is not None and csv_path.exists():
         raise BadInputError("refusing to overwrite an existing file", None, str(csv_path))
-    result = evaluate(load_theory([theory]), ground_truth(), contexts, seed)
+    result = evaluate(load_theory([theory]), ground_truth(), contexts, seed, both_empty)
     if csv_path is not None:
         buffer = io.StringIO()
         writer = csv.writer(buffer)

@@ -1,0 +1,115 @@
+"""``wb learn``, ``wb space`` and ``wb bench learner`` through Typer's CliRunner (exit codes, JSON)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import typer
+from typer.testing import CliRunner
+
+from workbench.learner.commands import register
+
+DATA = Path(__file__).parent / "data"
+KEYS = ["status", "hypothesis", "length", "penalty", "cost", "uncovered", "space_size", "seconds"]
+
+
+@pytest.fixture(scope="module")
+def app() -> typer.Typer:
+    root = typer.Typer()
+    bench = typer.Typer()
+    register(root, bench)
+    root.add_typer(bench, name="bench")
+    return root
+
+
+def _run(app: typer.Typer, *args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(app, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def _write(tmp_path: Path, text: str) -> str:
+    path = tmp_path / "task.las"
+    path.write_text(text)
+    return str(path)
+
+
+def test_learn_json_optimal(app: typer.Typer, shared_data: Path) -> None:
+    code, out, _ = _run(app, "learn", str(shared_data / "ilasp_reference" / "move_peg.las"), "--json")
+    assert code == 0
+    payload = json.loads(out)
+    assert list(payload) == KEYS
+    assert (payload["status"], payload["cost"], payload["uncovered"]) == ("optimal", 101, ["ex111"])
+    assert payload["space_size"] == 10160 and payload["length"] + payload["penalty"] == payload["cost"]
+    assert all(", " in rule or ":-" not in rule for rule in payload["hypothesis"])
+
+
+def test_learn_unsatisfiable_exits_1(app: typer.Typer, tmp_path: Path) -> None:
+    task = _write(tmp_path, "2 ~ h(X) :- p(X).\n#pos(a, {h(a)}, {}, {p(a).}).\n#pos(b, {}, {h(a)}, {p(a).}).\n")
+    code, out, _ = _run(app, "learn", task, "--json")
+    assert code == 1 and json.loads(out)["status"] == "unsatisfiable"
+    code, out, _ = _run(app, "learn", task)
+    assert code == 1 and "UNSATISFIABLE" in out
+
+
+def test_learn_rich_output(app: typer.Typer, tmp_path: Path) -> None:
+    task = _write(tmp_path, "2 ~ h(X) :- p(X).\n#pos(a, {h(a)}, {}, {p(a).}).\n#pos(b@7, {}, {h(b)}, {p(b).}).\n")
+    code, out, _ = _run(app, "learn", task)
+    assert code == 0
+    assert "h(X) :- p(X)." in out and "b" in out and "7" in out and "cost 9" in out
+
+
+@pytest.mark.parametrize(("text", "words"), [
+    ("#pos(e1, {p(a}, {}, {}).\n", "task.las:1:14: unbalanced '}'"),
+    ("#pos(e1, {}, {}, {}).\n", "hypothesis space is empty"),
+    ("2 ~ h(X) :- p(X).\n", "no examples"),
+])
+def test_learn_bad_input_exits_2(app: typer.Typer, tmp_path: Path, text: str, words: str) -> None:
+    code, _, err = _run(app, "learn", _write(tmp_path, text))
+    assert code == 2
+    assert words in err
+
+
+def test_learn_missing_file_and_unknown_engine_exit_2(app: typer.Typer, tmp_path: Path) -> None:
+    assert _run(app, "learn", str(tmp_path / "absent.las"))[0] == 2
+    task = _write(tmp_path, "2 ~ h(X) :- p(X).\n#pos(a, {h(a)}, {}, {p(a).}).\n")
+    assert _run(app, "learn", task, "--engine", "fastlas")[0] == 2
+
+
+def test_learn_ilasp_engine_without_binary_exits_2(app: typer.Typer, tmp_path: Path,
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("PATH", str(tmp_path))
+    task = _write(tmp_path, "2 ~ h(X) :- p(X).\n#pos(a, {h(a)}, {}, {p(a).}).\n")
+    code, _, err = _run(app, "learn", task, "--engine", "ilasp")
+    assert code == 2 and "no ILASP binary" in err
+
+
+def test_learn_from_mode_declarations(app: typer.Typer, tmp_path: Path) -> None:
+    task = _write(tmp_path, "#modeh(h(var(t))).\n#modeb(1, p(var(t))).\n#modeb(1, q(var(t))).\n"
+                            "#pos(a, {h(a)}, {}, {p(a).}).\n#pos(b, {}, {h(b)}, {p(b). q(b).}).\n")
+    code, out, _ = _run(app, "learn", task, "--json")
+    assert code == 0
+    payload = json.loads(out)
+    assert payload["hypothesis"] == ["h(V1) :- p(V1), not q(V1)."] and payload["cost"] == 3
+
+
+def test_space_prints_rules_and_size(app: typer.Typer) -> None:
+    code, out, _ = _run(app, "space", str(DATA / "grasp_bias.las"), "--max-rule-length", "3")
+    assert code == 0
+    lines = out.strip().splitlines()
+    assert lines[-1] == f"% {len(lines) - 1} rules"
+    assert "2 ~ action0(V1) :- closed_gripper(V1)." in lines
+    assert all(line.split(" ~ ")[0] in ("2", "3") for line in lines[:-1])
+
+
+def test_space_without_modes_exits_2(app: typer.Typer, tmp_path: Path) -> None:
+    assert _run(app, "space", _write(tmp_path, "p(a).\n"))[0] == 2
+
+
+def test_bench_learner_json(app: typer.Typer, tmp_path: Path) -> None:
+    (tmp_path / "tiny.las").write_text("2 ~ h(X) :- p(X).\n#pos(a, {h(a)}, {}, {p(a).}).\n")
+    code, out, _ = _run(app, "bench", "learner", "--data", str(tmp_path), "--repeat", "1", "--json")
+    assert code == 0
+    row = json.loads(out)["tasks"][0]
+    assert row["task"] == "tiny" and row["status"] == "optimal" and row["total_s"] >= 0 and row["peak_mib"] >= 0

@@ -1,0 +1,109 @@
+"""CDPIs (eq. cdpi_exc) on a hand-made trace: the exact .las text, the baseline, the noise filter."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from workbench.learner import parse_task, write_task
+from workbench.pipeline import prepare
+from workbench.pipeline.arguments import Constants, attach_arguments, head_groundings
+from workbench.pipeline.cdpi import examples_for, penalty_of
+from workbench.pipeline.tuples import ActionContextTuple, filter_noise, motion_kinds, same_group
+
+BIAS = """#modeb(1, at(var(arm),ring,var(color))).
+#modeb(1, at(var(arm),peg,var(color))).
+#modeb(1, at(var(arm),center)).
+#modeb(1, closed_gripper(var(arm))).
+#modeb(1, placed(ring,var(color),peg,var(color))).
+#modeb(1, reachable(var(arm),ring,var(color))).
+#modeb(1, reachable(var(arm),peg,var(color))).
+#maxv(4).
+"""
+
+GRASP_LAS = "#modeh(grasp(var(arm),ring,var(color))).\n" + BIAS + """\
+#pos(ex2@100, {grasp(psm1,ring,red)}, {grasp(psm2,ring,red)}, {at(psm1,ring,red). reachable(psm1,ring,red).}).
+#pos(ex3@100, {}, {grasp(_,ring,_)}, {at(psm1,ring,red). closed_gripper(psm1). reachable(psm1,ring,red).}).
+"""
+
+RELEASE_BASELINE_LAS = "#modeh(release(var(arm))).\n" + BIAS + """\
+#pos(ex2@100, {}, {release(_)}, {at(psm1,ring,red). reachable(psm1,ring,red).}).
+#pos(ex3@100, {release(psm1)}, {}, {at(psm1,ring,red). closed_gripper(psm1). reachable(psm1,ring,red).}).
+"""
+
+
+def test_grasp_task_text_is_exact(tiny: Path) -> None:
+    """Segment 1 (a motion: it brings psm1 to the ring) is not in the manipulation task of grasp."""
+    prepared = prepare([tiny], "oracle")
+    assert prepared.motions == ["move_ring"]
+    assert write_task(prepared.tasks["grasp"]) == GRASP_LAS
+    assert parse_task(GRASP_LAS).examples == prepared.tasks["grasp"].examples
+
+
+def test_all_other_labels_on_request(tiny: Path) -> None:
+    prepared = prepare([tiny], "oracle", others="all")
+    first = "#pos(ex1@100, {}, {grasp(_,ring,_)}, {reachable(psm1,ring,red).}).\n"
+    assert write_task(prepared.tasks["grasp"]) == GRASP_LAS.replace("#pos(ex2", first + "#pos(ex2", 1)
+
+
+def test_baseline_omits_the_exclusions(tiny: Path) -> None:
+    prepared = prepare([tiny], "oracle", baseline=True)
+    assert write_task(prepared.tasks["release"]) == RELEASE_BASELINE_LAS
+
+
+def test_penalty_scale() -> None:
+    assert [penalty_of(r) for r in (1.0, 0.8333, 0.005, 0.0, 1.2)] == [100, 83, 1, 1, 100]
+
+
+def _tuple(index: int, label: int, kind: str, rho: float, ground: tuple[str, ...] = ()) -> ActionContextTuple:
+    return ActionContextTuple(index, "x", label, kind, rho, ("psm1",), ("closed_gripper(psm1)",), None, ground)
+
+
+def test_motion_labels_are_read_from_the_contexts() -> None:
+    move = ActionContextTuple(1, "x", 2, "move_peg", 0.9, ("psm1",), ("at(psm1,ring,red)",),
+                              ("at(psm1,peg,red)", "at(psm1,ring,red)"), ("move(psm1,peg,red)",))
+    other_arm = ActionContextTuple(2, "x", 2, "move_peg", 0.9, ("psm2",), (), ("at(psm1,peg,red)",), ())
+    grasp = ActionContextTuple(3, "x", 1, "grasp", 0.9, ("psm1",), ("at(psm1,ring,red)",),
+                               ("at(psm1,ring,red)", "closed_gripper(psm1)"), ("grasp(psm1,ring,red)",))
+    assert motion_kinds([move, other_arm, grasp]) == {"move_peg"}
+    assert same_group("grasp", ["release", "grasp", "move_peg"], {"move_peg"}) == ["release", "grasp"]
+
+
+def test_noise_filter_drops_tuples_below_their_labels_mean() -> None:
+    tuples = [_tuple(1, 0, "grasp", 0.9), _tuple(2, 0, "grasp", 0.8), _tuple(3, 0, "grasp", 0.85),
+              _tuple(4, 1, "release", 0.95), _tuple(5, 1, "release", 0.95)]
+    kept = filter_noise(tuples)
+    assert [t.index for t in kept] == [1, 3, 4, 5]
+
+
+def test_exclusions_are_the_other_groundings_of_the_head() -> None:
+    constants = Constants(("psm1", "psm2"), ("blue", "red"), ("blue", "red", "white1"))
+    assert head_groundings("move_peg", constants) == [
+        "move(psm1,peg,blue)", "move(psm1,peg,red)", "move(psm1,peg,white1)",
+        "move(psm2,peg,blue)", "move(psm2,peg,red)", "move(psm2,peg,white1)"]
+    examples = examples_for("release", [_tuple(7, 1, "release", 0.874, ("release(psm1)",)),
+                                        _tuple(8, 0, "grasp", 0.9, ("grasp(psm1,ring,red)",))], constants)
+    assert [(e.id, e.penalty, e.inclusions, e.exclusions) for e in examples] == [
+        ("ex7", 87, ("release(psm1)",), ("release(psm2)",)),
+        ("ex8", 90, (), ("release(_)",))]
+
+
+@pytest.mark.parametrize(("kind", "arms", "start", "end", "expected"), [
+    ("release", ("psm1", "psm2"), ["closed_gripper(psm2)"], [], ("release(psm2)",)),
+    ("grasp", ("psm1",), ["at(psm1,ring,red)"], ["at(psm1,ring,red)", "closed_gripper(psm1)"],
+     ("grasp(psm1,ring,red)",)),
+    ("move_ring", ("psm2",), [], ["at(psm2,ring,blue)"], ("move(psm2,ring,blue)",)),
+    ("move_peg", ("psm1",), ["at(psm1,ring,red)"], ["at(psm1,ring,red)", "at(psm1,peg,white4)"],
+     ("move(psm1,peg,white4)",)),
+    ("extract", ("psm1",), ["at(psm1,ring,red)", "placed(ring,red,peg,blue)"], ["at(psm1,ring,red)"],
+     ("extract(psm1,ring,red)",)),
+    ("move_center", ("psm1", "psm2"), ["at(psm1,ring,yellow)", "closed_gripper(psm1)"],
+     ["at(psm1,ring,yellow)", "closed_gripper(psm1)", "at(psm1,center)", "at(psm2,ring,yellow)"],
+     ("move(psm1,center,yellow)",)),
+    # The change names the other arm than the kinematics: no ground action.
+    ("move_ring", ("psm1",), [], ["at(psm2,ring,blue)"], ()),
+])
+def test_arguments_come_from_the_change(kind: str, arms: tuple[str, ...], start: list[str], end: list[str],
+                                        expected: tuple[str, ...]) -> None:
+    assert attach_arguments(kind, arms, start, end) == expected

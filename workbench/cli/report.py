@@ -1,0 +1,54 @@
+"""``wb report ...``: regenerate the documents under docs/results/ from real runs."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from workbench.cli.common import cli_errors, emit_json
+
+__all__ = ["report_app"]
+
+report_app = typer.Typer(help="Generate the result reports (docs/results/) by running the pipeline.",
+                         no_args_is_help=True)
+
+
+@report_app.command("offline")
+@cli_errors
+def offline_report_command(
+    data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folders (default: as wb offline).")] = None,
+    contexts: Annotated[int, typer.Option("--contexts", min=1)] = 1000,
+    seed: Annotated[int, typer.Option("--seed")] = 0,
+    runs: Annotated[Path, typer.Option("--runs", help="Where the learning runs are kept.")] = Path("runs/offline"),
+    out: Annotated[Path, typer.Option("--out", dir_okay=False, help="The Markdown report.")] = Path("docs/results/offline.md"),
+    json_: Annotated[bool, typer.Option("--json")] = False,
+) -> None:
+    """Table 2: learn with A_sem, A_kin, the baseline and the oracle, evaluate, write Markdown."""
+    from rich.console import Console
+
+    from workbench.data.locate import default_data_dirs
+    from workbench.errors import BadInputError, Position
+    from workbench.io import write_text_atomic
+    from workbench.reporting import MARKER, offline_report, render_offline
+
+    if out.exists() and MARKER not in out.read_text(encoding="utf-8", errors="replace"):
+        raise BadInputError("refusing to overwrite a file that is not a generated report", Position(str(out)))
+    folders = [str(d) for d in (data or default_data_dirs())]
+    console = Console(stderr=True)
+    with console.status("running the offline pipeline") as status:
+        payload = offline_report(folders, runs, contexts, seed, progress=lambda m: status.update(m))
+    command = "wb report offline" + "".join(f" --data {d}" for d in (data or [])) + \
+        (f" --contexts {contexts}" if contexts != 1000 else "") + (f" --seed {seed}" if seed else "")
+    write_text_atomic(out, render_offline(payload, command), overwrite=True)
+    summary = {"report": str(out), "variants": [
+        {"name": v.name, "theory": v.theory, "phi_accuracy": v.phi_accuracy, "mean_f1": v.skip.mean_f1,
+         "mean_f1_agree": v.agree.mean_f1, "effects_mean_f1": v.skip.effects_mean_f1,
+         "learn_seconds": round(v.learn_seconds, 2), "eval_seconds": round(v.eval_seconds, 2)}
+        for v in payload["variants"]]}
+    if json_:
+        emit_json(summary)
+    else:
+        console.print(json.dumps(summary, indent=2))

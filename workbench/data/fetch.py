@@ -1,0 +1,118 @@
+"""``wb data fetch``: download the public recordings and ILASP reference tasks into a user cache.
+
+The source is the paper's public repository (danm11694/ILASP_robotics, folder ``offline_ilasp/``),
+read through raw.githubusercontent.com with the standard library only. ``base_url`` can point
+anywhere urllib can read — tests use a ``file://`` URL of a local copy, which exercises this same
+code path. Every file is written atomically (temporary file + rename) so an interrupted download
+never leaves a truncated file behind, and a ``manifest.json`` records each file's sha256 and size.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+import urllib.error
+import urllib.request
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from workbench.errors import BadInputError, NoResultError
+
+__all__ = ["DEFAULT_BASE_URL", "FetchedFile", "SOURCE_FILES", "cache_dir", "fetch", "MANIFEST"]
+
+DEFAULT_BASE_URL = "https://raw.githubusercontent.com/danm11694/ILASP_robotics/HEAD/offline_ilasp"
+MANIFEST = "manifest.json"
+_EXECUTIONS = ("full", "blue_red", "fail_test")
+_TASKS = ("grasp", "extract", "move_peg", "release", "move_ring", "move_center")
+
+#: (path in the source repository, path in the cache) for every file fetched.
+SOURCE_FILES: tuple[tuple[str, str], ...] = tuple(
+    [(f"{e}/{f}", f"traces/{e}/{f}") for e in _EXECUTIONS for f in ("fluents.txt", "coeffs.npy")]
+    + [(f"{t}.las", f"ilasp_reference/{t}.las") for t in _TASKS]
+    + [(f"{t}_results.txt", f"ilasp_reference/{t}_results.txt") for t in _TASKS]
+)
+
+_CHUNK = 1 << 16
+
+
+@dataclass(frozen=True)
+class FetchedFile:
+    """One file in the cache with its checksum, as recorded in the manifest."""
+
+    source: str
+    path: str
+    sha256: str
+    size: int
+
+
+def cache_dir() -> Path:
+    """``$XDG_CACHE_HOME/asp-workbench`` (or ``~/.cache/asp-workbench``): where fetched data lives."""
+    base = os.environ.get("XDG_CACHE_HOME")
+    return (Path(base) if base else Path.home() / ".cache") / "asp-workbench"
+
+
+def _download(url: str, target: Path, on_bytes: Callable[[int, int | None], None]) -> tuple[str, int]:
+    """Stream ``url`` into ``target`` atomically; return (sha256, size)."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    digest = hashlib.sha256()
+    size = 0
+    handle, temporary = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=target.parent)
+    try:
+        with os.fdopen(handle, "wb") as sink, urllib.request.urlopen(url, timeout=60) as response:  # noqa: S310
+            length = response.headers.get("Content-Length")
+            total = int(length) if length and length.isdigit() else None
+            while chunk := response.read(_CHUNK):
+                sink.write(chunk)
+                digest.update(chunk)
+                size += len(chunk)
+                on_bytes(len(chunk), total)
+        os.replace(temporary, target)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+    return digest.hexdigest(), size
+
+
+def fetch(base_url: str = DEFAULT_BASE_URL, dest: str | Path | None = None,
+          on_file: Callable[[str, int, int], None] | None = None,
+          on_bytes: Callable[[int, int | None], None] | None = None,
+          optional_missing: bool = True) -> tuple[Path, list[FetchedFile], list[str]]:
+    """Download every :data:`SOURCE_FILES` entry under ``dest`` (default :func:`cache_dir`).
+
+    Returns the destination, the fetched files and the sources that were missing. The recordings
+    are required (a missing one is an error); reference ILASP files are optional, because the
+    public repository names some logs differently across its history.
+    """
+    root = Path(dest) if dest is not None else cache_dir()
+    base = base_url.rstrip("/")
+    if "://" not in base:
+        raise BadInputError(f"--base-url must be a URL (https://... or file://...), got {base_url!r}")
+    fetched: list[FetchedFile] = []
+    missing: list[str] = []
+    for number, (source, relative) in enumerate(SOURCE_FILES, start=1):
+        if on_file:
+            on_file(source, number, len(SOURCE_FILES))
+        url = f"{base}/{source}"
+        try:
+            sha, size = _download(url, root / relative, on_bytes or (lambda _n, _t: None))
+        except (urllib.error.URLError, OSError) as error:
+            required = relative.startswith("traces/")
+            if required or not optional_missing:
+                raise NoResultError(f"could not fetch {url}: {getattr(error, 'reason', error)}") from None
+            missing.append(source)
+            continue
+        fetched.append(FetchedFile(source, relative, sha, size))
+    manifest = {"base_url": base, "files": [f.__dict__ for f in fetched], "missing": missing}
+    _write_atomic(root / MANIFEST, json.dumps(manifest, indent=2) + "\n")
+    return root, fetched, missing
+
+
+def _write_atomic(target: Path, text: str) -> None:
+    target.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+    with os.fdopen(handle, "w", encoding="utf-8") as sink:
+        sink.write(text)
+    os.replace(temporary, target)

@@ -1,0 +1,183 @@
+"""Readers for a recording folder: ``fluents.txt`` and ``coeffs.npy``.
+
+The format (see ../shared/notes/data.md): blocks ``TIMESTEP k``, one per segment, each listing the
+ground atoms true at the segment's start and, last, the executed action. ``in_hand`` atoms are a
+derived concept the paper drops, so they are skipped here once and for all. Malformed input raises
+:class:`BadInputError` naming the file and line, so a user can fix it.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from workbench.data.model import Dataset, Execution, Segment, normalise_action
+from workbench.errors import BadInputError, Position
+
+__all__ = ["FluentBlock", "parse_fluents", "load_coeffs", "load_execution", "load_dataset",
+           "COEFFS_PER_SEGMENT", "FLUENTS_FILE", "COEFFS_FILE"]
+
+FLUENTS_FILE = "fluents.txt"
+COEFFS_FILE = "coeffs.npy"
+#: 2 arm blocks × 8 signals × 6 coefficients of a degree-5 polynomial.
+COEFFS_PER_SEGMENT = 96
+
+_HEADER = re.compile(r"^TIMESTEP\s+(\d+)$")
+_ATOM = re.compile(r"^[a-z][A-Za-z0-9_]*(\((?:[a-z0-9][A-Za-z0-9_]*)(?:,[a-z0-9][A-Za-z0-9_]*)*\))?$")
+_ACTIONS = ("release", "move", "grasp", "extract")
+_DROPPED = ("in_hand",)
+
+
+@dataclass(frozen=True)
+class FluentBlock:
+    """One ``TIMESTEP`` block: the context atoms, the label and the line the label is on."""
+
+    step: int
+    line: int
+    context: tuple[str, ...]
+    label: str
+    label_line: int
+
+
+def _predicate(atom: str) -> str:
+    return atom.split("(", 1)[0]
+
+
+def parse_fluents(path: str | Path) -> list[FluentBlock]:
+    """The blocks of a ``fluents.txt`` file, contexts sorted, ``in_hand`` dropped, labels normalised."""
+    path = Path(path)
+    if not path.is_file():
+        raise BadInputError.missing_file(path, "fluents file")
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except UnicodeDecodeError as error:
+        raise BadInputError(f"not a text file ({error.reason})", Position(str(path))) from None
+    blocks: list[FluentBlock] = []
+    current: tuple[int, int] | None = None  # (step, header line)
+    atoms: list[tuple[int, str]] = []
+
+    def close() -> None:
+        if current is None:
+            return
+        step, header = current
+        if not atoms:
+            raise BadInputError(f"TIMESTEP {step} has no executed action", Position(str(path), header))
+        label_line, label = atoms[-1]
+        if _predicate(label) not in _ACTIONS:
+            raise BadInputError(
+                f"TIMESTEP {step} must end with the executed action ({', '.join(_ACTIONS)}), got {label!r}",
+                Position(str(path), label_line), excerpt=label)
+        context = []
+        for number, atom in atoms[:-1]:
+            if _predicate(atom) in _ACTIONS:
+                raise BadInputError(f"action {atom!r} inside TIMESTEP {step}: only the last line is the action",
+                                    Position(str(path), number), excerpt=atom)
+            if _predicate(atom) not in _DROPPED:
+                context.append(atom)
+        blocks.append(FluentBlock(step, header, tuple(sorted(set(context))), normalise_action(label), label_line))
+
+    for number, raw in enumerate(lines, start=1):
+        text = raw.strip()
+        if not text:
+            continue
+        header = _HEADER.match(text)
+        if header:
+            close()
+            current = (int(header.group(1)), number)
+            atoms = []
+            continue
+        if current is None:
+            raise BadInputError("expected 'TIMESTEP k' before the first atom", Position(str(path), number),
+                                excerpt=text)
+        atom = text.replace(" ", "").rstrip(".")
+        if not _ATOM.match(atom):
+            raise BadInputError("not a ground atom", Position(str(path), number), excerpt=text)
+        atoms.append((number, atom))
+    close()
+    if not blocks:
+        raise BadInputError("no TIMESTEP blocks", Position(str(path)))
+    return blocks
+
+
+def load_coeffs(path: str | Path, segments: int | None = None) -> np.ndarray:
+    """The (segments × 96) float array of ``coeffs.npy``, checked for shape, count and finiteness."""
+    path = Path(path)
+    if not path.is_file():
+        raise BadInputError.missing_file(path, "coefficients file")
+    try:
+        array = np.load(path, allow_pickle=False)
+    except (ValueError, OSError, EOFError) as error:
+        raise BadInputError(f"not a numpy array file ({error})", Position(str(path))) from None
+    if array.ndim != 2 or array.shape[1] != COEFFS_PER_SEGMENT:
+        raise BadInputError(f"expected shape (segments, {COEFFS_PER_SEGMENT}), got {array.shape}",
+                            Position(str(path)))
+    if not np.issubdtype(array.dtype, np.number):
+        raise BadInputError(f"expected numbers, got dtype {array.dtype}", Position(str(path)))
+    array = array.astype(np.float64)
+    if not np.all(np.isfinite(array)):
+        row = int(np.argwhere(~np.isfinite(array))[0][0])
+        raise BadInputError(f"segment {row + 1} has non-finite coefficients", Position(str(path)))
+    if segments is not None and array.shape[0] != segments:
+        raise BadInputError(f"{array.shape[0]} rows of coefficients but {segments} segments in {FLUENTS_FILE}",
+                            Position(str(path)))
+    return array
+
+
+def load_execution(folder: str | Path, first_index: int = 1) -> Execution:
+    """One recording folder as an :class:`Execution`; segments numbered from ``first_index``."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise BadInputError.missing_file(folder, "recording folder")
+    blocks = parse_fluents(folder / FLUENTS_FILE)
+    coeffs = load_coeffs(folder / COEFFS_FILE, len(blocks))
+    segments = tuple(
+        Segment(index=first_index + k, execution=folder.name, position=k + 1, context=block.context,
+                coeffs=coeffs[k], label=block.label, line=block.label_line)
+        for k, block in enumerate(blocks))
+    return Execution(folder.name, str(folder), segments)
+
+
+def _recording_folders(path: Path) -> list[Path]:
+    """``path`` itself if it is a recording, else its recording sub-folders sorted by name."""
+    if (path / FLUENTS_FILE).is_file():
+        return [path]
+    found = sorted(p for p in path.iterdir() if p.is_dir() and (p / FLUENTS_FILE).is_file()) if path.is_dir() else []
+    if not found:
+        raise BadInputError(f"no recording here (a folder with {FLUENTS_FILE} and {COEFFS_FILE}, or folders of them)",
+                            Position(str(path)))
+    return found
+
+
+def load_dataset(paths: Iterable[str | Path]) -> Dataset:
+    """Executions from recording folders, or from folders holding them (e.g. ``traces/``).
+
+    Order is the order given, then sub-folder names, so segment numbering is deterministic.
+    """
+    folders: list[Path] = []
+    for path in paths:
+        path = Path(path)
+        if not path.exists():
+            raise BadInputError.missing_file(path, "data folder")
+        folders.extend(_recording_folders(path))
+    executions: list[Execution] = []
+    index = 1
+    for folder in _dedupe(folders):
+        execution = load_execution(folder, index)
+        executions.append(execution)
+        index += len(execution.segments)
+    return Dataset(tuple(executions))
+
+
+def _dedupe(folders: Sequence[Path]) -> list[Path]:
+    seen: set[Path] = set()
+    result = []
+    for folder in folders:
+        key = folder.resolve()
+        if key not in seen:
+            seen.add(key)
+            result.append(folder)
+    return result

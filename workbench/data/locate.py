@@ -1,0 +1,30 @@
+"""Where ``wb offline`` finds recordings when no ``--data`` is given.
+
+First the cache filled by ``wb data fetch``, then ``../shared/data/dvrk_peg_transfer/traces``
+beside the checkout (the layout CI and the developers' machines use); otherwise a clear message.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from workbench.data.fetch import cache_dir
+from workbench.errors import BadInputError
+
+__all__ = ["default_data_dirs", "shared_traces"]
+
+
+def shared_traces() -> Path:
+    """``../shared/data/dvrk_peg_transfer/traces`` beside the checkout holding this package."""
+    checkout = Path(__file__).resolve().parents[2]
+    return checkout.parent / "shared" / "data" / "dvrk_peg_transfer" / "traces"
+
+
+def default_data_dirs() -> list[Path]:
+    """The recording folders to use by default, or :class:`BadInputError` saying how to get some."""
+    cached = cache_dir() / "traces"
+    for candidate in (cached, shared_traces()):
+        if candidate.is_dir() and any((p / "fluents.txt").is_file() for p in candidate.iterdir()):
+            return [candidate]
+    raise BadInputError(f"no recordings found (looked in {cached} and {shared_traces()}): "
+                        "run `wb data fetch` or pass --data DIR")

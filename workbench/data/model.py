@@ -1,0 +1,134 @@
+"""The data model of recordings: segments with and without their ground-truth label.
+
+The split between :class:`Segment` (everything, label included) and :class:`SegmentView` (no
+label, no way to reach one) is what keeps action identification honest: Φ's input type simply has
+no label to read. Only evaluation code and the oracle Φ (an explicit upper bound) see labels.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = [
+    "ARMS",
+    "ACTION_KINDS",
+    "ActionKind",
+    "Segment",
+    "SegmentView",
+    "Execution",
+    "Dataset",
+    "normalise_action",
+    "action_kind",
+]
+
+#: The two patient-side manipulators of the dVRK, in the order of the kinematic blocks.
+ARMS: tuple[str, ...] = ("psm1", "psm2")
+
+#: The six action kinds of peg transfer (|L| = 6), named as the paper's per-action tasks.
+ActionKind = str
+ACTION_KINDS: tuple[ActionKind, ...] = ("release", "grasp", "move_ring", "move_peg", "extract", "move_center")
+
+
+def normalise_action(text: str) -> str:
+    """The domain's spelling of a recorded action: ``release(psm2,none,none)`` → ``release(psm2)``."""
+    text = text.strip().replace(" ", "")
+    if text.startswith("release(") and text.endswith(",none,none)"):
+        return text[: -len(",none,none)")] + ")"
+    return text
+
+
+def action_kind(action: str) -> ActionKind:
+    """The kind (abstract action name) of a ground action in the domain's spelling.
+
+    ``move`` has three kinds told apart by its object argument (ring, peg, center).
+    """
+    name, _, rest = action.partition("(")
+    args = rest.rstrip(")").split(",") if rest else []
+    if name == "move" and len(args) >= 2:
+        return f"move_{args[1]}"
+    return name
+
+
+@dataclass(frozen=True)
+class SegmentView:
+    """What action identification may see of a segment: where it is, its context, its kinematics.
+
+    ``context`` holds the ground fluents at the segment's start (sorted, ``in_hand`` dropped);
+    ``next_context`` those at the start of the next segment of the same execution (``None`` for the
+    last one), so Φ may use the change the segment caused — a fact about the world, not the label.
+    """
+
+    index: int
+    execution: str
+    position: int
+    context: tuple[str, ...]
+    next_context: tuple[str, ...] | None
+    coeffs: np.ndarray = field(repr=False, compare=False)
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A recorded segment: its view plus the ground-truth ``label`` (a ground action)."""
+
+    index: int
+    execution: str
+    position: int
+    context: tuple[str, ...]
+    coeffs: np.ndarray = field(repr=False, compare=False)
+    label: str
+    line: int = 0
+
+    @property
+    def kind(self) -> ActionKind:
+        return action_kind(self.label)
+
+
+@dataclass(frozen=True)
+class Execution:
+    """One recording folder: its segments in time order."""
+
+    name: str
+    path: str
+    segments: tuple[Segment, ...]
+
+
+@dataclass(frozen=True)
+class Dataset:
+    """Several executions; segments are numbered 1.. across all of them (``Segment.index``)."""
+
+    executions: tuple[Execution, ...]
+
+    @property
+    def segments(self) -> tuple[Segment, ...]:
+        return tuple(s for e in self.executions for s in e.segments)
+
+    def __len__(self) -> int:
+        return sum(len(e.segments) for e in self.executions)
+
+    def __iter__(self) -> Iterator[Segment]:
+        return iter(self.segments)
+
+    def views(self) -> list[SegmentView]:
+        """The label-free views handed to Φ, each with the next segment's context when there is one."""
+        views: list[SegmentView] = []
+        for execution in self.executions:
+            segments = execution.segments
+            for k, segment in enumerate(segments):
+                following = segments[k + 1].context if k + 1 < len(segments) else None
+                views.append(SegmentView(segment.index, segment.execution, segment.position,
+                                         segment.context, following, segment.coeffs))
+        return views
+
+    def labels(self) -> list[str]:
+        """Ground-truth labels in segment order: for evaluation and the oracle only."""
+        return [s.label for s in self.segments]
+
+    def kinds(self) -> list[ActionKind]:
+        return [s.kind for s in self.segments]
+
+    def paths(self) -> list[str]:
+        return [e.path for e in self.executions]
+

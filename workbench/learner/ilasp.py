@@ -1,0 +1,159 @@
+"""The ILASP engine adapter: run a real ILASP 4 binary on a task and read its output.
+
+ILASP is closed source and not installable from a registry, so it is optional: ``engine="ilasp"``
+needs the binary on PATH (as ``ILASP``) or given explicitly. The task is written with
+:func:`~workbench.learner.writer.write_task` (a space generated from mode declarations is written
+out explicitly, so both engines search the same space), run with a time limit, and the verbose
+output parsed: ``%% Final Hypothesis:`` block, ``UNSATISFIABLE``, the timing block, and the
+``%% Found hypothesis: [i, j] c`` lines (the last one carries the final score).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from workbench.errors import BadInputError
+from workbench.learner.syntax import SyntaxProblem, parse_rule, render_rule
+from workbench.learner.task import LearningResult, LearningTask
+from workbench.learner.writer import write_task
+
+__all__ = ["IlaspOutput", "IlaspError", "parse_ilasp_output", "find_ilasp", "run_ilasp"]
+
+_FOUND = re.compile(r"^%%\s*Found hypothesis:\s*\[([\d,\s]*)\]\s*(\d+)")
+_TIMING = re.compile(r"^%%(\s*)(-\s*)?([A-Za-z][A-Za-z \-]*?)\s*:\s*([\d.]+)s\s*$")
+
+
+class IlaspError(BadInputError):
+    """ILASP is missing, failed, timed out, or printed something this adapter cannot read."""
+
+
+@dataclass
+class IlaspOutput:
+    """What ILASP printed: status, final rules (normalised text), score and timings (seconds)."""
+
+    status: str  # "optimal" | "unsatisfiable"
+    hypothesis: list[str] = field(default_factory=list)
+    score: int | None = None
+    found: list[tuple[list[int], int]] = field(default_factory=list)
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def parse_ilasp_output(text: str) -> IlaspOutput:
+    """Parse ILASP 4's (verbose or plain) output; rules are normalised to ``h :- b1, b2.``."""
+    lines = text.splitlines()
+    found: list[tuple[list[int], int]] = []
+    timings: dict[str, float] = {}
+    parent = ""
+    final_at: int | None = None
+    unsatisfiable = False
+    for index, line in enumerate(lines):
+        stripped = line.strip()
+        match = _FOUND.match(stripped)
+        if match:
+            indices = [int(i) for i in match.group(1).replace(",", " ").split()]
+            found.append((indices, int(match.group(2))))
+            continue
+        match = _TIMING.match(stripped)
+        if match:
+            label = match.group(3).strip()
+            if match.group(2):
+                timings[f"{parent} / {label}"] = float(match.group(4))
+            else:
+                parent = label
+                timings[label] = float(match.group(4))
+            continue
+        if stripped == "UNSATISFIABLE":
+            unsatisfiable = True
+        elif stripped.startswith("%%") and "Final Hypothesis" in stripped:
+            final_at = index
+    if unsatisfiable and final_at is None:
+        return IlaspOutput("unsatisfiable", found=found, timings=timings)
+    if final_at is None:
+        raise IlaspError("ILASP's output has neither a final hypothesis nor UNSATISFIABLE")
+    rules: list[str] = []
+    for line in lines[final_at + 1:]:
+        stripped = line.strip()
+        if stripped.startswith("%%"):
+            if rules:
+                break
+            continue
+        if not stripped:
+            if rules:
+                break
+            continue
+        try:
+            rules.append(render_rule(parse_rule(stripped)))
+        except SyntaxProblem as problem:
+            raise IlaspError(f"cannot read ILASP's rule {stripped!r}: {problem.message}") from None
+    score = found[-1][1] if found else None
+    return IlaspOutput("optimal", rules, score, found, timings)
+
+
+def find_ilasp(ilasp_bin: str | Path | None = None) -> str:
+    """The ILASP executable: ``ilasp_bin`` if given, else ``ILASP`` on PATH."""
+    if ilasp_bin is not None:
+        path = Path(ilasp_bin)
+        if not path.is_file() or not os.access(path, os.X_OK):
+            raise IlaspError(f"ILASP binary {ilasp_bin} not found or not executable")
+        return str(path)
+    found = shutil.which("ILASP")
+    if found is None:
+        raise IlaspError("no ILASP binary: put ILASP on PATH or pass --ilasp-bin (the builtin engine needs none)")
+    return found
+
+
+def _rule_lengths(task: LearningTask) -> dict[str, int]:
+    lengths: dict[str, int] = {}
+    for rule in task.space:
+        try:
+            lengths.setdefault(render_rule(parse_rule(rule.text)), rule.length)
+        except SyntaxProblem:
+            continue
+    return lengths
+
+
+def run_ilasp(task: LearningTask, *, max_rule_length: int = 5, ilasp_bin: str | Path | None = None,
+              time_limit: float | None = None) -> LearningResult:
+    """Run ILASP 4 on ``task`` and report its answer as a :class:`LearningResult`."""
+    binary = find_ilasp(ilasp_bin)
+    if not task.space:
+        from workbench.learner.space import generate_space
+
+        task = generate_space(task, max_rule_length=max_rule_length)
+    started = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="wb-ilasp-") as folder:
+        path = Path(folder) / "task.las"
+        path.write_text(write_task(task), encoding="utf-8")
+        try:
+            completed = subprocess.run([binary, "--version=4", str(path)], capture_output=True, text=True,
+                                       timeout=time_limit, check=False)
+        except subprocess.TimeoutExpired:
+            raise IlaspError(f"ILASP did not finish within {time_limit} s (it was stopped)") from None
+        except OSError as error:
+            raise IlaspError(f"cannot run ILASP: {error}") from None
+    seconds = time.perf_counter() - started
+    output = completed.stdout
+    if completed.returncode != 0 and "UNSATISFIABLE" not in output and "Final Hypothesis" not in output:
+        message = (completed.stderr or output).strip().splitlines()
+        raise IlaspError(f"ILASP failed (exit {completed.returncode}): {message[-1] if message else 'no output'}")
+    parsed = parse_ilasp_output(output)
+    if parsed.status == "unsatisfiable":
+        return LearningResult("unsatisfiable", space_size=len(task.space), seconds=seconds,
+                              timings=parsed.timings, engine="ilasp")
+    known = _rule_lengths(task)
+    rule_lengths = [known.get(rule, len(parse_rule(rule).body) + 1) for rule in parsed.hypothesis]
+    length = sum(rule_lengths)
+    from workbench.learner.evaluate import uncovered_examples
+
+    uncovered = uncovered_examples(task, parsed.hypothesis)
+    penalty = sum(e.penalty or 0 for e in task.examples if e.id in uncovered)
+    return LearningResult("optimal", parsed.hypothesis, length, penalty, length + penalty, uncovered,
+                          len(task.space), seconds, parsed.timings, engine="ilasp", rule_lengths=rule_lengths,
+                          penalties={e.id: e.penalty or 0 for e in task.examples if e.id in uncovered})

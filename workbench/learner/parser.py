@@ -1,0 +1,360 @@
+"""Reading ILASP task files (``.las``) into a :class:`~workbench.learner.task.LearningTask`.
+
+Statements are split line by line with a fast path for the common one-statement lines (the
+10,160 ``N ~ rule.`` lines of a reference task); anything unusual (strings, comments, several
+statements on a line, statements across lines) goes through a character scanner. Errors are
+:class:`TaskSyntaxError` naming file:line:column and showing the offending text.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from workbench.errors import BadInputError, Position
+from workbench.learner.syntax import SyntaxProblem, parse_atom, parse_rule, render_term, split_top, term_vars
+from workbench.learner.task import Example, LearningTask, ModeDecl, Modes, SpaceRule
+
+__all__ = ["TaskSyntaxError", "parse_task", "read_task", "parse_mode_atom"]
+
+
+class TaskSyntaxError(BadInputError):
+    """A malformed ``.las`` file: the message names file:line:column and shows the text."""
+
+
+_OPENER = {")": "(", "}": "{", "]": "["}
+_SPACE_LINE = re.compile(r"\s*(\d+)\s*~\s*")
+_DIRECTIVE = re.compile(r"#([a-z_]+)")
+_BACKGROUND_DIRECTIVES = {"show", "const", "defined"}
+_BIAS_DIRECTIVES = {"modeh", "modeha", "modeb", "constant", "maxv", "max_penalty"}
+
+
+class _Source:
+    """The text of a file with offset → line/column translation for messages."""
+
+    def __init__(self, text: str, path: str | None) -> None:
+        self.text = text
+        self.path = path
+        self._line_starts: list[int] | None = None
+
+    def at_line(self, offset: int, line: int) -> Position:
+        """The position of ``offset`` when its line is already known (no scan of the file)."""
+        return Position(self.path, line, offset - (self.text.rfind("\n", 0, offset) + 1) + 1)
+
+    def position(self, offset: int) -> Position:
+        if self._line_starts is None:
+            starts = [0]
+            find = self.text.find
+            at = find("\n")
+            while at >= 0:
+                starts.append(at + 1)
+                at = find("\n", at + 1)
+            self._line_starts = starts
+        import bisect
+
+        line = bisect.bisect_right(self._line_starts, offset) - 1
+        return Position(self.path, line + 1, offset - self._line_starts[line] + 1)
+
+    def error(self, message: str, offset: int, excerpt: str | None = None) -> TaskSyntaxError:
+        if excerpt is None:
+            end = self.text.find("\n", offset)
+            excerpt = self.text[offset: end if end >= 0 else len(self.text)][:120]
+        return TaskSyntaxError(message, self.position(offset), excerpt)
+
+
+def _statements(source: _Source) -> list[tuple[str, int, int]]:
+    """Top-level statements (without comments, final '.' kept): text, start offset, start line."""
+    text = source.text
+    out: list[tuple[str, int, int]] = []
+    buffer: list[str] = []
+    buffer_start = -1
+    buffer_line = 0
+    stack: list[str] = []
+    in_block = False
+    offset = 0
+    for number, line in enumerate(text.split("\n"), 1):
+        line_start = offset
+        offset += len(line) + 1
+        if not buffer and not in_block:
+            stripped = line.strip()
+            if not stripped:
+                continue
+            if stripped[0] == "%" and not stripped.startswith("%*"):
+                continue
+            if (stripped[-1] == "." and line.count(".") == 1 and '"' not in line and "%" not in line
+                    and line.count("(") == line.count(")") and line.count("{") == line.count("}")):
+                out.append((stripped, line_start + len(line) - len(line.lstrip()), number))
+                continue
+        # Slow path: scan the line character by character, carrying state across lines.
+        i = 0
+        n = len(line)
+        in_string = False
+        piece_start = 0
+        while i < n:
+            c = line[i]
+            if in_block:
+                if c == "*" and i + 1 < n and line[i + 1] == "%":
+                    in_block = False
+                    i += 2
+                    piece_start = i
+                    continue
+                i += 1
+                continue
+            if in_string:
+                if c == "\\":
+                    i += 1
+                elif c == '"':
+                    in_string = False
+            elif c == '"':
+                in_string = True
+            elif c == "%":
+                chunk = line[piece_start:i]
+                if chunk.strip():
+                    if buffer_start < 0:
+                        buffer_start = line_start + piece_start + len(chunk) - len(chunk.lstrip())
+                        buffer_line = number
+                    buffer.append(chunk)
+                if i + 1 < n and line[i + 1] == "*":
+                    in_block = True
+                    i += 2
+                    piece_start = i
+                    continue
+                piece_start = n
+                break
+            elif c in "({[":
+                stack.append(c)
+            elif c in ")}]":
+                if not stack or _OPENER[c] != stack[-1]:
+                    raise source.error(f"unbalanced {c!r}", line_start + i)
+                stack.pop()
+                if c == "]" and not stack and ("".join(buffer) + line[piece_start:i]).lstrip().startswith(":~"):
+                    # A weak constraint `:~ body. [w@p]` ends at its closing bracket.
+                    chunk = line[piece_start:i + 1]
+                    if buffer_start < 0:
+                        buffer_start = line_start + piece_start + len(chunk) - len(chunk.lstrip())
+                        buffer_line = number
+                    buffer.append(chunk)
+                    out.append((" ".join(part.strip() for part in buffer if part.strip()), buffer_start, buffer_line))
+                    buffer = []
+                    buffer_start = -1
+                    piece_start = i + 1
+            elif c == "." and not stack:
+                prev = line[i - 1] if i > 0 else ""
+                nxt = line[i + 1] if i + 1 < n else ""
+                if prev != "." and nxt != "." and not _is_weak(buffer, line[piece_start:i + 1]):
+                    chunk = line[piece_start:i + 1]
+                    if buffer_start < 0:
+                        buffer_start = line_start + piece_start + len(chunk) - len(chunk.lstrip())
+                        buffer_line = number
+                    buffer.append(chunk)
+                    statement = " ".join(part.strip() for part in buffer if part.strip())
+                    out.append((statement, buffer_start, buffer_line))
+                    buffer = []
+                    buffer_start = -1
+                    piece_start = i + 1
+            i += 1
+        if in_string:
+            raise source.error("unterminated string", line_start + piece_start)
+        chunk = line[piece_start:] if piece_start < n else ""
+        if chunk.strip() and not in_block:
+            if buffer_start < 0:
+                buffer_start = line_start + piece_start + len(chunk) - len(chunk.lstrip())
+                buffer_line = number
+            buffer.append(chunk)
+    if buffer:
+        if stack:
+            raise source.error(f"unbalanced {stack[-1]!r}: the statement never closes it", buffer_start)
+        raise source.error("statement not terminated by '.'", buffer_start)
+    if in_block:
+        raise source.error("unterminated block comment", len(text) - 1)
+    return out
+
+
+def _is_weak(buffer: list[str], chunk: str) -> bool:
+    """Is the statement being read a weak constraint (``:~ body. [w@p]``) not yet at its weight?"""
+    text = ("".join(buffer) + chunk).lstrip()
+    return text.startswith(":~") and "[" not in text
+
+
+def parse_mode_atom(text: str) -> str:
+    """Normalise a mode schema such as ``at(var(robot), ring, var(color))`` (validated as an atom)."""
+    return render_term(parse_atom(text))
+
+
+def _arguments(source: _Source, statement: str, offset: int, name: str) -> list[tuple[str, int]]:
+    """The top-level arguments of ``#name(...)`` with absolute offsets."""
+    open_at = statement.find("(")
+    if open_at < 0 or not statement.endswith(")."):
+        raise source.error(f"#{name} must look like #{name}(...).", offset, statement[:120])
+    inner = statement[open_at + 1:-2]
+    pieces = split_top(inner, ",")
+    return [(piece, offset + open_at + 1 + at) for piece, at in pieces]
+
+
+def _braced(source: _Source, piece: str, offset: int, what: str) -> tuple[str, int]:
+    stripped = piece.strip()
+    lead = len(piece) - len(piece.lstrip())
+    if not (stripped.startswith("{") and stripped.endswith("}")):
+        raise source.error(f"expected {{...}} for the {what}", offset + lead, stripped[:120])
+    return stripped[1:-1], offset + lead + 1
+
+
+def _example(source: _Source, statement: str, offset: int, kind: str, line: int) -> Example:
+    args = _arguments(source, statement, offset, kind)
+    if len(args) != 4:
+        raise source.error(
+            f"#{kind} needs 4 arguments (id, {{inclusions}}, {{exclusions}}, {{context}}), found {len(args)}",
+            offset, statement[:120])
+    ident, ident_at = args[0][0].strip(), args[0][1] + len(args[0][0]) - len(args[0][0].lstrip())
+    penalty: int | None = None
+    if "@" in ident:
+        name, _, weight = ident.partition("@")
+        if not weight.strip().isdigit():
+            raise source.error("the penalty after '@' must be a non-negative integer", ident_at, ident)
+        ident, penalty = name.strip(), int(weight)
+    if not re.fullmatch(r"[a-z_][A-Za-z0-9_']*|\d+", ident):
+        raise source.error("an example id must be an identifier", ident_at, ident or statement[:120])
+    atoms: list[tuple[str, ...]] = []
+    for piece, at, what in ((args[1][0], args[1][1], "inclusions"), (args[2][0], args[2][1], "exclusions")):
+        inner, inner_at = _braced(source, piece, at, what)
+        found: list[str] = []
+        if inner.strip():
+            for atom_text, atom_at in split_top(inner, ",;"):
+                try:
+                    atom = parse_atom(atom_text, wildcard=True)
+                    if term_vars(atom):
+                        raise SyntaxProblem("atoms must be ground (only '_' may stand for any term)", 0)
+                    found.append(render_term(atom))
+                except SyntaxProblem as problem:
+                    lead = len(atom_text) - len(atom_text.lstrip())
+                    raise source.error(f"bad atom in the {what}: {problem.message}",
+                                       inner_at + atom_at + lead + problem.offset, atom_text.strip()) from None
+        atoms.append(tuple(found))
+    context, context_at = _braced(source, args[3][0], args[3][1], "context")
+    return Example(ident, "pos" if kind == "pos" else "neg", penalty, atoms[0], atoms[1], context.strip(),
+                   position=source.at_line(offset, line))
+
+
+def _integer(source: _Source, statement: str, offset: int, name: str) -> int:
+    args = _arguments(source, statement, offset, name)
+    value = args[0][0].strip()
+    if len(args) != 1 or not value.isdigit():
+        raise source.error(f"#{name} takes one non-negative integer", offset, statement)
+    return int(value)
+
+
+def _mode(source: _Source, statement: str, offset: int, name: str, line: int) -> ModeDecl:
+    args = _arguments(source, statement, offset, name)
+    recall: int | None = None
+    positive = False
+    pieces = [(p.strip(), at + len(p) - len(p.lstrip())) for p, at in args]
+    if pieces and pieces[0][0].isdigit():
+        recall = int(pieces[0][0])
+        pieces = pieces[1:]
+    if len(pieces) == 2 and pieces[1][0].replace(" ", "") in ("(positive)", "positive"):
+        positive = True
+        pieces = pieces[:1]
+    if len(pieces) != 1:
+        raise source.error(f"#{name} must look like #{name}([recall,] atom[, (positive)]).", offset, statement)
+    atom_text, atom_at = pieces[0]
+    try:
+        atom = parse_mode_atom(atom_text)
+    except SyntaxProblem as problem:
+        raise source.error(f"bad mode atom: {problem.message}", atom_at + problem.offset, atom_text) from None
+    kind = "modeh" if name == "modeh" else "modeha" if name == "modeha" else "modeb"
+    return ModeDecl(kind, atom, recall, positive, position=source.at_line(offset, line))  # type: ignore[arg-type]
+
+
+def parse_task(text: str, path: str | None = None) -> LearningTask:
+    """Parse the text of a ``.las`` file; ``path`` only names the file in error messages."""
+    source = _Source(text, path)
+    background: list[str] = []
+    examples: list[Example] = []
+    space: list[SpaceRule] = []
+    heads: list[ModeDecl] = []
+    bodies: list[ModeDecl] = []
+    constants: list[tuple[str, str]] = []
+    maxv: int | None = None
+    max_penalty: int | None = None
+    seen_ids: dict[str, int] = {}
+    background_at: list[tuple[int, int]] = []
+    for statement, offset, line in _statements(source):
+        first = statement[0]
+        if first.isdigit():
+            match = _SPACE_LINE.match(statement)
+            if match:
+                rule_text = statement[match.end():]
+                rule_at = offset + match.end()
+                try:
+                    parse_rule(rule_text)
+                except SyntaxProblem as problem:
+                    raise source.error(f"bad hypothesis-space rule: {problem.message}",
+                                       rule_at + problem.offset, statement) from None
+                space.append(SpaceRule(int(match.group(1)), rule_text, line=line))
+                continue
+        if first == "#":
+            directive = _DIRECTIVE.match(statement)
+            name = directive.group(1) if directive else ""
+            if name in ("pos", "neg"):
+                example = _example(source, statement, offset, name, line)
+                if example.id in seen_ids:
+                    raise source.error(f"duplicate example id {example.id!r}", offset, statement[:120])
+                seen_ids[example.id] = offset
+                examples.append(example)
+            elif name in ("modeh", "modeha", "modeb"):
+                (heads if name != "modeb" else bodies).append(_mode(source, statement, offset, name, line))
+            elif name == "constant":
+                args = _arguments(source, statement, offset, name)
+                if len(args) != 2:
+                    raise source.error("#constant takes a type and a constant", offset, statement)
+                try:
+                    value = render_term(parse_atom(args[1][0]) if not args[1][0].strip()[:1].isdigit()
+                                        else ("n", int(args[1][0])))
+                except (SyntaxProblem, ValueError):
+                    raise source.error("bad constant", args[1][1], statement) from None
+                constants.append((args[0][0].strip(), value))
+            elif name == "maxv":
+                maxv = _integer(source, statement, offset, name)
+            elif name == "max_penalty":
+                max_penalty = _integer(source, statement, offset, name)
+            elif name in _BACKGROUND_DIRECTIVES:
+                background.append(statement)
+                background_at.append((offset, line))
+            else:
+                raise source.error(f"unsupported directive #{name}", offset, statement[:120])
+            continue
+        background.append(statement)
+        background_at.append((offset, line))
+    if background:
+        _check_background(source, background, background_at)
+    modes = Modes(tuple(heads), tuple(bodies), tuple(constants), maxv, max_penalty)
+    return LearningTask("\n".join(background), tuple(examples), modes, tuple(space), source=path)
+
+
+def _check_background(source: _Source, statements: list[str], starts: list[tuple[int, int]]) -> None:
+    """Let clingo parse the background now, so a syntax error names its place in the file."""
+    from workbench.errors import AspError
+    from workbench.solving import Solver
+
+    try:
+        Solver().add("\n".join(statements), origin=source.path)
+    except AspError as error:
+        line = error.position.line if error.position and error.position.line else 1
+        offset, file_line = starts[min(line, len(starts)) - 1]
+        column = (error.position.column or 1) - 1 if error.position else 0
+        if "\n" in source.text[offset:offset + column]:
+            column = 0  # a statement over several lines: point at its start
+        raise TaskSyntaxError(f"in the background: {error.message}", source.at_line(offset + column, file_line),
+                              statements[min(line, len(starts)) - 1][:120]) from None
+
+
+def read_task(path: str | Path) -> LearningTask:
+    """Read a ``.las`` file; a missing or malformed file raises :class:`BadInputError`."""
+    path = Path(path)
+    if not path.is_file():
+        raise BadInputError.missing_file(path, "task file")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise BadInputError(f"cannot read the task file: {error}", Position(str(path))) from None
+    return parse_task(text, str(path))

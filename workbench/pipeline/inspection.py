@@ -1,0 +1,201 @@
+"""What ``wb examples`` and ``wb rules`` show: example rows, theory rules and their coverage.
+
+Coverage is computed with clingo: a precondition's rules plus an example's context form a normal,
+stratified program with one answer set; an example is *covered* when that answer set contains its
+inclusions and none of its exclusions (``_`` in an exclusion matches any term), as ILASP defines it.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from workbench.data.model import action_kind
+from workbench.errors import BadInputError, Position
+from workbench.learner import Example, LearningTask, read_task
+from workbench.pipeline.theory import parse_header
+from workbench.solving import Solver
+
+if TYPE_CHECKING:
+    import clingo
+
+__all__ = ["ExampleRow", "example_rows", "task_files", "TheoryRule", "read_theory", "rule_length",
+           "covers", "coverage", "Coverage", "matches"]
+
+
+@dataclass(frozen=True)
+class ExampleRow:
+    """One line of the examples table."""
+
+    task: str
+    id: str
+    kind: str
+    penalty: int | None
+    inclusions: tuple[str, ...]
+    exclusions: tuple[str, ...]
+    context_size: int
+    context: str
+
+
+def _context_atoms(context: str) -> list[str]:
+    return [a.strip() for a in re.split(r"\.(?:\s+|$)", context.strip()) if a.strip()]
+
+
+def task_files(path: str | Path, action: str | None = None) -> list[Path]:
+    """``path`` itself if it is a .las file, else the .las files in it (``action``: only that one)."""
+    path = Path(path)
+    if path.is_file():
+        return [path]
+    if not path.is_dir():
+        raise BadInputError.missing_file(path, "task file or folder")
+    files = sorted(path.glob("*.las"))
+    if action is not None:
+        files = [f for f in files if f.stem == action]
+        if not files:
+            raise BadInputError(f"no task {action}.las here", Position(str(path)))
+    if not files:
+        raise BadInputError("no .las task files here", Position(str(path)))
+    return files
+
+
+def example_rows(files: Sequence[Path], ident: str | None = None) -> list[ExampleRow]:
+    rows = []
+    for file in files:
+        task = read_task(file)
+        for e in task.examples:
+            if ident is not None and e.id != ident:
+                continue
+            rows.append(ExampleRow(file.stem, e.id, e.kind, e.penalty, e.inclusions, e.exclusions,
+                                   len(_context_atoms(e.context)), e.context))
+    if ident is not None and not rows:
+        raise BadInputError(f"no example with id {ident!r}", Position(str(files[0])) if len(files) == 1 else None)
+    return rows
+
+
+@dataclass(frozen=True)
+class TheoryRule:
+    """A rule of a theory file, its group (action kind or effect head), length and provenance."""
+
+    text: str
+    group: str
+    role: str
+    length: int
+    line: int
+    provenance: str
+    covers: int | None = None
+    violates: int | None = None
+    examples: int | None = None
+
+
+def rule_length(rule: str) -> int:
+    """Literals in the rule, head included (ILASP's length)."""
+    head, _, body = rule.rstrip(".").partition(":-")
+    literals = [b for b in _split_top(body)] if body.strip() else []
+    return (1 if head.strip() else 0) + len(literals)
+
+
+def _split_top(text: str) -> list[str]:
+    parts, depth, current = [], 0, ""
+    for char in text:
+        if char == "(":
+            depth += 1
+        elif char == ")":
+            depth -= 1
+        if char in ",;" and depth == 0:
+            parts.append(current.strip())
+            current = ""
+        else:
+            current += char
+    if current.strip():
+        parts.append(current.strip())
+    return parts
+
+
+def read_theory(path: str | Path) -> tuple[dict[str, str], list[TheoryRule]]:
+    """The header fields and the rules of a theory file, checked by clingo for syntax."""
+    path = Path(path)
+    if not path.is_file():
+        raise BadInputError.missing_file(path, "theory file")
+    text = path.read_text(encoding="utf-8")
+    solver = Solver()
+    solver.add(text, origin=str(path))  # syntax errors come back with file and line
+    header = parse_header(text)
+    rules: list[TheoryRule] = []
+    for number, raw in enumerate(text.splitlines(), start=1):
+        code, _, note = raw.partition("%")
+        code = code.strip()
+        if not code:
+            continue
+        if not code.endswith("."):
+            raise BadInputError("one rule per line expected (ending with '.')", Position(str(path), number), code)
+        head = code.split(":-", 1)[0].strip()
+        if head.startswith(("initiated(", "terminated(")):
+            role, group = "effect", head
+            provenance = note.strip()
+        elif not head:
+            role, group, provenance = "constraint", "constraint", note.strip()
+        else:
+            role, group = "precondition", action_kind(head.replace(" ", ""))
+            provenance = header.get(f"task {group}", "")
+        rules.append(TheoryRule(code, group, role, rule_length(code), number, provenance))
+    return header, rules
+
+
+def matches(pattern: str, atom: str) -> bool:
+    """Does the ground ``atom`` match ``pattern``, where ``_`` stands for any argument?"""
+    if "_" not in pattern:
+        return pattern == atom
+    p_name, _, p_rest = pattern.partition("(")
+    a_name, _, a_rest = atom.partition("(")
+    if p_name != a_name:
+        return False
+    p_args, a_args = _split_top(p_rest[:-1]), _split_top(a_rest[:-1])
+    return len(p_args) == len(a_args) and all(p == "_" or p == a for p, a in zip(p_args, a_args))
+
+
+def _answer(rules: Sequence[str], context: str, background: str) -> set[str]:
+    solver = Solver(["1"])
+    solver.add(background + "\n" + "\n".join(rules) + "\n" + context, origin="<coverage>")
+    solver.ground()
+    found: list[set[str]] = []
+
+    def keep(model: "clingo.Model") -> None:
+        found.append({str(s) for s in model.symbols(atoms=True)})
+
+    solver.solve(on_model=keep)
+    return found[0] if found else set()
+
+
+def covers(rules: Sequence[str], example: Example, background: str = "") -> bool:
+    """ILASP coverage of a positive CDPI by a stratified program: its one answer set decides."""
+    atoms = _answer(rules, example.context, background)
+    included = all(i in atoms for i in example.inclusions)
+    excluded = any(matches(x, a) for x in example.exclusions for a in atoms)
+    return included and not excluded
+
+
+@dataclass
+class Coverage:
+    """Per rule: examples whose inclusions it derives, examples where it derives an excluded atom."""
+
+    derives: dict[str, int] = field(default_factory=dict)
+    violates: dict[str, int] = field(default_factory=dict)
+    examples: int = 0
+
+
+def coverage(rules: Sequence[str], task: LearningTask) -> Coverage:
+    result = Coverage(examples=len(task.examples))
+    for rule in rules:
+        result.derives[rule] = 0
+        result.violates[rule] = 0
+    for example in task.examples:
+        for rule in rules:
+            atoms = _answer([rule], example.context, task.background)
+            if example.inclusions and all(i in atoms for i in example.inclusions):
+                result.derives[rule] += 1
+            if any(matches(x, a) for x in example.exclusions for a in atoms):
+                result.violates[rule] += 1
+    return result

@@ -1,0 +1,212 @@
+"""Algorithm 1 offline, end to end: recordings → Φ → tuples → CDPIs → learned theory.
+
+:func:`prepare` does everything up to the learning tasks (deterministic, fast, what ``wb examples``
+and the tests inspect); :func:`run_offline` writes the tasks into a new run folder, learns one task
+per action in parallel processes, ranks the effects and writes the versioned theory.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+
+from workbench import __version__
+from workbench.data import Dataset, load_dataset
+from workbench.data.model import ACTION_KINDS
+from workbench.errors import BadInputError
+from workbench.identification import Identification, accuracy, make_phi, match_labels
+from workbench.learner import LearningResult, LearningTask, learn, write_task
+from workbench.pipeline.arguments import constants_of
+from workbench.pipeline.cdpi import bias_path, task_for
+from workbench.pipeline.effects import EffectRanking, rank_effects
+from workbench.pipeline.theory import Provenance, TaskReport, theory_text
+from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
+
+__all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "claim_run_dir", "DEFAULT_OUT", "OTHERS"]
+
+#: Where runs go when no ``--out`` is given (relative to the working directory).
+DEFAULT_OUT = Path("runs") / "offline"
+
+
+@dataclass
+class Prepared:
+    """Everything before learning: Φ's output, its naming, the tuples and one task per action."""
+
+    dataset: Dataset
+    phi: str
+    baseline: bool
+    identification: Identification
+    names: dict[int, str]
+    phi_accuracy: float
+    tuples: list[ActionContextTuple]
+    kept: list[ActionContextTuple]
+    tasks: dict[str, LearningTask]
+    bias: dict[str, str]
+    motions: list[str]
+    others: str
+
+
+@dataclass
+class OfflineResult:
+    """A finished run: its folder, theory, task files and what was learned."""
+
+    run_dir: Path
+    theory: Path
+    tasks: list[Path]
+    phi: str
+    baseline: bool
+    phi_accuracy: float
+    seconds: float
+    reports: list[TaskReport]
+    effects: EffectRanking
+    kept: int
+    segments: int
+    motions: list[str] = field(default_factory=list)
+    others: str = "group"
+    results: dict[str, LearningResult] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, object]:
+        return {
+            "theory": str(self.theory),
+            "tasks": [str(p) for p in self.tasks],
+            "phi": self.phi,
+            "baseline": self.baseline,
+            "phi_accuracy": round(self.phi_accuracy, 4),
+            "seconds": round(self.seconds, 3),
+            "run_dir": str(self.run_dir),
+            "segments": self.segments,
+            "kept_tuples": self.kept,
+            "others": self.others,
+            "motion_labels": list(self.motions),
+            "actions": {r.kind: {"status": r.status, "hypothesis": list(r.hypothesis), "cost": r.cost,
+                                 "length": r.length, "penalty": r.penalty, "seconds": round(r.seconds, 3),
+                                 "examples": r.examples, "task": r.task_path} for r in self.reports},
+            "effects": [{"rule": e.rule, "action": e.kind, "score": round(e.score, 4), "support": e.support}
+                        for e in self.effects.chosen],
+        }
+
+
+OTHERS = ("group", "all")
+
+
+def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False,
+            bias_dir: str | Path | None = None, others: str = "group") -> Prepared:
+    """Load recordings, run Φ (label-blind unless it is the oracle), name clusters, build tasks.
+
+    ``others``: which other labels give "not this action" examples — ``group`` (the task's own
+    group, motions or manipulations, as the reference tasks) or ``all``.
+    """
+    if others not in OTHERS:
+        raise BadInputError(f"unknown --others {others!r} (choose one of {', '.join(OTHERS)})")
+    dataset = load_dataset(data)
+    views = dataset.views()
+    kinds = dataset.kinds()
+    labels = {s.index: s.label for s in dataset} if phi == "oracle" else None
+    identification = make_phi(phi, labels).identify(views, len(ACTION_KINDS))
+    # Naming (evaluation's Hungarian matching): the only use of labels outside the oracle.
+    names = match_labels(identification.assignment, kinds, ACTION_KINDS, identification.n_labels)
+    phi_accuracy = accuracy(identification.assignment, kinds, names)
+    tuples = build_tuples(views, identification, names)
+    kept = filter_noise(tuples)
+    constants = constants_of([s.context for s in dataset])
+    motions = motion_kinds(kept)
+    groups = {kind: same_group(kind, ACTION_KINDS, motions) if others == "group" else None for kind in ACTION_KINDS}
+    tasks = {kind: task_for(kind, kept, constants, baseline, bias_dir, groups[kind]) for kind in ACTION_KINDS}
+    bias = {kind: str(bias_path(kind, bias_dir)) for kind in ACTION_KINDS}
+    return Prepared(dataset, phi, baseline, identification, names, phi_accuracy, tuples, kept, tasks, bias,
+                    sorted(motions), others)
+
+
+def claim_run_dir(out: str | Path, phi: str, baseline: bool) -> Path:
+    """A new ``out/NNN-phi[-baseline]`` folder; the number is claimed atomically, never reused."""
+    root = Path(out)
+    root.mkdir(parents=True, exist_ok=True)
+    numbers = []
+    for p in root.iterdir():
+        head = p.name.split("-", 1)[0]
+        if p.is_dir() and head.isdigit():
+            numbers.append(int(head))
+    number = max(numbers, default=0) + 1
+    suffix = f"{phi}-baseline" if baseline else phi
+    while True:
+        target = root / f"{number:03d}-{suffix}"
+        try:
+            target.mkdir()
+            return target
+        except FileExistsError:
+            number += 1
+
+
+def _learn(task: LearningTask, max_rule_length: int, engine: str) -> LearningResult:
+    return learn(task, max_rule_length=max_rule_length, engine=engine)
+
+
+def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False,
+                out: str | Path = DEFAULT_OUT, engine: str = "builtin", workers: int = 2,
+                max_rule_length: int = 5, bias_dir: str | Path | None = None, others: str = "group",
+                on_task: Callable[[str, LearningResult], None] | None = None,
+                on_start: Callable[[list[str]], None] | None = None) -> OfflineResult:
+    """The whole offline pipeline; ``on_task(kind, result)`` is called as each action is learned."""
+    started = time.perf_counter()
+    prepared = prepare(data, phi, baseline, bias_dir, others)
+    run_dir = claim_run_dir(out, phi, baseline)
+    task_paths: dict[str, Path] = {}
+    for kind, task in prepared.tasks.items():
+        path = run_dir / f"{kind}.las"
+        path.write_text(write_task(task), encoding="utf-8")
+        task_paths[kind] = path
+    learnable = [k for k, t in prepared.tasks.items() if t.examples]
+    if on_start:
+        on_start(learnable)
+    results: dict[str, LearningResult] = {}
+    if workers <= 1 or len(learnable) <= 1:
+        for kind in learnable:
+            results[kind] = _learn(prepared.tasks[kind], max_rule_length, engine)
+            if on_task:
+                on_task(kind, results[kind])
+    else:
+        with ProcessPoolExecutor(max_workers=min(workers, len(learnable), os.cpu_count() or 1)) as pool:
+            futures = {pool.submit(_learn, prepared.tasks[k], max_rule_length, engine): k for k in learnable}
+            for future in as_completed(futures):
+                kind = futures[future]
+                results[kind] = future.result()
+                if on_task:
+                    on_task(kind, results[kind])
+    reports = []
+    for kind in ACTION_KINDS:
+        learned = results.get(kind)
+        task = prepared.tasks[kind]
+        if learned is None:
+            reports.append(TaskReport(kind, "no examples", 0, 0, 0, 0.0, 0, str(task_paths[kind]), ()))
+            continue
+        reports.append(TaskReport(kind, learned.status, learned.cost, learned.length, learned.penalty,
+                                  learned.seconds, len(task.examples), str(task_paths[kind]),
+                                  tuple(learned.hypothesis)))
+    effects = rank_effects(prepared.kept)
+    provenance = Provenance(
+        data=tuple(prepared.dataset.paths()), phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
+        engine=engine, bias=tuple(prepared.bias[k] for k in ACTION_KINDS),
+        examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
+                  + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")),
+        created=datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"), version=__version__)
+    notes = [(e.rule, f"{e.kind}, score {e.score:.2f}, {e.support} example{'' if e.support == 1 else 's'}")
+             for e in effects.chosen]
+    text = theory_text(provenance, reports, notes)
+    theory = run_dir / f"theory-{run_dir.name.split('-', 1)[0]}.lp"
+    try:
+        with open(theory, "x", encoding="utf-8") as sink:
+            sink.write(text)
+    except FileExistsError:
+        raise BadInputError("theory file already exists; refusing to overwrite", None) from None
+    seconds = time.perf_counter() - started
+    outcome = OfflineResult(run_dir, theory, [task_paths[k] for k in ACTION_KINDS], phi, baseline,
+                           prepared.phi_accuracy, seconds, reports, effects, len(prepared.kept),
+                           len(prepared.dataset), prepared.motions, others, results)
+    (run_dir / "run.json").write_text(json.dumps(outcome.to_json(), indent=2) + "\n", encoding="utf-8")
+    return outcome

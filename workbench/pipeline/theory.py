@@ -1,0 +1,125 @@
+"""Writing the learned theory: one versioned ``.lp`` file with a provenance header.
+
+The file is a THEORY in the domain's sense (timeless, over one state): preconditions
+``ACTION :- BODY.`` from the learner, effects ``initiated(F) :- ACTION, BODY.`` /
+``terminated(F) :- ACTION, BODY.`` from the effect ranking. The header, in ``%`` comments, says
+where it came from (data, Φ, engine, bias, per-action status/cost/time) and carries the sha256 of
+the rules below it, so a theory can be traced and checked. Files are never overwritten: the name
+is ``theory-NNN.lp`` with the next free number, claimed atomically.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["TaskReport", "Provenance", "theory_text", "write_theory", "next_versioned", "content_hash",
+           "parse_header"]
+
+
+@dataclass(frozen=True)
+class TaskReport:
+    """One action's learning outcome as the header records it."""
+
+    kind: str
+    status: str
+    cost: int
+    length: int
+    penalty: int
+    seconds: float
+    examples: int
+    task_path: str
+    hypothesis: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """Where a theory came from."""
+
+    data: tuple[str, ...]
+    phi: str
+    phi_accuracy: float
+    baseline: bool
+    engine: str
+    bias: tuple[str, ...]
+    created: str
+    version: str
+    examples: str = ""
+
+
+def _body_commas(rule: str) -> str:
+    """Rules as the domain writes them: body literals separated by ``, `` (ILASP prints ``; ``)."""
+    return rule.replace("; ", ", ")
+
+
+def content_hash(rules_text: str) -> str:
+    return hashlib.sha256(rules_text.encode("utf-8")).hexdigest()
+
+
+def theory_text(provenance: Provenance, tasks: Sequence[TaskReport], effects: Sequence[tuple[str, str]]) -> str:
+    """The whole file: header, then one block of preconditions per action, then the effects.
+
+    ``effects`` are (rule, note) pairs; the note (label and score) goes in a comment above it.
+    """
+    lines: list[str] = []
+    for task in tasks:
+        lines.append(f"% precondition of {task.kind}: {task.status}, cost {task.cost}")
+        lines.extend(_body_commas(r) for r in task.hypothesis)
+    lines.append("% effects (argmax over labels of the mean confidence, per lifted fluent)")
+    for rule, note in effects:
+        lines.append(f"{rule}  % {note}")
+    body = "\n".join(lines) + "\n"
+    header = [
+        "% Learned task knowledge: preconditions and effects of peg transfer (wb offline).",
+        f"% created: {provenance.created} by asp-task-workbench {provenance.version}",
+        f"% data: {', '.join(provenance.data)}",
+        f"% phi: {provenance.phi} (accuracy {provenance.phi_accuracy:.3f} after matching clusters to kinds)"
+        + ("; baseline: no exclusions" if provenance.baseline else ""),
+        f"% engine: {provenance.engine}",
+        f"% bias: {', '.join(provenance.bias)}",
+    ]
+    if provenance.examples:
+        header.append(f"% examples: {provenance.examples}")
+    for task in tasks:
+        header.append(f"% task {task.kind}: {task.status}, cost {task.cost} (length {task.length}, penalty "
+                      f"{task.penalty}), {task.seconds:.2f} s, {task.examples} examples, {task.task_path}")
+    header.append(f"% sha256 of the rules below: {content_hash(body)}")
+    return "\n".join(header) + "\n\n" + body
+
+
+def next_versioned(folder: Path, stem: str = "theory", suffix: str = ".lp") -> Path:
+    """The next ``stem-NNN.suffix`` in ``folder`` (one more than the largest present)."""
+    pattern = re.compile(rf"^{re.escape(stem)}-(\d+){re.escape(suffix)}$")
+    numbers = [int(m.group(1)) for p in folder.glob(f"{stem}-*{suffix}") if (m := pattern.match(p.name))]
+    return folder / f"{stem}-{max(numbers, default=0) + 1:03d}{suffix}"
+
+
+def write_theory(folder: str | Path, text: str) -> Path:
+    """Write ``text`` as a new ``theory-NNN.lp`` in ``folder``, never replacing an existing file."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    while True:
+        target = next_versioned(folder)
+        try:
+            handle = os.open(target, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+        except FileExistsError:
+            continue  # another run claimed this number first
+        with os.fdopen(handle, "w", encoding="utf-8") as sink:
+            sink.write(text)
+        return target
+
+
+def parse_header(text: str) -> dict[str, str]:
+    """The ``% key: value`` lines of a theory's header (up to the first blank line)."""
+    fields: dict[str, str] = {}
+    for line in text.splitlines():
+        if not line.strip():
+            break
+        match = re.match(r"^%\s*([a-z0-9_ ]+?):\s*(.*)$", line)
+        if match:
+            fields[match.group(1)] = match.group(2)
+    return fields

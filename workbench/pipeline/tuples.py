@@ -1,0 +1,97 @@
+"""Action-context tuples ⟨l_j, C_i, ρ_ij⟩ and the noise filter (eq. filter_noise).
+
+Each segment becomes one tuple: its abstract label (the nearest cluster), its confidence ρ, its
+context, and its ground action(s) G attached from the data (:mod:`.arguments`). Names are given
+to abstract labels by matching clusters to the true kinds (the only place the pipeline uses
+labels, besides the oracle): a planner needs ``grasp(psm1,ring,red)``, not ``action0(psm1)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from workbench.data.model import SegmentView
+from workbench.identification.base import Identification
+from workbench.pipeline.arguments import attach_arguments
+
+__all__ = ["ActionContextTuple", "build_tuples", "filter_noise", "label_means", "motion_kinds", "same_group"]
+
+
+@dataclass(frozen=True)
+class ActionContextTuple:
+    """One segment as Φ and argument attachment see it; ``kept`` after the noise filter."""
+
+    index: int
+    execution: str
+    label: int
+    kind: str
+    rho: float
+    arms: tuple[str, ...]
+    context: tuple[str, ...]
+    next_context: tuple[str, ...] | None
+    ground: tuple[str, ...]
+
+    @property
+    def attached(self) -> bool:
+        return bool(self.ground)
+
+
+def build_tuples(views: Sequence[SegmentView], identification: Identification,
+                 names: dict[int, str]) -> list[ActionContextTuple]:
+    """One tuple per segment, labelled by its nearest cluster, named by ``names``."""
+    rho = identification.confidences
+    assignment = identification.assignment
+    result = []
+    for row, view in enumerate(views):
+        label = assignment[row]
+        kind = names[label]
+        arms = identification.arms[row] if identification.arms else ()
+        ground = attach_arguments(kind, arms, view.context, view.next_context)
+        result.append(ActionContextTuple(view.index, view.execution, label, kind, float(rho[row, label]),
+                                         tuple(arms), view.context, view.next_context, ground))
+    return result
+
+
+def label_means(tuples: Sequence[ActionContextTuple]) -> dict[int, float]:
+    """Mean ρ of the tuples of each abstract label."""
+    grouped: dict[int, list[float]] = {}
+    for t in tuples:
+        grouped.setdefault(t.label, []).append(t.rho)
+    return {label: float(np.mean(values)) for label, values in grouped.items()}
+
+
+def filter_noise(tuples: Sequence[ActionContextTuple], tolerance: float = 1e-9) -> list[ActionContextTuple]:
+    """Keep the tuples whose ρ is at least the mean ρ of their label (eq. filter_noise)."""
+    means = label_means(tuples)
+    return [t for t in tuples if t.rho >= means[t.label] - tolerance]
+
+
+def _moves_an_arm(t: ActionContextTuple) -> bool:
+    if t.next_context is None:
+        return False
+    initiated = set(t.next_context) - set(t.context)
+    return any(atom.startswith(f"at({arm},") for atom in initiated for arm in t.arms)
+
+
+def motion_kinds(tuples: Sequence[ActionContextTuple]) -> set[str]:
+    """The labels whose tuples mostly bring an acting arm somewhere: an ``at(A,…)`` fluent initiated.
+
+    Peg transfer's actions fall in two groups, motions (to a ring, a peg, the centre) and
+    manipulations (grasp, release, extract). The paper's reference tasks take the "another label"
+    examples of a task only from its own group — found there with the true labels (the published
+    script splits short and long actions by the true indices). Here the group is read off the
+    data: what the segments of a label do to where the arms are, from Φ's arms and the contexts.
+    """
+    grouped: dict[str, list[ActionContextTuple]] = {}
+    for t in tuples:
+        grouped.setdefault(t.kind, []).append(t)
+    return {kind for kind, members in grouped.items()
+            if 2 * sum(1 for t in members if _moves_an_arm(t)) >= len(members)}
+
+
+def same_group(kind: str, kinds: Sequence[str], motions: set[str]) -> list[str]:
+    """The kinds in ``kind``'s group (motion or manipulation), ``kind`` included."""
+    return [k for k in kinds if (k in motions) == (kind in motions)]
