@@ -9,7 +9,7 @@ import pytest
 import typer
 from typer.testing import CliRunner
 
-from workbench.learner.commands import register
+from workbench.cli.app import app as wb_app
 
 DATA = Path(__file__).parent / "data"
 KEYS = ["status", "hypothesis", "length", "penalty", "cost", "uncovered", "space_size", "seconds"]
@@ -17,11 +17,7 @@ KEYS = ["status", "hypothesis", "length", "penalty", "cost", "uncovered", "space
 
 @pytest.fixture(scope="module")
 def app() -> typer.Typer:
-    root = typer.Typer()
-    bench = typer.Typer()
-    register(root, bench)
-    root.add_typer(bench, name="bench")
-    return root
+    return wb_app
 
 
 def _run(app: typer.Typer, *args: str) -> tuple[int, str, str]:

@@ -6,12 +6,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-import typer
 from typer.testing import CliRunner
 
 from workbench.errors import NoResultError
 from workbench.learner import learn, parse_task, read_task
-from workbench.learner.commands import register
+from workbench.cli.app import app as wb_app
 from workbench.learner.coverage import compute_coverage, parse_space, learned_predicates
 from workbench.learner.instances import compute_instances
 from workbench.learner.search import search
@@ -47,10 +46,8 @@ def test_cli_reports_interrupted_with_exit_130(tmp_path: Path, monkeypatch: pyte
         raise KeyboardInterrupt
 
     monkeypatch.setattr(workbench.learner, "learn", interrupted)
-    app, bench = typer.Typer(), typer.Typer()
-    register(app, bench)
     path = tmp_path / "t.las"
     path.write_text(TASK)
-    result = CliRunner().invoke(app, ["learn", str(path), "--json"])
+    result = CliRunner().invoke(wb_app, ["learn", str(path), "--json"])
     assert result.exit_code == 130
     assert "interrupted" in result.stderr

@@ -1,4 +1,4 @@
-"""The offline commands through Typer's CliRunner, mounted on a fresh app."""
+"""The offline commands through Typer's CliRunner on the `wb` app."""
 
 from __future__ import annotations
 
@@ -9,18 +9,12 @@ import pytest
 import typer
 from typer.testing import CliRunner
 
-from workbench.data.commands import register as register_data
-from workbench.pipeline.commands import register
+from workbench.cli.app import app as wb_app
 
 
 @pytest.fixture(scope="module")
 def app() -> typer.Typer:
-    application = typer.Typer()
-    bench = typer.Typer()
-    register(application, bench)
-    register_data(application)
-    application.add_typer(bench, name="bench")
-    return application
+    return wb_app
 
 
 def test_offline_json_then_examples_and_rules(app: typer.Typer, tiny: Path, tmp_path: Path) -> None:

@@ -1,10 +1,67 @@
-"""``wb data ...``: attaches :mod:`workbench.data.commands` to the ``wb`` app."""
+"""``wb data fetch``: the command, defined here and attached by ``workbench/cli/data.py``.
+
+Kept apart from the ``wb`` app so tests can mount it on a fresh Typer app. Rich is imported inside
+the command so ``wb --help`` stays fast.
+"""
 
 from __future__ import annotations
 
-from workbench.cli.app import app
-from workbench.data.commands import register
+from pathlib import Path
+from typing import Annotated, Optional
 
-__all__: list[str] = []
+import typer
 
-register(app)
+from workbench.cli.common import cli_errors, emit_json, stderr
+
+__all__ = ["register", "fetch_command"]
+
+
+def fetch_command(
+    base_url: Annotated[Optional[str], typer.Option("--base-url", help="Where the files are (default: the "
+                                                    "paper's public repository on GitHub; file:// works).")] = None,
+    dest: Annotated[Optional[Path], typer.Option("--dest", file_okay=False,
+                                                 help="Cache folder (default: $XDG_CACHE_HOME/asp-workbench).")] = None,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Download the dVRK recordings and ILASP reference tasks into the cache, with a sha256 manifest."""
+    from rich.progress import BarColumn, DownloadColumn, Progress, TextColumn
+
+    from workbench.data.fetch import DEFAULT_BASE_URL, MANIFEST, fetch
+
+    console = stderr()
+    with Progress(TextColumn("{task.description}"), BarColumn(), DownloadColumn(), console=console,
+                  disable=json_output, transient=True) as progress:
+        bar = progress.add_task("fetching", total=None)
+
+        def on_file(source: str, number: int, total: int) -> None:
+            progress.update(bar, description=f"[{number}/{total}] {source}", completed=0, total=None)
+
+        def on_bytes(count: int, total: int | None) -> None:
+            progress.update(bar, advance=count, total=total)
+
+        root, fetched, missing = fetch(base_url or DEFAULT_BASE_URL, dest, on_file, on_bytes)
+    if json_output:
+        emit_json({"dest": str(root), "manifest": str(root / MANIFEST),
+                   "files": [{"path": f.path, "sha256": f.sha256, "size": f.size} for f in fetched],
+                   "missing": missing})
+        return
+    console.print(f"fetched {len(fetched)} files into {root} (manifest {root / MANIFEST})")
+    if missing:
+        console.print(f"not available at the source (optional): {', '.join(missing)}")
+
+
+def register(app: typer.Typer) -> typer.Typer:
+    """Attach ``data fetch`` to ``app`` as the ``data`` group; returns the group."""
+    data_app = typer.Typer(help="Recordings: fetch the public dVRK data into the cache.", no_args_is_help=True)
+    data_app.command("fetch")(cli_errors(fetch_command))
+    app.add_typer(data_app, name="data")
+    return data_app
+
+
+def _attach() -> None:
+    from workbench.cli.app import app
+
+    register(app)
+
+
+_attach()

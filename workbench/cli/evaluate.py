@@ -92,8 +92,10 @@ def diff_command(
     seed: Annotated[int, typer.Option("--seed")] = 0,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Rules added, removed and kept (equal up to renaming and body order), by head, and how often
-    the two theories' feasible actions differ over random contexts."""
+    """Rules added, removed and kept (up to renaming and body order), and how often behaviour differs.
+
+    Behaviour: the fraction of random legal contexts in which the two theories' feasible actions differ.
+    """
     from workbench.evaluation import batch_feasible, random_contexts
     from workbench.theory import load_theory
 

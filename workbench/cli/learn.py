@@ -1,15 +1,201 @@
-"""``wb learn``, ``wb space`` and ``wb bench learner``: the learner's commands on the ``wb`` app.
+"""The learner's commands: ``wb learn``, ``wb space`` and ``wb bench learner``.
 
-The command functions live in :mod:`workbench.learner.commands` (so tests can mount them on a
-fresh app); importing this module attaches them to ``wb``.
+They are defined here and attached by :func:`register` (called from ``workbench/cli/learn.py``), so
+tests can mount them on a fresh Typer app. Rich, clingo and the learner are imported inside the
+command functions so that ``wb --help`` stays fast.
 """
 
 from __future__ import annotations
 
-from workbench.cli.app import app
-from workbench.cli.bench import bench_app
-from workbench.learner.commands import register
+import os
+import time
+from enum import Enum
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any, Optional
 
-__all__: list[str] = []
+import typer
 
-register(app, bench_app)
+from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+from workbench.errors import BadInputError
+
+if TYPE_CHECKING:
+    from workbench.learner.task import LearningResult
+
+__all__ = ["register", "Engine", "default_reference_dir"]
+
+
+class Engine(str, Enum):
+    builtin = "builtin"
+    ilasp = "ilasp"
+
+
+TaskPath = Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, metavar="TASK.las",
+                                          help="An ILASP task file.")]
+
+
+def _print_result(result: "LearningResult") -> None:
+    from rich.table import Table
+
+    console = stdout()
+    if result.status == "unsatisfiable":
+        console.print(f"[bold red]UNSATISFIABLE[/]: no hypothesis in the space of {result.space_size} rules "
+                      f"covers every mandatory example ({result.seconds:.3f} s, {result.engine}).")
+        return
+    table = Table(title="Hypothesis", show_lines=False)
+    table.add_column("rule", overflow="fold")
+    table.add_column("length", justify="right")
+    for index, rule in enumerate(result.hypothesis):
+        length = result.rule_lengths[index] if index < len(result.rule_lengths) else ""
+        table.add_row(rule, str(length))
+    if not result.hypothesis:
+        table.add_row("(empty hypothesis)", "0")
+    console.print(table)
+    if result.uncovered:
+        missed = Table(title="Uncovered examples")
+        missed.add_column("example")
+        missed.add_column("penalty", justify="right")
+        for ident in result.uncovered:
+            missed.add_row(ident, str(result.penalties.get(ident, "")))
+        console.print(missed)
+    console.print(f"[bold green]optimal[/]: cost {result.cost} = length {result.length} + penalty "
+                  f"{result.penalty}; space {result.space_size} rules; {result.seconds:.3f} s ({result.engine})")
+
+
+def learn_command(
+    task: TaskPath,
+    engine: Annotated[Engine, typer.Option("--engine", help="builtin (clingo) or ilasp (an ILASP 4 binary).")]
+    = Engine.builtin,
+    ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", help="The ILASP binary (default: ILASP on PATH).")]
+    = None,
+    max_rule_length: Annotated[int, typer.Option("--max-rule-length", min=1,
+                                                 help="Longest rule of a mode-declared space (head included).")] = 5,
+    time_limit: Annotated[Optional[float], typer.Option("--time-limit", min=0.0, help="Seconds before giving up.")]
+    = None,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object instead of tables.")] = False,
+) -> None:
+    """Learn an optimal hypothesis for TASK.las (exit 0 optimal, 1 unsatisfiable, 2 bad input)."""
+    from workbench.learner import learn, read_task
+
+    def run(progress: Any = None) -> "LearningResult":
+        parsed = read_task(task)
+        return learn(parsed, max_rule_length=max_rule_length, engine=engine.value, ilasp_bin=ilasp_bin,
+                     time_limit=time_limit, progress=progress)
+
+    if json_output:
+        result = run()
+        emit_json(result.to_json())
+    else:
+        with stderr().status("reading the task…") as status:
+            labels = {"space": "preparing the hypothesis space…", "coverage": "computing coverage…",
+                      "search": "searching for an optimal hypothesis…"}
+            result = run(lambda stage: status.update(labels.get(stage, stage)))
+        _print_result(result)
+    if result.status == "unsatisfiable":
+        raise typer.Exit(code=1)
+
+
+def space_command(
+    bias: Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, metavar="BIAS.las",
+                                         help="A task or bias file with mode declarations.")],
+    max_rule_length: Annotated[int, typer.Option("--max-rule-length", min=1,
+                                                 help="Longest rule (head included); the paper used 6.")] = 5,
+) -> None:
+    """Print the hypothesis space of BIAS.las's mode declarations as `N ~ rule.` lines, then its size."""
+    import sys
+
+    from workbench.learner import read_task
+    from workbench.learner.space import space_rules
+
+    task = read_task(bias)
+    if task.modes.empty:
+        raise BadInputError("no mode declarations (#modeh/#modeha/#modeb) in the file", None)
+    rules = space_rules(task, max_rule_length)
+    if not rules:
+        raise BadInputError("the mode declarations yield an empty hypothesis space")
+    out = [f"{rule.length} ~ {rule.text}" for rule in rules]
+    sys.stdout.write("\n".join(out) + f"\n% {len(rules)} rules\n")
+    sys.stdout.flush()
+
+
+def default_reference_dir() -> Path | None:
+    """``../shared/data/ilasp_reference`` beside the checkout (or under ``$WB_SHARED``), if present."""
+    env = os.environ.get("WB_SHARED")
+    shared = Path(env) if env else Path(__file__).resolve().parents[2].parent / "shared"
+    folder = shared / "data" / "ilasp_reference"
+    return folder if folder.is_dir() else None
+
+
+def _measure(path: Path) -> dict[str, float]:
+    from workbench.learner import learn, read_task
+    from workbench.learner.syntax import clear_caches
+
+    clear_caches()
+    started, cpu = time.perf_counter(), time.process_time()
+    task = read_task(path)
+    parsed = time.perf_counter()
+    result = learn(task)
+    total = time.perf_counter() - started
+    return {"parse": parsed - started, "coverage": result.timings.get("coverage", 0.0),
+            "search": result.timings.get("search", 0.0), "total": total, "cpu": time.process_time() - cpu,
+            "status": 0.0 if result.status == "optimal" else 1.0, "cost": float(result.cost)}
+
+
+def bench_learner_command(
+    repeat: Annotated[int, typer.Option("--repeat", min=1, help="Runs per task; the best time is reported.")] = 3,
+    data: Annotated[Optional[Path], typer.Option("--data", exists=True, file_okay=False,
+                                                 help="Folder of .las tasks (default: the ILASP reference tasks).")]
+    = None,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Seconds (parse / coverage / search / total, best of N; CPU time too) and peak memory per task."""
+    import tracemalloc
+
+    folder = data or default_reference_dir()
+    if folder is None:
+        raise BadInputError("no reference tasks found beside the checkout: pass --data DIR")
+    tasks = sorted(folder.glob("*.las"))
+    if not tasks:
+        raise BadInputError(f"no .las files in {folder}")
+    rows: list[dict[str, Any]] = []
+    for path in tasks:
+        runs = [_measure(path) for _ in range(repeat)]
+        best = min(runs, key=lambda r: r["total"])
+        tracemalloc.start()
+        _measure(path)
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        rows.append({"task": path.stem, "status": "optimal" if best["status"] == 0.0 else "unsatisfiable",
+                     "cost": int(best["cost"]), "parse_s": round(best["parse"], 4),
+                     "coverage_s": round(best["coverage"], 4), "search_s": round(best["search"], 4),
+                     "total_s": round(best["total"], 4), "cpu_s": round(min(r["cpu"] for r in runs), 4),
+                     "peak_mib": round(peak / 2**20, 1)})
+    if json_output:
+        emit_json({"repeat": repeat, "data": str(folder), "tasks": rows})
+        return
+    from rich.table import Table
+
+    columns = ("task", "status", "cost", "parse_s", "coverage_s", "search_s", "total_s", "cpu_s", "peak_mib")
+    table = Table(title=f"wb bench learner: best of {repeat} (seconds; cpu = process time; "
+                        "peak = Python allocations, tracemalloc)")
+    for column in columns:
+        table.add_column(column, justify="left" if column in ("task", "status") else "right", no_wrap=True)
+    for row in rows:
+        table.add_row(*(str(row[c]) for c in columns))
+    stdout().print(table)
+
+
+def register(app: typer.Typer, bench_app: typer.Typer) -> None:
+    """Attach ``learn`` and ``space`` to ``app`` and ``learner`` to ``bench_app``."""
+    app.command("learn")(cli_errors(learn_command))
+    app.command("space")(cli_errors(space_command))
+    bench_app.command("learner")(cli_errors(bench_learner_command))
+
+
+def _attach() -> None:
+    from workbench.cli.app import app
+    from workbench.cli.bench import bench_app
+
+    register(app, bench_app)
+
+
+_attach()

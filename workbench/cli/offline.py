@@ -1,12 +1,248 @@
-"""``wb offline``, ``wb examples``, ``wb rules``, ``wb bench offline``: attaches
-:mod:`workbench.pipeline.commands` to the ``wb`` app."""
+"""The offline commands: ``wb offline``, ``wb examples``, ``wb rules`` and ``wb bench offline``.
+
+Defined here and attached by ``workbench/cli/offline.py`` (:func:`register`), so tests can mount
+them on a fresh Typer app. Rich, clingo and the learner are imported inside the functions so that
+``wb --help`` stays fast.
+"""
 
 from __future__ import annotations
 
-from workbench.cli.app import app
-from workbench.cli.bench import bench_app
-from workbench.pipeline.commands import register
+import tempfile
+import time
+from enum import Enum
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Optional
 
-__all__: list[str] = []
+import typer
 
-register(app, bench_app)
+from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+
+if TYPE_CHECKING:
+    from workbench.learner import LearningResult
+    from workbench.pipeline.inspection import TheoryRule
+
+__all__ = ["register", "Phi", "Others", "offline_command", "examples_command", "rules_command", "bench_offline_command"]
+
+
+class Phi(str, Enum):
+    sem = "sem"
+    kin = "kin"
+    oracle = "oracle"
+
+
+class Others(str, Enum):
+    group = "group"
+    all = "all"
+
+
+def _data_dirs(data: Optional[list[Path]]) -> list[Path]:
+    from workbench.data import default_data_dirs
+
+    return list(data) if data else default_data_dirs()
+
+
+def offline_command(
+    phi: Annotated[Phi, typer.Option("--phi", help="Action identification: sem (A_sem), kin (A_kin), oracle.")]
+    = Phi.sem,
+    baseline: Annotated[bool, typer.Option("--baseline", help="Omit the exclusions of the CDPIs.")] = False,
+    data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s); default: the cache of "
+                                                       "`wb data fetch`, else ../shared beside the checkout.")] = None,
+    out: Annotated[Optional[Path], typer.Option("--out", file_okay=False,
+                                                help="Folder of runs (default runs/offline).")] = None,
+    others: Annotated[Others, typer.Option("--others", help="Labels giving 'not this action' examples: the "
+                                           "task's own group (motions/manipulations, as the reference tasks) or all.")]
+    = Others.group,
+    workers: Annotated[int, typer.Option("--workers", min=1, help="Processes learning actions in parallel.")] = 2,
+    max_rule_length: Annotated[int, typer.Option("--max-rule-length", min=2, help="Longest rule, head included.")]
+    = 5,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Learn preconditions and effects from recordings (Algorithm 1) into a new versioned theory."""
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from workbench.pipeline.offline import DEFAULT_OUT, run_offline
+
+    dirs = _data_dirs(data)
+    console = stderr()
+    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                  TimeElapsedColumn(), console=console, disable=json_output, transient=True) as progress:
+        bar = progress.add_task(f"learning ({phi.value})", total=None)
+
+        def on_start(kinds: list[str]) -> None:
+            progress.update(bar, total=len(kinds), description=f"learning {len(kinds)} actions ({phi.value})")
+
+        def on_task(kind: str, result: "LearningResult") -> None:
+            progress.update(bar, advance=1, description=f"learned {kind}: {result.status}")
+
+        result = run_offline(dirs, phi.value, baseline, out or DEFAULT_OUT, workers=workers,
+                             max_rule_length=max_rule_length, others=others.value, on_task=on_task,
+                             on_start=on_start)
+    if json_output:
+        emit_json(result.to_json())
+        return
+    from rich.table import Table
+
+    table = Table(title=f"wb offline --phi {phi.value}{' --baseline' if baseline else ''}")
+    for column in ("action", "status", "cost", "examples", "seconds", "hypothesis"):
+        table.add_column(column, overflow="fold", justify="right" if column in ("cost", "examples", "seconds") else "left")
+    for r in result.reports:
+        table.add_row(r.kind, r.status, str(r.cost), str(r.examples), f"{r.seconds:.2f}",
+                      "\n".join(r.hypothesis) or "(none)")
+    console_out = stdout()
+    console_out.print(table)
+    console_out.print(f"Φ accuracy {result.phi_accuracy:.3f}; {result.kept}/{result.segments} tuples kept; "
+                      f"{len(result.effects.chosen)} effect rules; {result.seconds:.1f} s")
+    console_out.print(f"theory: {result.theory}", markup=False, highlight=False)
+
+
+def examples_command(
+    task: Annotated[Path, typer.Argument(exists=True, metavar="TASK.las|DIR", help="A task file or a run folder.")],
+    action: Annotated[Optional[str], typer.Option("--action", help="Only this action's task (in a folder).")]
+    = None,
+    ident: Annotated[Optional[str], typer.Option("--id", help="Show this example's context in full.")] = None,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Table of a task's examples (id, penalty, inclusions, exclusions, context size)."""
+    from workbench.pipeline.inspection import example_rows, task_files
+
+    rows = example_rows(task_files(task, action), ident)
+    if json_output:
+        emit_json({"examples": [{"task": r.task, "id": r.id, "kind": r.kind, "penalty": r.penalty,
+                                 "inclusions": list(r.inclusions), "exclusions": list(r.exclusions),
+                                 "context_size": r.context_size, **({"context": r.context} if ident else {})}
+                                for r in rows]})
+        return
+    from rich.table import Table
+
+    console = stdout()
+    table = Table(title=f"examples of {task}")
+    for column in ("task", "id", "penalty", "inclusions", "exclusions", "context size"):
+        table.add_column(column, overflow="fold")
+    for r in rows:
+        table.add_row(r.task, f"{r.kind} {r.id}", "mandatory" if r.penalty is None else str(r.penalty),
+                      ", ".join(r.inclusions), _abridged(r.exclusions), str(r.context_size))
+    console.print(table)
+    if ident:
+        for r in rows:
+            console.print(f"{r.id} ({r.task}) inclusions: {{{', '.join(r.inclusions)}}}", markup=False,
+                          highlight=False)
+            console.print(f"{r.id} ({r.task}) exclusions: {{{', '.join(r.exclusions)}}}", markup=False,
+                          highlight=False)
+            console.print(f"context of {r.id} ({r.task}):", markup=False)
+            for atom in r.context.split(". "):
+                console.print("  " + atom.strip().rstrip(".") + ".", markup=False, highlight=False)
+
+
+def _abridged(atoms: tuple[str, ...], shown: int = 2) -> str:
+    """At most ``shown`` atoms and a count: the exclusions H \\ G list every other grounding."""
+    if len(atoms) <= shown + 1:
+        return ", ".join(atoms)
+    return ", ".join(atoms[:shown]) + f", … ({len(atoms)} atoms; --json or --id for all)"
+
+
+def rules_command(
+    theory: Annotated[Path, typer.Argument(exists=True, dir_okay=False, metavar="THEORY.lp")],
+    tasks: Annotated[Optional[Path], typer.Option("--tasks", exists=True, file_okay=False,
+                                                  help="Folder of the run's .las tasks: count covered examples.")]
+    = None,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Rules of a theory grouped by head, with length, provenance and (with --tasks) coverage."""
+    from dataclasses import replace
+
+    from workbench.learner import read_task
+    from workbench.pipeline.inspection import coverage, read_theory
+
+    header, rules = read_theory(theory)
+    if tasks is not None:
+        counted = []
+        by_group: dict[str, list[str]] = {}
+        for rule in rules:
+            if rule.role == "precondition":
+                by_group.setdefault(rule.group, []).append(rule.text)
+        results = {}
+        for group, texts in by_group.items():
+            path = tasks / f"{group}.las"
+            if path.is_file():
+                results[group] = coverage(texts, read_task(path))
+        for rule in rules:
+            found = results.get(rule.group) if rule.role == "precondition" else None
+            counted.append(replace(rule, covers=found.derives[rule.text], violates=found.violates[rule.text],
+                                   examples=found.examples) if found else rule)
+        rules = counted
+    if json_output:
+        emit_json({"theory": str(theory), "header": header,
+                   "groups": _grouped_json(rules)})
+        return
+    from rich.table import Table
+
+    table = Table(title=str(theory))
+    for column in ("group", "rule", "length", "provenance") + (("derives", "violates") if tasks else ()):
+        table.add_column(column, overflow="fold")
+    for rule in rules:
+        row = [rule.group, rule.text, str(rule.length), rule.provenance]
+        if tasks:
+            row += [f"{rule.covers}/{rule.examples}" if rule.covers is not None else "",
+                    str(rule.violates) if rule.violates is not None else ""]
+        table.add_row(*row)
+    stdout().print(table)
+
+
+def _grouped_json(rules: "list[TheoryRule]") -> dict[str, list[dict[str, object]]]:
+    groups: dict[str, list[dict[str, object]]] = {}
+    for rule in rules:
+        entry: dict[str, object] = {"rule": rule.text, "role": rule.role, "length": rule.length,
+                                    "line": rule.line, "provenance": rule.provenance}
+        if rule.covers is not None:
+            entry.update({"derives": rule.covers, "violates": rule.violates, "examples": rule.examples})
+        groups.setdefault(rule.group, []).append(entry)
+    return groups
+
+
+def bench_offline_command(
+    data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s).")] = None,
+    workers: Annotated[int, typer.Option("--workers", min=1)] = 2,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Seconds of `wb offline` for sem, kin, oracle and the baseline (into a temporary folder)."""
+    from workbench.pipeline.offline import run_offline
+
+    dirs = _data_dirs(data)
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="wb-bench-offline-") as scratch:
+        for phi, baseline in (("sem", False), ("kin", False), ("oracle", False), ("sem", True)):
+            started = time.perf_counter()
+            result = run_offline(dirs, phi, baseline, scratch, workers=workers)
+            rows.append({"phi": phi, "baseline": baseline, "seconds": round(time.perf_counter() - started, 3),
+                         "phi_accuracy": round(result.phi_accuracy, 4)})
+    if json_output:
+        emit_json({"offline": rows})
+        return
+    from rich.table import Table
+
+    table = Table(title="wb bench offline")
+    for column in ("variant", "Φ accuracy", "seconds"):
+        table.add_column(column)
+    for row in rows:
+        table.add_row(f"{row['phi']}{' baseline' if row['baseline'] else ''}", f"{row['phi_accuracy']:.3f}",
+                      f"{row['seconds']:.2f}")
+    stdout().print(table)
+
+
+def register(app: typer.Typer, bench_app: typer.Typer | None = None) -> None:
+    """Attach the commands to ``app`` (and ``bench offline`` to ``bench_app``)."""
+    app.command("offline")(cli_errors(offline_command))
+    app.command("examples")(cli_errors(examples_command))
+    app.command("rules")(cli_errors(rules_command))
+    if bench_app is not None:
+        bench_app.command("offline")(cli_errors(bench_offline_command))
+
+
+def _attach() -> None:
+    from workbench.cli.app import app
+    from workbench.cli.bench import bench_app
+
+    register(app, bench_app)
+
+
+_attach()
