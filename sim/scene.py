@@ -1,0 +1,236 @@
+"""The peg-transfer scene in pybullet: board, pegs, rings and two instruments, built from fluents.
+
+Rings are dynamic compounds of capsules (pybullet collides dynamic concave meshes badly) with an exact
+torus visual; pegs and the board are static. Collision margins are lowered to 0.1 mm so objects rest
+where their geometry says at this millimetre scale (measured facts in ../shared/notes/sim.md).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+
+import numpy as np
+import pybullet as p
+
+from sim.geometry import (
+    ARMS,
+    BOARD_HALF,
+    BOARD_RGB,
+    BOARD_THICKNESS,
+    CENTER,
+    FREE_SPOTS,
+    HOME_TIPS,
+    PEG_HEIGHT,
+    PEG_RADIUS,
+    PEG_RGB,
+    PEGS,
+    RING_COLORS,
+    RING_RADIUS,
+    RING_RGB,
+    TUBE_RADIUS,
+    arm_side,
+    cylinder_mesh,
+    other_arm,
+    peg_tip,
+    torus_mesh,
+)
+from sim.atoms import parse_atom
+from sim.instruments import JAW_HOLDING, JAW_OPEN, Instrument
+from workbench.errors import BadInputError
+
+__all__ = ["Scene", "HANDOVER_HEIGHT", "grasp_point", "center_tip"]
+
+HANDOVER_HEIGHT = 0.032
+RING_MASS = 0.001
+CAPSULES = 8
+
+
+def grasp_point(ring: np.ndarray, arm: str) -> np.ndarray:
+    """Where an arm takes a ring: the point of the tube centre line nearest to its base."""
+    return np.asarray(ring, dtype=float) + np.array([0.0, arm_side(arm) * RING_RADIUS, 0.0])
+
+
+def center_tip(arm: str) -> np.ndarray:
+    """Where an arm bringing a ring to the centre stops: 3 mm past the centre, towards the other arm,
+    so that the ring (held by its near rim) lies on the other arm's side and is reachable by it."""
+    return CENTER + np.array([0.0, -arm_side(arm) * 0.003, HANDOVER_HEIGHT])
+
+
+def _check_fluent(name: str, args: tuple[str, ...]) -> None:
+    """Refuse fluents outside the domain's vocabulary, naming the offending atom."""
+    kinds: dict[str, tuple[str, ...]] = {"ring": RING_COLORS, "peg": tuple(PEGS)}
+    ok = bool(args) and (
+        (name == "closed_gripper" and args[0] in ARMS and len(args) == 1)
+        or (name == "at" and args[0] in ARMS and (args[1:] == ("center",)
+                                                  or (len(args) == 3 and args[2] in kinds.get(args[1], ()))))
+        or (name == "reachable" and len(args) == 3 and args[0] in ARMS and args[2] in kinds.get(args[1], ()))
+        or (name == "placed" and len(args) == 4 and args[0] == "ring" and args[1] in RING_COLORS
+            and args[2] == "peg" and args[3] in PEGS)
+    )
+    if not ok:
+        raise BadInputError(f"not a fluent of the peg-transfer scene: {name}({','.join(args)})")
+
+
+class Scene:
+    """A headless pybullet world holding one peg-transfer board; close() it (or use ``with``)."""
+
+    def __init__(self, physics_hz: int = 240) -> None:
+        self.client = p.connect(p.DIRECT)
+        self.physics_hz = physics_hz
+        c = self.client
+        p.setGravity(0, 0, -9.81, physicsClientId=c)
+        p.setTimeStep(1.0 / physics_hz, physicsClientId=c)
+        self.time = 0.0
+        self._build_board()
+        self.pegs: dict[str, int] = {name: self._build_peg(name) for name in PEGS}
+        self.rings: dict[str, int] = {color: self._build_ring(color, i) for i, color in enumerate(RING_COLORS)}
+        self.tools: dict[str, Instrument] = {arm: Instrument(c, arm, HOME_TIPS[arm], JAW_OPEN) for arm in ARMS}
+
+    # -- construction -------------------------------------------------------------------------
+    def _build_board(self) -> None:
+        c = self.client
+        half = [BOARD_HALF[0], BOARD_HALF[1], BOARD_THICKNESS / 2]
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=list(BOARD_RGB) + [1], physicsClientId=c)
+        self.board = p.createMultiBody(0, col, vis, [0, 0, -BOARD_THICKNESS / 2], physicsClientId=c)
+        p.changeDynamics(self.board, -1, collisionMargin=1e-4, lateralFriction=0.6, physicsClientId=c)
+        mark = p.createVisualShape(p.GEOM_BOX, halfExtents=[0.003, 0.003, 0.0001],
+                                   rgbaColor=[0.05, 0.05, 0.05, 1], physicsClientId=c)
+        self.center_mark = p.createMultiBody(0, -1, mark, [CENTER[0], CENTER[1], 0.0001], physicsClientId=c)
+
+    def _build_peg(self, name: str) -> int:
+        c = self.client
+        rgb = PEG_RGB.get(name, PEG_RGB["grey"])
+        mesh = cylinder_mesh(PEG_RADIUS, PEG_HEIGHT)
+        col = p.createCollisionShape(p.GEOM_CYLINDER, radius=PEG_RADIUS, height=PEG_HEIGHT, physicsClientId=c)
+        vis = p.createVisualShape(p.GEOM_MESH, vertices=mesh.vertices, indices=mesh.indices, normals=mesh.normals,
+                                  rgbaColor=list(rgb) + [1], physicsClientId=c)
+        x, y = PEGS[name]
+        body = p.createMultiBody(0, col, vis, [x, y, PEG_HEIGHT / 2], physicsClientId=c)
+        p.changeDynamics(body, -1, collisionMargin=1e-4, lateralFriction=0.3, physicsClientId=c)
+        return body
+
+    def _build_ring(self, color: str, index: int) -> int:
+        c = self.client
+        angles = [2 * math.pi * (k + 0.5) / CAPSULES for k in range(CAPSULES)]
+        chord = 2 * RING_RADIUS * math.sin(math.pi / CAPSULES)
+        col = p.createCollisionShapeArray(
+            [p.GEOM_CAPSULE] * CAPSULES,
+            radii=[TUBE_RADIUS] * CAPSULES,
+            lengths=[chord] * CAPSULES,
+            collisionFramePositions=[[RING_RADIUS * math.cos(a), RING_RADIUS * math.sin(a), 0] for a in angles],
+            collisionFrameOrientations=[p.getQuaternionFromEuler([math.pi / 2, 0, a]) for a in angles],
+            physicsClientId=c,
+        )
+        mesh = torus_mesh()
+        vis = p.createVisualShape(p.GEOM_MESH, vertices=mesh.vertices, indices=mesh.indices, normals=mesh.normals,
+                                  rgbaColor=list(RING_RGB[color]) + [1], physicsClientId=c)
+        x, y = FREE_SPOTS["psm1"][index]  # until set_state() lays the scene out
+        body = p.createMultiBody(RING_MASS, col, vis, [x, y, TUBE_RADIUS], physicsClientId=c)
+        # Resting rings fall asleep after ~2 s, which makes a step ~5x cheaper; contacts wake them.
+        p.changeDynamics(body, -1, collisionMargin=1e-4, lateralFriction=0.4, rollingFriction=1e-5,
+                         spinningFriction=1e-5, linearDamping=0.2, angularDamping=0.2,
+                         activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=c)
+        return body
+
+    # -- state -------------------------------------------------------------------------------
+    def set_state(self, atoms: Iterable[str], settle_seconds: float = 0.4) -> None:
+        """Lay the scene out as the fluents say: rings on pegs, loose rings on their arm's side,
+        held rings in the jaws, arms at what they are at; then let physics settle it."""
+        facts = [parse_atom(a) for a in atoms]
+        for fact in facts:
+            _check_fluent(*fact)
+        placed = {args[1]: args[3] for name, args in facts if name == "placed"}
+        closed = {args[0] for name, args in facts if name == "closed_gripper"}
+        at_ring = {args[0]: args[2] for name, args in facts if name == "at" and len(args) == 3 and args[1] == "ring"}
+        at_peg = {args[0]: args[2] for name, args in facts if name == "at" and len(args) == 3 and args[1] == "peg"}
+        at_center = {args[0] for name, args in facts if name == "at" and len(args) == 1}
+        reach = {args[2]: args[0] for name, args in facts if name == "reachable" and args[1] == "ring"}
+        present = set(placed) | set(at_ring.values()) | set(reach)
+        for tool in self.tools.values():
+            released = tool.detach()
+            if released is not None:
+                self.let_sleep(released)
+        for color in RING_COLORS:  # a scenario without some rings: they are not on the board at all
+            if color not in present and color in self.rings:
+                p.removeBody(self.rings.pop(color), physicsClientId=self.client)
+            elif color in present and color not in self.rings:
+                self.rings[color] = self._build_ring(color, RING_COLORS.index(color))
+        used: dict[str, int] = {arm: 0 for arm in ARMS}
+        ring_pos: dict[str, np.ndarray] = {}
+        held: dict[str, str] = {}
+        for color in self.rings:
+            holders = [a for a in ARMS if at_ring.get(a) == color and a in closed]
+            if color in placed:
+                x, y = PEGS[placed[color]]
+                ring_pos[color] = np.array([x, y, TUBE_RADIUS + 2e-4])
+            elif holders:
+                arm = holders[0]
+                held[arm] = color
+                tip = center_tip(arm) if arm in at_center else HOME_TIPS[arm] - np.array([0, 0, 0.005])
+                ring_pos[color] = tip - np.array([0.0, arm_side(arm) * RING_RADIUS, 0.0])
+            else:
+                arm = reach.get(color) or next((a for a in ARMS if at_ring.get(a) == color), ARMS[0])
+                x, y = FREE_SPOTS[arm][used[arm]]
+                used[arm] += 1
+                ring_pos[color] = np.array([x, y, TUBE_RADIUS + 2e-4])
+        for color, body in self.rings.items():
+            p.resetBasePositionAndOrientation(body, ring_pos[color].tolist(), [0, 0, 0, 1], physicsClientId=self.client)
+            p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+        for arm, tool in self.tools.items():
+            if arm in held:
+                tip = grasp_point(ring_pos[held[arm]], arm)
+            elif arm in at_center:
+                tip = center_tip(arm)
+            elif arm in at_ring:
+                tip = grasp_point(ring_pos[at_ring[arm]], arm)
+            elif arm in at_peg:
+                tip = peg_tip(at_peg[arm]) + np.array([0.0, arm_side(arm) * RING_RADIUS, 0.004])
+            else:
+                tip = HOME_TIPS[arm]
+            tool.pose(tip, tool.orientation, JAW_HOLDING if arm in closed else JAW_OPEN)
+            if arm in held:
+                tool.attach(held[arm], self.rings[held[arm]])
+        self.settle(settle_seconds)
+
+    def let_sleep(self, color: str) -> None:
+        """Allow a ring no tool holds to fall asleep once at rest (and wake it to fall now).
+
+        Bullet's sleeping thresholds (0.8 m/s) are above anything at this scale, so a ring is put to
+        sleep after ~2 s whatever it does: a held ring must never be allowed to sleep."""
+        if color in self.rings and self.holder(color) is None:
+            for state in (p.ACTIVATION_STATE_ENABLE_SLEEPING, p.ACTIVATION_STATE_WAKE_UP):
+                p.changeDynamics(self.rings[color], -1, activationState=state, physicsClientId=self.client)
+
+    def step(self) -> None:
+        p.stepSimulation(physicsClientId=self.client)
+        self.time += 1.0 / self.physics_hz
+
+    def settle(self, seconds: float) -> None:
+        for _ in range(int(round(seconds * self.physics_hz))):
+            self.step()
+
+    def ring_position(self, color: str) -> np.ndarray:
+        return np.array(p.getBasePositionAndOrientation(self.rings[color], physicsClientId=self.client)[0])
+
+    def ring_positions(self) -> dict[str, np.ndarray]:
+        """True centres of the rings on the board (a scenario may leave some colours out)."""
+        return {color: self.ring_position(color) for color in self.rings}
+
+    def holder(self, color: str) -> str | None:
+        return next((arm for arm, tool in self.tools.items() if tool.held == color), None)
+
+    def other(self, arm: str) -> Instrument:
+        return self.tools[other_arm(arm)]
+
+    def close(self) -> None:
+        if self.client >= 0 and p.isConnected(self.client):
+            p.disconnect(self.client)
+        self.client = -1
+
+    def __enter__(self) -> "Scene":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -1,0 +1,258 @@
+"""``wb sim show|run|record`` and ``wb bench sim``: the pybullet peg-transfer simulation.
+
+pybullet, Pillow and Rich are imported inside the commands so that ``wb --help`` stays instant.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
+
+import typer
+
+from workbench.cli.bench import bench_app
+from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+from workbench.errors import BadInputError, NoResultError, Position
+
+if TYPE_CHECKING:
+    from sim.dataset import Job
+
+__all__ = ["sim_app"]
+
+sim_app = typer.Typer(help="The pybullet peg-transfer scene: render, execute plans, record datasets.",
+                      no_args_is_help=True)
+
+ScenarioOption = Annotated[
+    str, typer.Option("--scenario", "-s", help="Scenario name or number (`wb plan --list` lists them).")
+]
+NoiseOption = Annotated[float, typer.Option(min=0.0, max=1.0, help="Teleoperation-like noise, 0 (none) to 1.")]
+SeedOption = Annotated[int, typer.Option(help="Seed of the noise generator.")]
+JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of tables.")]
+
+
+def _job(name: str, with_plan: bool = True) -> "Job":
+    """A scenario's initial state and its ground-truth plan with the theory's predicted states."""
+    from sim.dataset import Job
+    from workbench.scenarios import load_scenario
+
+    scenario = load_scenario(name)
+    if not with_plan:
+        return Job(scenario.name, tuple(scenario.state), ())
+    from workbench.planning import plan
+
+    found = plan(scenario.state)
+    return Job(scenario.name, tuple(scenario.state), tuple(found.actions), tuple(tuple(s) for s in found.states))
+
+
+def _new_file(path: Path) -> Path:
+    if path.exists():
+        raise BadInputError("output file exists; choose another name or remove it", Position(str(path)))
+    return path
+
+
+@sim_app.command("show")
+@cli_errors
+def show(
+    scenario: ScenarioOption,
+    out: Annotated[Path, typer.Option("--out", "-o", help="PNG file to write (must not exist).")],
+    width: Annotated[int, typer.Option(min=64, max=1920, help="Image width in pixels.")] = 320,
+    height: Annotated[int, typer.Option(min=48, max=1440, help="Image height in pixels.")] = 240,
+    as_json: JsonOption = False,
+) -> None:
+    """Lay out a scenario, render the camera image and print the fluents perceived in it."""
+    from sim.camera import Camera
+    from sim.images import save_png
+    from sim.run import observe
+    from sim.scene import Scene
+
+    _new_file(out)
+    job = _job(scenario, with_plan=False)
+    camera = Camera(width=width, height=height)
+    with Scene() as scene:
+        scene.set_state(job.state)
+        seen = observe(scene, camera)
+    save_png(out, seen.frame.rgb)
+    payload: dict[str, Any] = {
+        "scenario": job.name,
+        "image": str(out),
+        "fluents": sorted(seen.camera),
+        "state_fluents": sorted(seen.state),
+        "unseen": sorted(seen.unseen),
+        "agree": seen.camera == seen.state,
+    }
+    if as_json:
+        emit_json(payload)
+        return
+    console = stdout()
+    console.print(f"wrote {out} ({width}x{height}); perceived fluents of scenario {job.name}:", markup=False)
+    for atom in payload["fluents"]:
+        console.print(f"  {atom}", markup=False)
+    if payload["unseen"]:
+        console.print("not seen: " + ", ".join(payload["unseen"]), markup=False)
+    if not payload["agree"]:
+        console.print("camera and state grounding differ on: "
+                      + ", ".join(sorted(seen.camera ^ seen.state)), markup=False)
+
+
+def _progress(total: int, label: str, enabled: bool) -> Any:
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    return Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(), TextColumn("{task.description}"),
+                    TimeElapsedColumn(), console=stderr(), disable=not enabled, transient=True)
+
+
+@sim_app.command("run")
+@cli_errors
+def run(
+    scenario: ScenarioOption,
+    noise: NoiseOption = 0.0,
+    seed: SeedOption = 0,
+    record: Annotated[Path | None, typer.Option(help="Record the execution into this new folder.")] = None,
+    as_json: JsonOption = False,
+) -> None:
+    """Execute a scenario's ground-truth plan with perception after every action; check the goal."""
+    from sim.dataset import check_new_folder, record_dataset
+    from sim.run import RunResult, execute_plan
+
+    if record is not None:
+        check_new_folder(record)
+    planned = time.perf_counter()
+    job = _job(scenario)
+    planning_seconds = time.perf_counter() - planned
+    with _progress(len(job.actions), f"scenario {job.name}", enabled=not as_json) as bar:
+        task = bar.add_task("", total=len(job.actions))
+
+        def advance(index: int, action: str) -> None:
+            bar.update(task, completed=index, description=action)
+
+        if record is None:
+            result = execute_plan(job.state, job.actions, noise=noise, seed=seed, predicted=job.predicted,
+                                  progress=advance)
+        else:
+            results: list[RunResult] = []
+            manifest = record_dataset([job], 1, noise, seed, record, step_progress=advance, results=results)
+            result = results[0]
+    matching = sum(1 for s in result.steps if s.matches_prediction)
+    payload: dict[str, Any] = {
+        "scenario": job.name,
+        "goal_reached": result.goal_reached,
+        "steps": len(job.actions),
+        "perception_agreement": round(result.perception_agreement, 6),
+        "seconds": round(result.seconds, 3),
+        "planning_seconds": round(planning_seconds, 3),
+        "states_matching_theory": f"{matching}/{len(result.steps)}",
+        "perception_ms_mean": round(sum(result.perception_ms) / max(len(result.perception_ms), 1), 2),
+        "noise": noise,
+        "seed": seed,
+    }
+    if record is not None:
+        payload["recorded"] = str(record)
+        payload["segments"] = manifest["traces"][0]["segments"]
+    if as_json:
+        emit_json(payload)
+    else:
+        console = stdout()
+        for key, value in payload.items():
+            console.print(f"{key:24} {value}", markup=False)
+        for k in result.prediction_mismatches:
+            step = result.steps[k]
+            predicted = step.predicted or frozenset()
+            console.print(f"step {k} ({step.action}): perceived but not predicted "
+                          f"{sorted(step.camera - predicted)}, predicted but not perceived "
+                          f"{sorted(predicted - step.camera)}", markup=False)
+    if not result.goal_reached:
+        raise typer.Exit(code=NoResultError.exit_code)
+
+
+@sim_app.command("record")
+@cli_errors
+def record(
+    scenarios: Annotated[str, typer.Option(help="Comma-separated scenario names or numbers.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="New folder for the dataset.")],
+    executions: Annotated[int, typer.Option(min=1, help="Executions per scenario.")] = 1,
+    noise: NoiseOption = 0.5,
+    seed: SeedOption = 0,
+    as_json: JsonOption = False,
+) -> None:
+    """Record noisy executions of ground-truth plans as a dataset in the real recordings' layout."""
+    from sim.dataset import check_new_folder, record_dataset
+
+    check_new_folder(out)
+    names = [n.strip() for n in scenarios.split(",") if n.strip()]
+    if not names:
+        raise BadInputError("--scenarios names no scenario")
+    jobs: list[Job] = []
+    for name in names:
+        job = _job(name)
+        if all(job.name != known.name for known in jobs):  # "1,scenario1" is one scenario
+            jobs.append(job)
+    with _progress(len(jobs) * executions, "recording", enabled=not as_json) as bar:
+        task = bar.add_task("", total=len(jobs) * executions)
+        manifest = record_dataset(jobs, executions, noise, seed, out,
+                                  progress=lambda name: bar.update(task, advance=1, description=name))
+    summary = {"out": str(out), "traces": len(manifest["traces"]),
+               "segments": sum(t["segments"] for t in manifest["traces"]),
+               "goal_reached": all(t["goal_reached"] for t in manifest["traces"])}
+    if as_json:
+        emit_json(summary)
+    else:
+        stdout().print(f"wrote {summary['traces']} traces ({summary['segments']} segments) to {out}", markup=False)
+
+
+@bench_app.command("sim")
+@cli_errors
+def bench_sim(
+    scenarios: Annotated[str, typer.Option(help="Comma-separated scenarios (default: all).")] = "",
+    frames: Annotated[int, typer.Option(min=1, help="Frames for the perception timing.")] = 30,
+    as_json: JsonOption = False,
+) -> None:
+    """Seconds per scenario (plan execution with perception at every step, planning excluded) and
+    milliseconds per camera frame (render + segmentation + back-projection at 320x240), wall clock and
+    CPU (the CPU figure does not grow when other processes share the cores)."""
+    import statistics
+
+    from sim.camera import Camera
+    from sim.perception import perceive
+    from sim.run import execute_plan
+    from sim.scene import Scene
+    from workbench.scenarios import list_scenarios
+
+    names = [n.strip() for n in scenarios.split(",") if n.strip()] or [s.name for s in list_scenarios()]
+    rows = []
+    for name in names:
+        job = _job(name)
+        result = execute_plan(job.state, job.actions, predicted=job.predicted)
+        rows.append({"scenario": job.name, "steps": len(job.actions), "seconds": round(result.seconds, 3),
+                     "goal_reached": result.goal_reached,
+                     "perception_agreement": round(result.perception_agreement, 6)})
+    camera = Camera()
+    wall: list[float] = []
+    cpu: list[float] = []
+    render_ms: list[float] = []
+    with Scene() as scene:
+        scene.set_state(_job(names[0], with_plan=False).state)
+        perceive(camera.capture(scene.client))  # warm the colour table
+        for _ in range(frames):
+            t0, c0 = time.perf_counter(), time.process_time()
+            frame = camera.capture(scene.client)
+            t1 = time.perf_counter()
+            perceive(frame)
+            t2, c2 = time.perf_counter(), time.process_time()
+            wall.append((t2 - t0) * 1000)
+            cpu.append((c2 - c0) * 1000)
+            render_ms.append((t1 - t0) * 1000)
+    payload = {"scenarios": rows, "frame": f"{camera.width}x{camera.height}",
+               "perception_ms_per_frame": round(statistics.median(wall), 2),
+               "perception_cpu_ms_per_frame": round(statistics.median(cpu), 2),
+               "render_ms": round(statistics.median(render_ms), 2)}
+    if as_json:
+        emit_json(payload)
+        return
+    console = stdout()
+    for row in rows:
+        console.print(f"{row['scenario']:12} {row['steps']:3d} steps {row['seconds']:8.2f} s  "
+                      f"goal {row['goal_reached']}  agreement {row['perception_agreement']:.4f}", markup=False)
+    console.print(f"perception {payload['perception_ms_per_frame']} ms/frame at {payload['frame']} "
+                  f"(render {payload['render_ms']} ms of it; {payload['perception_cpu_ms_per_frame']} ms of CPU)",
+                  markup=False)
