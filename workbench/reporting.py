@@ -20,7 +20,7 @@ from workbench.evaluation import ACTION_HEADS, FLUENT_HEADS, Evaluation, evaluat
 from workbench.planning import ground_truth
 from workbench.theory import load_theory
 
-__all__ = ["VARIANTS", "PAPER_TABLE2", "VariantResult", "offline_report", "render_offline"]
+__all__ = ["VARIANTS", "PAPER_TABLE2", "VariantResult", "offline_report", "render_offline", "record_simulated"]
 
 #: (name, phi, baseline) in the order of the paper's Table 2.
 VARIANTS: tuple[tuple[str, str, bool], ...] = (
@@ -60,10 +60,12 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
 
     truth = ground_truth()
     variants: list[VariantResult] = []
+    segments = 0
     for name, phi, baseline in VARIANTS:
         if progress:
             progress(f"learning {name}")
         result = run_offline(data, phi=phi, baseline=baseline, out=runs)
+        segments = result.segments
         if progress:
             progress(f"evaluating {name}")
         started = time.perf_counter()
@@ -81,6 +83,7 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
         "version": __version__,
         "python": platform.python_version(),
         "data": [str(d) for d in data],
+        "segments": segments,
         "contexts": contexts,
         "seed": seed,
         "variants": variants,
@@ -93,17 +96,52 @@ def _cell(summary: dict[str, Any], key: str = "f1") -> str:
     return "–" if median is None else f"{median:.2f} ({iqr:.2f})"
 
 
-def render_offline(payload: dict[str, Any], command: str) -> str:
-    """The Markdown report."""
-    variants: list[VariantResult] = payload["variants"]
+def record_simulated(out: str | Path, executions: int, noise: float = 0.5, seed: int = 0,
+                     scenarios: Sequence[str] = ("full", "blue_red", "fail_test"),
+                     progress: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Record ``executions`` noisy executions of each scenario's ground-truth plan in the simulator."""
+    from sim.dataset import Job, record_dataset
+    from workbench.planning import plan
+    from workbench.scenarios import load_scenario
+
+    jobs = []
+    for name in scenarios:
+        scenario = load_scenario(name)
+        found = plan(scenario.state)
+        jobs.append(Job(scenario.name, tuple(scenario.state), tuple(found.actions),
+                        tuple(tuple(s) for s in found.states)))
+    manifest = record_dataset(jobs, executions, noise, seed, Path(out), progress=progress)
+    return {"out": str(out), "executions": executions, "noise": noise, "seed": seed,
+            "scenarios": list(scenarios), "traces": len(manifest["traces"]),
+            "segments": sum(t["segments"] for t in manifest["traces"])}
+
+
+def render_offline(payload: dict[str, Any], command: str, simulated: dict[str, Any] | None = None) -> str:
+    """The Markdown report (with a second Table 2 for a simulated dataset when given)."""
     lines = [
         MARKER,
-        "# Offline learning from the real dVRK recordings: our Table 2 beside the paper's",
+        "# Offline learning: our Table 2 beside the paper's",
         "",
         f"Generated on {payload['created']} by `{command}` (workbench {payload['version']}, Python "
-        f"{payload['python']}) from {len(payload['data'])} recording folder(s); {payload['contexts']} random legal "
-        f"contexts, seed {payload['seed']}. Rerun the command to regenerate every number below.",
+        f"{payload['python']}); {payload['contexts']} random legal contexts, seed {payload['seed']}. Rerun the "
+        "command to regenerate every number below.",
         "",
+        f"## Recordings in {', '.join(f'`{d}`' for d in payload['data'])} ({payload['segments']} segments)",
+        "",
+    ]
+    lines += _render_variants(payload)
+    if simulated is not None:
+        dataset = simulated["dataset"]
+        lines += ["", f"## Simulated dataset: {dataset['traces']} noisy executions ({dataset['executions']} of each of "
+                  f"{', '.join(dataset['scenarios'])}; noise {dataset['noise']}, seeds from {dataset['seed']}; "
+                  f"{dataset['segments']} segments), recorded by `wb sim` in `{dataset['out']}`", ""]
+        lines += _render_variants(simulated["report"])
+    return "\n".join(lines) + "\n"
+
+
+def _render_variants(payload: dict[str, Any]) -> list[str]:
+    variants: list[VariantResult] = payload["variants"]
+    lines = [
         "F1 compares, per context and per head, the ground actions feasible one step ahead under the learned theory "
         "with those under the ground truth (`asp/domain/peg_transfer`: preconditions + constraints); medians and IQRs "
         "are over the contexts in which at least one side has an action of that head (convention *skip*); the mean "
@@ -118,19 +156,19 @@ def render_offline(payload: dict[str, Any], command: str) -> str:
         lines.append(f"| {v.name} | {v.phi_accuracy:.3f} | {v.skip.mean_f1} | {v.agree.mean_f1} | "
                      f"{'–' if paper is None else paper} | {v.skip.effects_mean_f1} | {v.learn_seconds:.1f} | "
                      f"{v.eval_seconds:.1f} |")
-    lines += ["", "## Preconditions: F1 per head, median (IQR), convention skip", "",
+    lines += ["", "### Preconditions: F1 per head, median (IQR), convention skip", "",
               "| head | " + " | ".join(v.name for v in variants) + " |",
               "|---|" + "---|" * len(variants)]
     for head in ACTION_HEADS:
         lines.append(f"| `{head}` | " + " | ".join(_cell(v.skip.per_head[head]) for v in variants) + " |")
-    lines += ["", "## Effects: F1 per fluent (initiated and terminated merged), median (IQR)", "",
+    lines += ["", "### Effects: F1 per fluent (initiated and terminated merged), median (IQR)", "",
               "| fluent | " + " | ".join(v.name for v in variants) + " |",
               "|---|" + "---|" * len(variants)]
     for head in FLUENT_HEADS:
         lines.append(f"| `{head}` | " + " | ".join(_cell(v.skip.effects[head]) for v in variants) + " |")
     loose: Evaluation = payload["preconditions_only"]
     lines += [
-        "", "## Where our numbers differ from the paper's, and why", "",
+        "", "### Where our numbers differ from the paper's, and why", "",
         "1. **The ground truth is strict.** It encodes the task's constraints (no move to an occupied peg, extract "
         "before carrying, no move to a ring with a closed gripper, no release in mid-air, handover only to an open "
         "gripper). The ground truth's *own preconditions without its constraints* score a mean F1 of "
@@ -147,5 +185,5 @@ def render_offline(payload: dict[str, Any], command: str) -> str:
         "",
     ]
     for v in variants:
-        lines += [f"### {v.name}", "", f"Theory: `{v.theory}`", "", "```"] + v.rules + ["```", ""]
-    return "\n".join(lines) + "\n"
+        lines += [f"#### {v.name}", "", f"Theory: `{v.theory}`", "", "```"] + v.rules + ["```", ""]
+    return lines
