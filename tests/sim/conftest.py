@@ -2,7 +2,8 @@
 
 Plans come from the planner, except for ``full``: its shortest plan (34 actions) takes the planner
 minutes on two cores, so the test uses a fixed 34-action plan and checks it against the theory
-instead: every predicted state is the theory's successor (effects_of), and the goal holds at the end.
+instead: every action must be feasible under the ground truth, every predicted state is its successor,
+and the goal holds at the end.
 """
 
 from __future__ import annotations
@@ -31,12 +32,11 @@ class GroundTruth:
 
 
 def _theory_states(state: tuple[str, ...], actions: list[str]) -> tuple[tuple[str, ...], ...]:
-    from workbench.planning import effects_of, goal_holds
+    from workbench.planning import goal_holds, successor
 
     states = [tuple(sorted(state))]
     for action in actions:
-        initiated, terminated = effects_of(states[-1], action)
-        states.append(tuple(sorted((set(states[-1]) - set(terminated)) | set(initiated))))
+        states.append(tuple(sorted(successor(states[-1], action))))
     assert goal_holds(states[-1])
     return tuple(states)
 

@@ -202,18 +202,27 @@ def _grouped_json(rules: "list[TheoryRule]") -> dict[str, list[dict[str, object]
 def bench_offline_command(
     data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s).")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1)] = 2,
+    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random contexts of the evaluation.")] = 1000,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Seconds of `wb offline` for sem, kin, oracle and the baseline (into a temporary folder)."""
+    """Seconds of `wb offline` and of `wb eval` on its theory, for sem, kin, oracle and the baseline."""
+    from workbench.evaluation import evaluate
     from workbench.pipeline.offline import run_offline
+    from workbench.planning import ground_truth
+    from workbench.theory import load_theory
 
     dirs = _data_dirs(data)
     rows = []
+    truth = ground_truth()
     with tempfile.TemporaryDirectory(prefix="wb-bench-offline-") as scratch:
         for phi, baseline in (("sem", False), ("kin", False), ("oracle", False), ("sem", True)):
             started = time.perf_counter()
             result = run_offline(dirs, phi, baseline, scratch, workers=workers)
-            rows.append({"phi": phi, "baseline": baseline, "seconds": round(time.perf_counter() - started, 3),
+            learned = time.perf_counter()
+            evaluate(load_theory([result.theory]), truth, contexts)
+            done = time.perf_counter()
+            rows.append({"phi": phi, "baseline": baseline, "learn_seconds": round(learned - started, 3),
+                         "eval_seconds": round(done - learned, 3), "seconds": round(done - started, 3),
                          "phi_accuracy": round(result.phi_accuracy, 4)})
     if json_output:
         emit_json({"offline": rows})
@@ -221,11 +230,11 @@ def bench_offline_command(
     from rich.table import Table
 
     table = Table(title="wb bench offline")
-    for column in ("variant", "Φ accuracy", "seconds"):
+    for column in ("variant", "Φ accuracy", "learn s", "eval s", "total s"):
         table.add_column(column)
     for row in rows:
         table.add_row(f"{row['phi']}{' baseline' if row['baseline'] else ''}", f"{row['phi_accuracy']:.3f}",
-                      f"{row['seconds']:.2f}")
+                      f"{row['learn_seconds']:.2f}", f"{row['eval_seconds']:.2f}", f"{row['seconds']:.2f}")
     stdout().print(table)
 
 
