@@ -3,6 +3,14 @@
 The planner grounds ``base`` once, then for t = 1, 2, ... adds ``step(t)`` (the theory's rules and
 inertia at time t) and ``check(t)`` (the goal at the horizon, switched on by the external
 ``query(t)``), and solves; the first satisfiable horizon gives a shortest plan.
+
+Horizons that provably have no plan are not searched: once a solve call needs more than
+:data:`CONFLICT_LIMIT` conflicts, :func:`_explore` runs a breadth-first search over the states the
+theory itself reaches (the same compiled rules, evaluated by clingo's grounder, one BFS layer per
+grounding), with duplicate detection.  When layers 0..k hold no goal state, no plan is shorter than
+k+1 (an admissible lower bound, for any theory); the incremental search jumps there.  When the BFS
+reaches a goal state it also yields a witness plan, which the encoding checks first (as solve
+assumptions) at that horizon.  See docs/planning.md.
 """
 
 from __future__ import annotations
@@ -11,9 +19,11 @@ import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import clingo
 from clingo import ast
+from clingo.backend import Observer
 
 from workbench.domain import Domain, load_domain, state_program
 from workbench.errors import BadInputError, NoResultError
@@ -94,42 +104,275 @@ def _holds_at(model: clingo.Model, step: int) -> tuple[str, ...]:
 def plan(state: Iterable[str], theory: Theory | Iterable[str | Path] | None = None,
          max_steps: int = DEFAULT_MAX_STEPS, domain: Domain | None = None) -> Plan:
     """A shortest plan from ``state`` to the goal; :class:`NoResultError` if none within ``max_steps``."""
+    return _plan(state, theory, max_steps, domain)
+
+
+#: Conflicts one solve call may take before the planner computes the BFS lower bound (deterministic,
+#: so plans are reproducible); easy tasks never reach it and are solved exactly as by plain
+#: incremental solving.
+CONFLICT_LIMIT = 500
+
+
+def _plan(state: Iterable[str], theory: Theory | Iterable[str | Path] | None = None,
+          max_steps: int = DEFAULT_MAX_STEPS, domain: Domain | None = None,
+          explore_budget: int | None = None, conflict_limit: int | None = None) -> Plan:
+    """:func:`plan`, with the lower-bound search's knobs (for tests and benchmarks).
+
+    ``explore_budget``: states the BFS may generate (0: never run it: plain incremental solving);
+    ``conflict_limit``: conflicts a solve call may take before the BFS runs (0: before the first).
+    """
     if max_steps < 0:
         raise BadInputError(f"--max-steps must be >= 0, got {max_steps}")
     started = time.perf_counter()
     domain = domain or load_domain()
     theory = _theory(theory, domain)
     state = tuple(state)
+    budget = EXPLORE_BUDGET if explore_budget is None else explore_budget
+    limit = CONFLICT_LIMIT if conflict_limit is None else conflict_limit
     solver = _base_solver(domain, theory, state, ("sequential.lp", "goal_check.lp"))
     _add_statements(solver, compile_goal(domain))
+    # Only the plan and its states are read from a model (reading all atoms costs more than solving).
+    solver.add("#show occurs/2. #show holds/2.", origin="<plan>")
     solver.ground([("base", [])])
     control = solver.control
-    for step in range(max_steps + 1):
-        parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("check", [clingo.Number(step)])]
-        if step > 0:
-            parts.insert(0, ("step", [clingo.Number(step)]))
+    exploration: _Exploration | None = None if budget > 0 else _Exploration(0, None)
+    grounded = 0  # step(1..grounded) are grounded
+    step = 0
+    while step <= max_steps:
+        parts: list[tuple[str, Sequence[clingo.Symbol]]] = [
+            ("step", [clingo.Number(t)]) for t in range(grounded + 1, step + 1)]
+        parts.append(("check", [clingo.Number(step)]))
+        grounded = step
         solver.ground(parts)
         query = clingo.Function("query", [clingo.Number(step)])
         control.assign_external(query, True)
-        found: list[clingo.Model] = []
         actions: list[tuple[int, str]] = []
         states: list[tuple[str, ...]] = []
 
         def on_model(model: clingo.Model) -> bool:
             actions.clear()
             states.clear()
-            for symbol in model.symbols(atoms=True):
-                if symbol.match("occurs", 2):
-                    actions.append((symbol.arguments[1].number, str(symbol.arguments[0])))
-            states.extend(_holds_at(model, i) for i in range(step + 1))
-            found.append(model)
+            holds: list[list[str]] = [[] for _ in range(step + 1)]
+            for symbol in model.symbols(shown=True):
+                name, (term, time_) = symbol.name, symbol.arguments
+                if name == "occurs":
+                    actions.append((time_.number, str(term)))
+                elif name == "holds" and 0 <= time_.number <= step:
+                    holds[time_.number].append(str(term))
+            states.extend(tuple(sorted(h)) for h in holds)
             return False  # the first model of the shortest horizon is enough
 
-        result = solver.solve(on_model=on_model)
+        result = None
+        if exploration is None:
+            # Plain incremental solving while it is cheap.
+            _solve_limit(control, str(limit))
+            result = solver.solve(on_model=on_model)
+            _solve_limit(control, "umax,umax")
+            if result.unknown:
+                exploration = _explore(domain, theory, state, max_steps, budget)
+                if exploration.unsolvable:
+                    break
+                if exploration.bound > step:
+                    # No plan has fewer than `bound` actions: every horizon below it is skipped.
+                    control.release_external(query)
+                    step = exploration.bound
+                    continue
+                result = None
+        if result is None and exploration is not None and exploration.witness is not None \
+                and len(exploration.witness) == step:
+            # The BFS witness, checked by the encoding itself; should the encoding reject it, the
+            # horizon is searched in full below (the bound does not depend on the witness).
+            witness = [(clingo.Function("occurs", [clingo.parse_term(a), clingo.Number(i)]), True)
+                       for i, a in enumerate(exploration.witness, start=1)]
+            result = solver.solve(on_model=on_model, assumptions=witness)
+            if not result.satisfiable:
+                result = None
+        if result is None:
+            result = solver.solve(on_model=on_model)
         if result.satisfiable:
             return Plan([a for _, a in sorted(actions)], states, time.perf_counter() - started)
         control.release_external(query)
+        step += 1
     raise NoResultError(f"no plan reaches the goal within {max_steps} steps")
+
+
+def _solve_limit(control: clingo.Control, limit: str) -> None:
+    """clasp's --solve-limit for the next solve calls ("umax,umax": none)."""
+    solve_options: Any = control.configuration.solve
+    solve_options.solve_limit = limit
+
+
+# --- admissible lower bound: breadth-first search over the theory's states -------------------------
+
+#: At most this many distinct states are generated by the lower-bound search; past it the bound
+#: found so far (the last complete layer + 1) is used and the encoding searches the rest.
+EXPLORE_BUDGET = 5000
+
+
+@dataclass(frozen=True)
+class _Exploration:
+    bound: int  # every plan has at least this many actions
+    witness: list[str] | None  # a plan of exactly ``bound`` actions, when the search reached the goal
+    unsolvable: bool = False  # no plan of at most max_steps actions exists
+
+
+_STATE = "WB_S__"  # the state variable of the BFS rules (a name no theory uses)
+
+
+def _layer_program(domain: Domain, theory: Theory) -> list[ast.AST]:
+    """The theory's step(t) rules and the goal's check(t) rules as part ``explore(k)`` of
+    asp/planning/explore.lp: the same compiled rules, over the states ``state(k, S)`` of layer k."""
+    loc = ast.Location(ast.Position("<explore>", 1, 1), ast.Position("<explore>", 1, 1))
+    state = ast.Variable(loc, _STATE)
+
+    def literal(name: str, arguments: list[ast.AST]) -> ast.AST:
+        return ast.Literal(loc, ast.Sign.NoSign, ast.SymbolicAtom(ast.Function(loc, name, arguments, 0)))
+
+    statements: list[ast.AST] = [ast.Program(loc, "explore", [ast.Id(loc, "k")])]
+    timed = theory.timed_statements(state_variable=_STATE)[1:] + compile_goal(domain, state_variable=_STATE)[1:]
+    for statement in timed:
+        if statement.ast_type != ast.ASTType.Rule:
+            continue
+        body = [literal("state", [ast.Function(loc, "k", [], 0), state])] + list(statement.body)
+        head = statement.head
+        if (head.ast_type == ast.ASTType.Literal and head.atom.ast_type == ast.ASTType.SymbolicAtom
+                and head.atom.symbol.ast_type == ast.ASTType.Function
+                and head.atom.symbol.name in ("init_by", "term_by")):
+            body.append(literal("feasible", [head.atom.symbol.arguments[0], state]))
+        statements.append(statement.update(body=body))
+    return statements
+
+
+class _Output(Observer):
+    """Collects the atoms each grounding call outputs (facts only; the layer program is stratified)."""
+
+    def __init__(self) -> None:
+        self.atoms: list[str] = []
+        self.undetermined = False
+
+    def output_atom(self, symbol: clingo.Symbol, atom: int) -> None:
+        if atom != 0:
+            self.undetermined = True
+        self.atoms.append(str(symbol))
+
+
+# The transition semantics the BFS implements (next = initiated U (state - terminated)): exactly
+# these rules of transition.lp and the domain's inertia file.  Other rules there disable the BFS.
+_EVENT_CALCULUS = frozenset({
+    "holds(F,0) :- init(F).",
+    "initiated(F,t) :- occurs(A,t); init_by(A,F,t).",
+    "terminated(F,t) :- occurs(A,t); term_by(A,F,t).",
+    "holds(F,t) :- initiated(F,t).",
+    "holds(F,t) :- holds(F,(t-1)); not terminated(F,t).",
+})
+
+
+def _event_calculus(domain: Domain) -> bool:
+    """Whether the transition rules are exactly the event calculus that :func:`_explore` implements."""
+    rules: set[str] = set()
+
+    def collect(statement: ast.AST) -> None:
+        if statement.ast_type == ast.ASTType.Rule:
+            rules.add(str(statement))
+        elif statement.ast_type == ast.ASTType.Program and statement.name not in ("base", "step"):
+            rules.add(str(statement))  # an unknown part: not the planner's semantics
+
+    try:
+        ast.parse_files([str(domain.inertia_file), str(asp_path("planning", "transition.lp"))], collect)
+    except RuntimeError:
+        return False
+    return rules == _EVENT_CALCULUS
+
+
+def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: int,
+             budget: int) -> _Exploration:
+    """Breadth-first search from ``state`` with duplicate detection, over the theory's transitions.
+
+    Soundness: layer d holds every state reachable by exactly d actions and reached by no shorter
+    sequence (each distinct successor of layer d not seen before).  If layers 0..k hold no goal
+    state, every state reachable in at most k actions is in them, so no plan has at most k actions:
+    k+1 is a lower bound on the plan length.  Successors follow transition.lp and the event-calculus
+    inertia of the domain: next = initiated U (state minus terminated).
+    Any failure (budget, a non-stratified theory, a clingo error) just ends the search early; the
+    bound is then the last complete layer + 1, or 0.
+    """
+    if budget <= 0 or not _event_calculus(domain):
+        return _Exploration(0, None)
+    try:
+        initial = frozenset(str(clingo.parse_term(f)) for f in state)
+        control = clingo.Control(["--warn=none"])
+        control.load(str(domain.signature_file))
+        control.load(str(asp_path("planning", "explore.lp")))
+        with ast.ProgramBuilder(control) as builder:
+            for statement in _layer_program(domain, theory):
+                builder.add(statement)
+        control.ground([("base", [])])
+        output = _Output()
+        control.register_observer(output)
+    except RuntimeError:
+        return _Exploration(0, None)
+    parent: dict[frozenset[str], tuple[frozenset[str], str] | None] = {initial: None}
+    layer = [initial]
+    first = 0  # id of layer[0]; ids are global over all layers
+    for depth in range(max_steps + 1):
+        # Ground layer `depth`: feasibility, effects and the goal for each of its states.
+        facts: list[str] = []
+        for i, current in enumerate(layer, first):
+            facts.append(f"state({depth},{i}).")
+            facts.extend(f"holds({f},{i})." for f in current)
+        output.atoms.clear()
+        name = f"layer_{depth}"
+        try:
+            control.add(name, [], "\n".join(facts))
+            control.ground([(name, []), ("explore", [clingo.Number(depth)])])
+        except RuntimeError:
+            return _Exploration(depth, None)
+        if output.undetermined:
+            return _Exploration(depth, None)
+        feasible: list[list[str]] = [[] for _ in layer]
+        initiated: dict[int, list[str]] = {}
+        terminated: dict[int, list[str]] = {}
+        goal: int | None = None
+        for text in output.atoms:
+            if text.startswith("goal("):
+                index = int(text[5:-1]) - first
+                goal = index if goal is None else min(goal, index)
+                continue
+            head, _, tail = text.rpartition(",")
+            index = int(tail[:-1]) - first
+            if text.startswith("feasible("):
+                feasible[index].append(head[len("feasible("):])
+            elif text.startswith("init_by("):
+                initiated.setdefault(index, []).append(head[len("init_by("):])
+            elif text.startswith("term_by("):
+                terminated.setdefault(index, []).append(head[len("term_by("):])
+        if goal is not None:  # layers 0..depth-1 have no goal state: this is a shortest plan
+            actions: list[str] = []
+            node = parent[layer[goal]]
+            while node is not None:
+                actions.append(node[1])
+                node = parent[node[0]]
+            return _Exploration(depth, actions[::-1])
+        if depth == max_steps:
+            break
+        successors: list[frozenset[str]] = []
+        for index, current in enumerate(layer):
+            adds, dels = initiated.get(index, []), terminated.get(index, [])
+            for action in feasible[index]:
+                prefix = action + ","
+                added = {f[len(prefix):] for f in adds if f.startswith(prefix)}
+                removed = {f[len(prefix):] for f in dels if f.startswith(prefix)}
+                after = frozenset((current - removed) | added)
+                if after not in parent:
+                    parent[after] = (current, action)
+                    successors.append(after)
+        if not successors:  # every reachable state is seen and none satisfies the goal
+            return _Exploration(depth + 1, None, unsolvable=True)
+        if len(parent) > budget:
+            return _Exploration(depth + 1, None)
+        first += len(layer)
+        layer = successors
+    return _Exploration(max_steps + 1, None, unsolvable=True)
 
 
 def _one_step(domain: Domain, theory: Theory, state: Iterable[str],
@@ -164,7 +407,10 @@ def successor(state: Iterable[str], action: str, theory: Theory | Iterable[str |
     solver = _one_step(domain, theory, state, arguments=["1"])
     occurs = clingo.Function("occurs", [_parse_action(action, domain), clingo.Number(1)])
     after: list[tuple[str, ...]] = []
-    result = solver.solve(on_model=lambda m: after.append(_holds_at(m, 1)) and None, assumptions=[(occurs, True)])
+    def on_model(model: clingo.Model) -> None:
+        after.append(_holds_at(model, 1))
+
+    result = solver.solve(on_model=on_model, assumptions=[(occurs, True)])
     if not result.satisfiable:
         raise NoResultError(f"{action} is not feasible in this state under the theory")
     return after[0]
@@ -206,7 +452,10 @@ def goal_holds(state: Iterable[str], domain: Domain | None = None) -> bool:
     _add_statements(solver, compile_goal(domain))
     solver.ground([("base", []), ("check", [clingo.Number(0)])])
     reached: list[bool] = []
-    solver.solve(on_model=lambda m: reached.append(m.contains(clingo.Function("goal", [clingo.Number(0)]))) and None)
+    def on_model(model: clingo.Model) -> None:
+        reached.append(model.contains(clingo.Function("goal", [clingo.Number(0)])))
+
+    solver.solve(on_model=on_model)
     return bool(reached and reached[0])
 
 

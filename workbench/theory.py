@@ -15,7 +15,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from clingo import ast
+from clingo import Symbol, ast
 
 from workbench.domain import Domain, load_domain
 from workbench.errors import AspError, BadInputError, Position
@@ -48,15 +48,22 @@ class Theory:
     def by_role(self, role: str) -> list[TheoryRule]:
         return [r for r in self.rules if r.role == role]
 
-    def timed_statements(self, roles: Sequence[str] = _ROLES, alternative: bool = False) -> list[ast.AST]:
+    def timed_statements(self, roles: Sequence[str] = _ROLES, alternative: bool = False,
+                         state_variable: str | None = None) -> list[ast.AST]:
         """The ``#program step(t).`` statements for the selected roles.
 
         Every action's preconditions, constraints and effects are evaluated for ALL ground actions
         (``possible(A,t)``, ``blocked(A,t)``, ``init_by(A,F,t)``, ``term_by(A,F,t)``); the planner's
         encodings decide which action occurs.  With ``alternative`` the same rules are evaluated
         over the state ``alt(F,t)`` into ``alt_possible/2`` etc. (used by partial-order reduction).
+        With ``state_variable`` V, both ``t-1`` and ``t`` are the variable V: the rules are evaluated
+        over many states ``holds(F,V)`` at once (the planner's breadth-first lower bound).
         """
-        if alternative:
+        if state_variable is not None:
+            variable = state_variable
+            rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "holds", [f, ast.Variable(loc, variable)]),
+                                 time=lambda loc: ast.Variable(loc, variable))
+        elif alternative:
             rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "alt", [f, _t(loc)]), prefix="alt_")
         else:
             rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "holds", [f, _t_minus_1(loc)]))
@@ -79,7 +86,7 @@ def _t_minus_1(location: ast.Location) -> ast.AST:
                                ast.SymbolicTerm(location, _number(1)))
 
 
-def _number(value: int):  # type: ignore[no-untyped-def]
+def _number(value: int) -> Symbol:
     from clingo import Number
 
     return Number(value)
@@ -107,9 +114,11 @@ class _Rewriter(ast.Transformer):
     """
 
     def __init__(self, domain: Domain, state: Callable[[ast.AST, ast.Location], ast.AST],
-                 prefix: str = "", stamp_derived: bool = False) -> None:
+                 prefix: str = "", stamp_derived: bool = False,
+                 time: Callable[[ast.Location], ast.AST] | None = None) -> None:
         self.domain = domain
         self.state = state
+        self.time = time or _t
         self.prefix = prefix
         self.stamp_derived = stamp_derived  # goal files: other atoms get the time as last argument
         self.actions: list[ast.AST] = []
@@ -130,7 +139,7 @@ class _Rewriter(ast.Transformer):
             term = atom.symbol
             arguments = list(term.arguments) if term.ast_type == ast.ASTType.Function else []
             name = term.name if term.ast_type == ast.ASTType.Function else term.symbol.name
-            return _atom(loc, name, arguments + [_t(loc)])
+            return _atom(loc, name, arguments + [self.time(loc)])
         raise BadInputError(
             f"{sig[0]}/{sig[1]} is neither a fluent, an action nor a static predicate of the "
             f"{self.domain.name} domain", _position(loc))
@@ -143,18 +152,18 @@ class _Rewriter(ast.Transformer):
         head = statement.head
         positive = ast.Sign.NoSign
         if rule.role == "precondition":
-            head = ast.Literal(loc, positive, _atom(loc, self.prefix + "possible", [head.atom.symbol, _t(loc)]))
+            head = ast.Literal(loc, positive, _atom(loc, self.prefix + "possible", [head.atom.symbol, self.time(loc)]))
         elif rule.role == "constraint":
             if len({str(a) for a in self.actions}) != 1:
                 raise BadInputError("a constraint of a theory must mention exactly one action "
                                     "(one action happens per step)", rule.position, rule.text)
-            head = ast.Literal(loc, positive, _atom(loc, self.prefix + "blocked", [self.actions[0], _t(loc)]))
+            head = ast.Literal(loc, positive, _atom(loc, self.prefix + "blocked", [self.actions[0], self.time(loc)]))
         else:
             if len({str(a) for a in self.actions}) != 1:
                 raise BadInputError("an effect rule must mention exactly one action", rule.position, rule.text)
             name = "init_by" if head.atom.symbol.name == "initiated" else "term_by"
             fluent = head.atom.symbol.arguments[0]
-            head = ast.Literal(loc, positive, _atom(loc, self.prefix + name, [self.actions[0], fluent, _t(loc)]))
+            head = ast.Literal(loc, positive, _atom(loc, self.prefix + name, [self.actions[0], fluent, self.time(loc)]))
         return ast.Rule(loc, head, body)
 
 
@@ -248,10 +257,17 @@ def _parse(path: Path, callback: Callable[[ast.AST], None]) -> None:
         raise AspError("clingo could not parse the theory", Position(str(path))) from None
 
 
-def compile_goal(domain: Domain | None = None, files: Sequence[Path] | None = None) -> list[ast.AST]:
-    """The goal files as ``#program check(t).`` statements with every atom at time ``t``."""
+def compile_goal(domain: Domain | None = None, files: Sequence[Path] | None = None,
+                 state_variable: str | None = None) -> list[ast.AST]:
+    """The goal files as ``#program check(t).`` statements with every atom at time ``t``
+    (with ``state_variable`` V: at V, over many states ``holds(F,V)`` at once)."""
     domain = domain or load_domain()
-    rewriter = _Rewriter(domain, state=lambda f, loc: _atom(loc, "holds", [f, _t(loc)]), stamp_derived=True)
+
+    def time(loc: ast.Location) -> ast.AST:
+        return ast.Variable(loc, state_variable) if state_variable is not None else _t(loc)
+
+    rewriter = _Rewriter(domain, state=lambda f, loc: _atom(loc, "holds", [f, time(loc)]), stamp_derived=True,
+                         time=time)
     statements: list[ast.AST] = [ast.Program(_LOC, "check", [ast.Id(_LOC, "t")])]
     for path in files or [domain.goal_file]:
         collected: list[ast.AST] = []
