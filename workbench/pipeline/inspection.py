@@ -91,10 +91,21 @@ class TheoryRule:
 
 
 def rule_length(rule: str) -> int:
-    """Literals in the rule, head included (ILASP's length)."""
-    head, _, body = rule.rstrip(".").partition(":-")
-    literals = [b for b in _split_top(body)] if body.strip() else []
-    return (1 if head.strip() else 0) + len(literals)
+    """Literals in the rule, head included (ILASP's length), counted on clingo's parse."""
+    from clingo import ast
+
+    lengths: list[int] = []
+
+    def visit(statement: ast.AST) -> None:
+        if statement.ast_type == ast.ASTType.Rule:
+            headless = statement.head.ast_type == ast.ASTType.Literal and \
+                statement.head.atom.ast_type == ast.ASTType.BooleanConstant
+            lengths.append(len(statement.body) + (0 if headless else 1))
+
+    ast.parse_string(rule, visit)
+    if len(lengths) != 1:
+        raise BadInputError(f"expected one rule, got {len(lengths)}", None, rule)
+    return lengths[0]
 
 
 def _split_top(text: str) -> list[str]:
@@ -115,32 +126,32 @@ def _split_top(text: str) -> list[str]:
 
 
 def read_theory(path: str | Path) -> tuple[dict[str, str], list[TheoryRule]]:
-    """The header fields and the rules of a theory file, checked by clingo for syntax."""
+    """The header fields and the rules of a theory file, parsed and classified by clingo.
+
+    A rule's provenance is the ``%`` comment on the line where it ends (as ``wb offline`` writes
+    them), or, for a precondition, the header's ``task`` line for its action.
+    """
+    from workbench.theory import load_theory
+
     path = Path(path)
-    if not path.is_file():
-        raise BadInputError.missing_file(path, "theory file")
+    theory = load_theory([path])  # missing files, syntax errors and bad roles name file and line
     text = path.read_text(encoding="utf-8")
-    solver = Solver()
-    solver.add(text, origin=str(path))  # syntax errors come back with file and line
+    lines = text.splitlines()
     header = parse_header(text)
     rules: list[TheoryRule] = []
-    for number, raw in enumerate(text.splitlines(), start=1):
-        code, _, note = raw.partition("%")
-        code = code.strip()
-        if not code:
-            continue
-        if not code.endswith("."):
-            raise BadInputError("one rule per line expected (ending with '.')", Position(str(path), number), code)
-        head = code.split(":-", 1)[0].strip()
-        if head.startswith(("initiated(", "terminated(")):
-            role, group = "effect", head
-            provenance = note.strip()
-        elif not head:
-            role, group, provenance = "constraint", "constraint", note.strip()
+    for rule in theory.rules:
+        statement = rule.statement
+        end_line = statement.location.end.line
+        note = lines[end_line - 1].partition("%")[2].strip() if 0 < end_line <= len(lines) else ""
+        length = len(statement.body) + (0 if rule.role == "constraint" else 1)
+        if rule.role == "effect":
+            group, provenance = str(statement.head), note
+        elif rule.role == "constraint":
+            group, provenance = "constraint", note
         else:
-            role, group = "precondition", action_kind(head.replace(" ", ""))
-            provenance = header.get(f"task {group}", "")
-        rules.append(TheoryRule(code, group, role, rule_length(code), number, provenance))
+            group = action_kind(str(statement.head).replace(" ", ""))
+            provenance = note or header.get(f"task {group}", "")
+        rules.append(TheoryRule(rule.text, group, rule.role, length, rule.position.line or end_line, provenance))
     return header, rules
 
 
