@@ -7,6 +7,9 @@ ahead under the ground truth and under the learned theory are compared per head
 Effects are compared the same way over random (context, feasible action) pairs: the fluents an
 action adds or removes, initiated and terminated merged, per fluent.
 
+Actions are compared as ground atoms (``grasp(psm1,ring,red)``); ``per_head_arm`` also compares
+them by head and acting arm only, the granularity of the paper's ILASP heads (``action0(V1)``).
+
 Counting convention: a context where both sides are empty for a head says nothing about that head
 and is left out of its statistics; when one side is empty, the undefined precision (nothing
 predicted) or recall (nothing to find) counts as 0, and so does F1.
@@ -192,6 +195,13 @@ class Evaluation:
     contexts: int
     seed: int
     both_empty: str = "skip"
+    per_head_arm: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+    @property
+    def mean_f1_arm(self) -> float | None:
+        """Mean F1 when actions are compared by head and arm only (the paper's heads l_j(A))."""
+        medians = [s["f1"][0] for s in self.per_head_arm.values() if s["f1"][0] is not None]
+        return round(float(np.mean(medians)), 4) if medians else None
 
     @property
     def mean_f1(self) -> float | None:
@@ -206,7 +216,7 @@ class Evaluation:
     def as_dict(self) -> dict[str, object]:
         return {"per_head": self.per_head, "mean_f1": self.mean_f1, "effects": self.effects,
                 "effects_mean_f1": self.effects_mean_f1, "contexts": self.contexts, "seed": self.seed,
-                "both_empty": self.both_empty}
+                "both_empty": self.both_empty, "per_head_arm": self.per_head_arm, "mean_f1_arm": self.mean_f1_arm}
 
 
 def _by_head(atoms: Iterable[str], heads: Sequence[str], strip_sign: bool = False) -> dict[str, set[str]]:
@@ -227,10 +237,12 @@ def evaluate(learned: Theory, truth: Theory, contexts: int = 1000, seed: int = 0
     true_feasible = batch_feasible(truth, states)
     learned_feasible = batch_feasible(learned, states)
     per_head = {h: Scores(both_empty) for h in ACTION_HEADS}
+    per_arm = {h: Scores(both_empty) for h in ACTION_HEADS}
     for t, p in zip(true_feasible, learned_feasible):
         t_by, p_by = _by_head(t, ACTION_HEADS), _by_head(p, ACTION_HEADS)
         for head in ACTION_HEADS:
             per_head[head].add(t_by[head], p_by[head])
+            per_arm[head].add({_arm(a) for a in t_by[head]}, {_arm(a) for a in p_by[head]})
     rng = random.Random(seed + 1)
     pairs = [(s, rng.choice(sorted(f))) for s, f in zip(states, true_feasible) if f]
     pair_states = [s for s, _ in pairs]
@@ -244,4 +256,10 @@ def evaluate(learned: Theory, truth: Theory, contexts: int = 1000, seed: int = 0
             for head in FLUENT_HEADS:
                 effects[head].add(t_by[head], p_by[head])
     return Evaluation({h: s.summary() for h, s in per_head.items()},
-                      {h: s.summary() for h, s in effects.items()}, contexts, seed, both_empty)
+                      {h: s.summary() for h, s in effects.items()}, contexts, seed, both_empty,
+                      {h: s.summary() for h, s in per_arm.items()})
+
+
+def _arm(action: str) -> str:
+    """The acting arm of a ground action (its first argument)."""
+    return str(clingo.parse_term(action).arguments[0])

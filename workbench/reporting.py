@@ -148,12 +148,12 @@ def _render_variants(payload: dict[str, Any]) -> list[str]:
         "F1 is the mean of the per-head medians. The *agree* column counts contexts where both sides are empty as "
         "perfect matches instead.",
         "",
-        "| variant | Φ accuracy | mean F1 (ours, skip) | mean F1 (ours, agree) | mean F1 (paper) | effects mean F1 | learning s | evaluation s |",
-        "|---|---|---|---|---|---|---|---|",
+        "| variant | Φ accuracy | mean F1 (ours, skip) | mean F1 (ours, agree) | mean F1 by head and arm (skip) | mean F1 (paper) | effects mean F1 | learning s | evaluation s |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for v in variants:
         paper = PAPER_TABLE2.get(v.name)
-        lines.append(f"| {v.name} | {v.phi_accuracy:.3f} | {v.skip.mean_f1} | {v.agree.mean_f1} | "
+        lines.append(f"| {v.name} | {v.phi_accuracy:.3f} | {v.skip.mean_f1} | {v.agree.mean_f1} | {v.skip.mean_f1_arm} | "
                      f"{'–' if paper is None else paper} | {v.skip.effects_mean_f1} | {v.learn_seconds:.1f} | "
                      f"{v.eval_seconds:.1f} |")
     lines += ["", "### Preconditions: F1 per head, median (IQR), convention skip", "",
@@ -177,10 +177,13 @@ def _render_variants(payload: dict[str, Any]) -> list[str]:
         + "): a learned rule that misses a constraint loses most of its F1 on the random legal contexts, many "
         "of which (a ring still on a peg, a closed gripper at a ring, an occupied target peg) never occur in "
         "the 69 recorded segments the theory is learned from.",
-        "2. **The convention for empty sets matters.** Counting contexts where both sides are empty as matches "
+        "2. **Ground actions, not arms.** The paper's ILASP heads name only the arm (`action0(V1)`); ours are "
+        "ground actions (`move(V1,ring,V2)`), as the planner needs. Comparing only head and arm (column *by head and "
+        "arm*) is the paper's granularity; a rule that picks the wrong ring or peg still counts there.",
+        "3. **The convention for empty sets matters.** Counting contexts where both sides are empty as matches "
         "(column *agree*) raises every variant, because most heads are infeasible in most contexts; the paper does "
         "not say which convention it used.",
-        "3. **What the recordings can teach.** Each task's examples come only from the recorded contexts; a "
+        "4. **What the recordings can teach.** Each task's examples come only from the recorded contexts; a "
         "constraint is learned only where some recorded context violates it. The rules learned per variant:",
         "",
     ]

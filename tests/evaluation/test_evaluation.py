@@ -107,6 +107,7 @@ def test_head_of() -> None:
 def test_the_ground_truth_scores_perfectly_against_itself() -> None:
     result = evaluate(ground_truth(variant="ext"), ground_truth(), contexts=150, seed=3)
     assert result.mean_f1 == 1.0
+    assert result.mean_f1_arm == 1.0
     assert result.effects_mean_f1 == 1.0
 
 
