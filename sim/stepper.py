@@ -1,0 +1,54 @@
+"""A step-wise handle on the simulator for supervised execution: one action at a time, then a look.
+
+``sim.run.execute_plan`` runs a whole plan; the refinement loop instead decides each next action
+after the expert's answer, so it keeps the scene open, executes single actions and perceives the
+fluents (camera grounding) after each one.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import numpy as np
+
+from sim.actions import Executor
+from sim.camera import Camera
+from sim.run import PHYSICS_HZ, goal_reached, observe
+from sim.scene import Scene
+
+__all__ = ["Stepper"]
+
+
+class Stepper:
+    """An open scene laid out from ``state``; :meth:`execute` runs one action and returns the percept."""
+
+    def __init__(self, state: Iterable[str], noise: float = 0.0, seed: int = 0,
+                 physics_hz: int = PHYSICS_HZ, camera: Camera | None = None) -> None:
+        self.camera = camera or Camera()
+        self.scene = Scene(physics_hz)
+        try:
+            self.scene.set_state(state)
+            self.executor = Executor(self.scene, noise, np.random.default_rng(seed))
+        except BaseException:
+            self.scene.close()
+            raise
+
+    def perceive(self) -> tuple[str, ...]:
+        """The fluents the camera grounding (and the arms' kinematics) report now, sorted."""
+        return tuple(sorted(observe(self.scene, self.camera).camera))
+
+    def execute(self, action: str) -> tuple[str, ...]:
+        self.executor.execute(action)
+        return self.perceive()
+
+    def goal_reached(self) -> bool:
+        return goal_reached(self.scene)
+
+    def close(self) -> None:
+        self.scene.close()
+
+    def __enter__(self) -> "Stepper":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

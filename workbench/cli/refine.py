@@ -1,0 +1,122 @@
+"""``wb refine``: online supervised refinement with an expert in the loop (docs/refinement.md)."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Annotated, Any, Optional
+
+import typer
+
+from workbench.cli.app import app
+from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+from workbench.cli.report import report_app
+
+__all__ = ["refine_command", "refine_report_command"]
+
+
+@app.command("refine")
+@cli_errors
+def refine_command(
+    scenario: Annotated[Optional[str], typer.Option("--scenario", help="One scenario (name or number).")] = None,
+    scenarios: Annotated[Optional[list[str]], typer.Option(
+        "--scenarios", help="Several scenarios in order: --scenarios 1 2 3.")] = None,
+    more: Annotated[Optional[list[str]], typer.Argument(hidden=True)] = None,
+    expert: Annotated[Optional[str], typer.Option(
+        "--expert", help="human (the terminal, the default) or oracle (the ground truth).")] = None,
+    theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False,
+                                                   help="Starting theory (default: newest runs/offline/*-sem).")] = None,
+    backend: Annotated[str, typer.Option("--backend", help="sim (pybullet + camera) or symbolic.")] = "sim",
+    session: Annotated[Optional[Path], typer.Option("--session", file_okay=False,
+                                                    help="Session folder (default sessions/NNN).")] = None,
+    resume: Annotated[Optional[Path], typer.Option("--resume", file_okay=False,
+                                                   help="Continue an interrupted session folder.")] = None,
+    max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
+    json_: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
+) -> None:
+    """Plan, ask the expert before each action, learn from every forbidden one (paper section 3.2)."""
+    from workbench.errors import BadInputError
+    from workbench.refinement.run import EXPERTS, resume_session, start_session
+    from workbench.refinement.summary import summarize
+
+    if expert is not None and expert not in EXPERTS:
+        raise BadInputError(f"unknown expert {expert!r} (choose one of {', '.join(EXPERTS)})")
+    names = ([scenario] if scenario else []) + list(scenarios or []) + list(more or [])
+    if more and not scenarios:
+        raise BadInputError(f"unexpected arguments {' '.join(more)} (several scenarios: --scenarios 1 2 3)")
+    console = stderr()
+    if resume is not None:
+        if names or theory is not None or session is not None:
+            raise BadInputError("--resume continues a session as configured: no --scenario, --theory or --session")
+        with console.status("resuming") as status:
+            result = resume_session(resume, expert, progress=lambda m: status.update(m))
+    else:
+        if not names:
+            raise BadInputError("name a scenario: --scenario 2, or --scenarios 1 2 3")
+        if expert in (None, "human"):
+            result = start_session(names, "human", backend, theory, session, Path.cwd(), max_actions,
+                                   progress=lambda m: console.print(f"[dim]{m}[/dim]"))
+        else:
+            with console.status("refining") as status:
+                result = start_session(names, expert, backend, theory, session, Path.cwd(), max_actions,
+                                       progress=lambda m: status.update(m))
+    with console.status("evaluating F1 before and after (1000 contexts)"):
+        payload = summarize(result)
+    if json_:
+        emit_json(payload)
+        return
+    _print(payload)
+
+
+def _print(payload: dict[str, Any]) -> None:
+    from rich.table import Table
+
+    table = Table(title=f"wb refine — session {payload['session']}")
+    for column in ("scenario", "actions", "goal", "forbidden", "expert choices"):
+        table.add_column(column)
+    for row in payload["scenarios"]:
+        table.add_row(row["scenario"], str(row["actions"]), "yes" if row["goal_reached"] else "NO",
+                      str(row["forbidden"]), str(row["expert_choices"]))
+    out = stdout()
+    out.print(table)
+    spread = payload["relearn_spread"]
+    median, iqr = spread["median"], spread["iqr"]
+    timing = f"median {median:.2f} s (IQR {iqr:.2f} s)" if median is not None else "no learner call"
+    out.print(f"learner calls: {payload['relearn_calls']}, {timing}; "
+              f"mean F1 {payload['f1_before']} -> {payload['f1_after']}")
+    out.print(f"final theory: {payload['final_theory']}")
+
+
+@report_app.command("refine")
+@cli_errors
+def refine_report_command(
+    backend: Annotated[str, typer.Option("--backend", help="sim (pybullet + camera) or symbolic.")] = "sim",
+    theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False,
+                                                   help="Starting theory (default: newest runs/offline/*-sem).")] = None,
+    out: Annotated[Path, typer.Option("--out", dir_okay=False, help="The Markdown report.")] = Path("docs/results/refine.md"),
+    json_: Annotated[bool, typer.Option("--json")] = False,
+) -> None:
+    """Table 3: the oracle over scenarios 1, 2, 3 from the offline A_sem theory; writes Markdown."""
+    from workbench.errors import BadInputError, Position
+    from workbench.io import write_text_atomic
+    from workbench.refinement.report import MARKER, render_refine
+    from workbench.refinement.run import start_session
+    from workbench.refinement.summary import summarize
+
+    if out.exists() and MARKER not in out.read_text(encoding="utf-8", errors="replace"):
+        raise BadInputError("refusing to overwrite a file that is not a generated report", Position(str(out)))
+    console = stderr()
+    with console.status("refining scenarios 1, 2, 3 with the oracle") as status:
+        result = start_session(["1", "2", "3"], "oracle", backend, theory, None, Path.cwd(),
+                               progress=lambda m: status.update(m))
+        status.update("evaluating F1 before and after (1000 contexts)")
+        payload = summarize(result)
+    for key in ("origin_theory", "start_theory", "final_theory", "session"):  # the report names paths as run from here
+        payload[key] = os.path.relpath(payload[key])
+    command = "wb report refine" + (f" --backend {backend}" if backend != "sim" else "") + \
+        (f" --theory {theory}" if theory is not None else "")
+    write_text_atomic(out, render_refine(payload, command, backend), overwrite=True)
+    if json_:
+        emit_json({**payload, "report": str(out)})
+    else:
+        stdout().print(f"wrote {out}")

@@ -1,0 +1,112 @@
+"""Where the approved actions are executed and the next context C_{t+1} perceived.
+
+``sim`` (default): the pybullet scene with camera perception (``sim.stepper``); ``symbolic``:
+transitions by the ground-truth ``successor`` (fast, for tests). A backend only ever receives
+actions the loop has checked against the forbidden pairs, and
+``can_execute`` lets the loop refuse an expert's alternative the world cannot do (asking again)
+before it becomes an example.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any, Protocol
+
+from workbench.errors import BadInputError, NoResultError
+from workbench.planning import feasible_actions, ground_truth, successor
+from workbench.theory import Theory
+
+__all__ = ["Backend", "SymbolicBackend", "SimBackend", "make_backend", "BACKENDS", "InfeasibleActionError"]
+
+BACKENDS = ("sim", "symbolic")
+
+
+class InfeasibleActionError(NoResultError):
+    """The world cannot do the action (the expert named an action the ground truth does not allow)."""
+
+
+class Backend(Protocol):
+    name: str
+
+    def reset(self, state: Sequence[str]) -> tuple[str, ...]:
+        """Lay out a scenario; the perceived initial context."""
+
+    def execute(self, action: str) -> tuple[str, ...]:
+        """Execute one action; the perceived next context."""
+
+    def can_execute(self, state: Sequence[str], action: str) -> bool:
+        """Whether the world can do ``action`` in ``state`` (an expert may name one it cannot)."""
+
+    def close(self) -> None:
+        """Release the world."""
+
+
+class SymbolicBackend:
+    """Transitions by the ground-truth theory."""
+
+    name = "symbolic"
+
+    def __init__(self) -> None:
+        self.truth = ground_truth()
+        self.state: tuple[str, ...] = ()
+
+    def reset(self, state: Sequence[str]) -> tuple[str, ...]:
+        self.state = tuple(sorted(state))
+        return self.state
+
+    def execute(self, action: str) -> tuple[str, ...]:
+        try:
+            self.state = tuple(sorted(successor(self.state, action, self.truth)))
+        except NoResultError:
+            raise InfeasibleActionError(f"{action} cannot be executed in this state") from None
+        return self.state
+
+    def can_execute(self, state: Sequence[str], action: str) -> bool:
+        return action in feasible_actions(state, self.truth)
+
+    def close(self) -> None:
+        self.state = ()
+
+
+class SimBackend:
+    """The pybullet simulation, perceived by the camera after every action."""
+
+    name = "sim"
+
+    def __init__(self, noise: float = 0.0, seed: int = 0) -> None:
+        self.noise = noise
+        self.seed = seed
+        self.stepper: Any = None
+        self.truth: Theory | None = None
+
+    def reset(self, state: Sequence[str]) -> tuple[str, ...]:
+        from sim.stepper import Stepper  # pybullet only when the simulator is used
+
+        self.close()
+        self.stepper = Stepper(state, self.noise, self.seed)
+        return tuple(self.stepper.perceive())
+
+    def can_execute(self, state: Sequence[str], action: str) -> bool:
+        # The physical primitives are defined for the actions the world allows; one it does not
+        # (grasping nothing, carrying a ring that is on a peg) is refused rather than played out.
+        if self.truth is None:
+            self.truth = ground_truth()
+        return action in feasible_actions(state, self.truth)
+
+    def execute(self, action: str) -> tuple[str, ...]:
+        if self.stepper is None:
+            raise BadInputError("the simulator has no scene (reset it first)")
+        return tuple(self.stepper.execute(action))
+
+    def close(self) -> None:
+        if self.stepper is not None:
+            self.stepper.close()
+            self.stepper = None
+
+
+def make_backend(name: str) -> Backend:
+    if name == "symbolic":
+        return SymbolicBackend()
+    if name == "sim":
+        return SimBackend()
+    raise BadInputError(f"unknown backend {name!r} (choose one of {', '.join(BACKENDS)})")

@@ -1,0 +1,151 @@
+"""Experts who approve or forbid each proposed action and name an alternative.
+
+* :class:`OracleExpert` answers from the ground truth: it approves an action when the ground truth
+  allows it AND the goal stays reachable (a ground-truth plan exists from the successor); its
+  alternative is the first action of a ground-truth plan from the current state. Reproducible.
+* :class:`HumanExpert` asks a person at the terminal (Rich panels; see ``terminal.py``).
+* :class:`ScriptedExpert` answers from a list (a test double at the terminal's edge).
+* :class:`LoggedExpert` puts the session log between the loop and an expert: every live answer is
+  appended (fsync'ed) before the loop sees it, and a resumed session is first answered from the log.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from typing import Any, Protocol
+
+from workbench.errors import BadInputError, NoResultError, WorkbenchError
+from workbench.planning import feasible_actions, ground_truth, goal_holds, plan, successor
+from workbench.theory import Theory
+
+__all__ = ["Expert", "OracleExpert", "ScriptedExpert", "LoggedExpert", "ReplayDivergedError"]
+
+
+class Expert(Protocol):
+    """What the loop asks an expert."""
+
+    name: str
+
+    def review(self, state: Sequence[str], action: str, rules: Sequence[str]) -> bool:
+        """True to approve ``action`` in ``state``; ``rules`` are the learned rules that allowed it."""
+
+    def alternative(self, state: Sequence[str], forbidden: set[str], reason: str) -> str:
+        """The action to execute instead (``reason``: ``forbidden`` or ``no_plan``)."""
+
+
+class OracleExpert:
+    """Answers from the ground-truth theory (shortest-plan reachability of the goal)."""
+
+    name = "oracle"
+
+    def __init__(self, truth: Theory | None = None) -> None:
+        self.truth = truth or ground_truth()
+        self._reachable: dict[frozenset[str], bool] = {}
+        self._first: dict[frozenset[str], str | None] = {}
+
+    def goal_reachable(self, state: Iterable[str]) -> bool:
+        key = frozenset(state)
+        if key not in self._reachable:
+            if goal_holds(key):
+                self._reachable[key] = True
+            else:
+                try:
+                    self._reachable[key] = bool(plan(sorted(key), self.truth).actions)
+                except NoResultError:
+                    self._reachable[key] = False
+        return self._reachable[key]
+
+    def review(self, state: Sequence[str], action: str, rules: Sequence[str]) -> bool:
+        if action not in feasible_actions(state, self.truth):
+            return False
+        return self.goal_reachable(successor(state, action, self.truth))
+
+    def alternative(self, state: Sequence[str], forbidden: set[str], reason: str) -> str:
+        key = frozenset(state)
+        if key not in self._first:
+            try:
+                actions = plan(sorted(key), self.truth).actions
+            except NoResultError:
+                actions = []
+            self._first[key] = actions[0] if actions else None
+        first = self._first[key]
+        if first is None or first in forbidden:
+            raise NoResultError("the oracle knows no action that keeps the goal reachable here")
+        return first
+
+
+class ScriptedExpert:
+    """Answers from a script: ``"approve"``, ``"forbid"`` or, for an alternative, the action."""
+
+    name = "scripted"
+
+    def __init__(self, answers: Iterable[str], fallback: Expert | None = None) -> None:
+        self.answers = list(answers)
+        self.fallback = fallback
+
+    def _next(self) -> str | None:
+        return self.answers.pop(0) if self.answers else None
+
+    def review(self, state: Sequence[str], action: str, rules: Sequence[str]) -> bool:
+        answer = self._next()
+        if answer is None:
+            if self.fallback is None:
+                raise BadInputError("the script has no answer left")
+            return self.fallback.review(state, action, rules)
+        if answer not in ("approve", "forbid"):
+            raise BadInputError(f"expected approve or forbid in the script, got {answer!r}")
+        return answer == "approve"
+
+    def alternative(self, state: Sequence[str], forbidden: set[str], reason: str) -> str:
+        answer = self._next()
+        if answer is None:
+            if self.fallback is None:
+                raise BadInputError("the script has no answer left")
+            return self.fallback.alternative(state, forbidden, reason)
+        return answer
+
+
+class ReplayDivergedError(WorkbenchError):
+    """A resumed session asked a question the log did not record at that place."""
+
+
+class LoggedExpert:
+    """The session log in front of an expert: replay logged answers, log live ones first."""
+
+    def __init__(self, live: Expert, append: Callable[[dict[str, Any]], None],
+                 logged: Sequence[dict[str, Any]] = ()) -> None:
+        self.live = live
+        self.name = live.name
+        self.append = append
+        self.pending = [dict(e) for e in logged]
+        self.replayed = 0
+        self.context: dict[str, Any] = {}
+
+    def _replay(self, question: str, state: Sequence[str], action: str | None) -> dict[str, Any] | None:
+        if not self.pending:
+            return None
+        entry = self.pending.pop(0)
+        if entry.get("question") != question or entry.get("state") != sorted(state) or \
+                (action is not None and entry.get("action") != action):
+            raise ReplayDivergedError(f"the resumed session asked {question} of {action or 'an action'} "
+                                      f"where the log has {entry.get('question')} of {entry.get('action')}")
+        self.replayed += 1
+        return entry
+
+    def review(self, state: Sequence[str], action: str, rules: Sequence[str]) -> bool:
+        entry = self._replay("review", state, action)
+        if entry is not None:
+            return bool(entry["answer"])
+        answer = self.live.review(state, action, rules)
+        self.append({"type": "answer", "question": "review", "state": sorted(state), "action": action,
+                     "answer": answer, "expert": self.name, **self.context})
+        return answer
+
+    def alternative(self, state: Sequence[str], forbidden: set[str], reason: str) -> str:
+        entry = self._replay("alternative", state, None)
+        if entry is not None:
+            return str(entry["answer"])
+        answer = self.live.alternative(state, forbidden, reason)
+        self.append({"type": "answer", "question": "alternative", "state": sorted(state), "reason": reason,
+                     "answer": answer, "expert": self.name, **self.context})
+        return answer

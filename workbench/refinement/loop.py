@@ -1,0 +1,280 @@
+"""The online refinement loop (section 3.2): plan, ask the expert before each action, learn from no.
+
+Per scenario: perceive C_t, plan with the current theory X_a ∪ I ∪ E plus the forbidden pairs
+(``workbench.planning.plan``: preconditions become choices, one action a step), and execute the plan
+first-in-first-out. Before each action a_1 the expert approves it (a ``#pos``) or forbids it (a
+``#neg``, then the expert's alternative a_u, a ``#pos`` of its label). The executed a* and the next
+perceived context C_{t+1} give one effect example per changed fluent. After a forbidden action the
+labels of a_1 and a_u are relearned (one learner call each), the effects of the changed fluents
+updated, the theory written as a new version, and the loop replans; it also replans when the
+perceived C_{t+1} differs from the plan's prediction. With no plan under the current theory the
+expert names the action (a ``#pos``, counted as ``expert_choices``).
+
+Determinism makes resuming exact: given the same answers the loop produces the same examples, so a
+resumed session replays the logged answers (``LoggedExpert``) and the logged relearning outcomes.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from workbench.domain import load_domain
+from workbench.errors import NoResultError, WorkbenchError
+from workbench.learner import Example, SpaceRule, write_task
+from workbench.planning import goal_holds, plan
+from workbench.refinement.backends import Backend
+from workbench.refinement.examples import (EffectExample, alternative_example, approved_example,
+                                           effect_examples, forbidden_example, label_of)
+from workbench.refinement.experts import Expert, LoggedExpert
+from workbench.refinement.explain import rules_allowing
+from workbench.refinement.relearning import Knowledge, relearn_label, update_effects
+from workbench.refinement.safety import ForbiddenPairs
+from workbench.refinement.session import Session
+from workbench.scenarios import load_scenario
+
+__all__ = ["ScenarioOutcome", "SessionResult", "RefinementLoop", "SafetyError"]
+
+
+#: How often the expert is asked for an alternative before the session stops.
+ALTERNATIVE_ATTEMPTS = 5
+
+
+class SafetyError(WorkbenchError):
+    """A forbidden (context, action) pair was about to be executed (never allowed through)."""
+
+
+@dataclass
+class ScenarioOutcome:
+    scenario: str
+    actions: list[str] = field(default_factory=list)
+    goal_reached: bool = False
+    forbidden: int = 0
+    expert_choices: int = 0
+    replans: int = 0
+
+
+@dataclass
+class SessionResult:
+    outcomes: list[ScenarioOutcome]
+    relearn_seconds: list[float]
+    relearn_calls: int
+    effect_rules_added: int
+    start_theory: Path
+    final_theory: Path
+    session: Path
+    replayed_answers: int
+    origin_theory: Path
+
+    @property
+    def actions(self) -> int:
+        return sum(len(o.actions) for o in self.outcomes)
+
+
+class RefinementLoop:
+    """One session's loop over its scenarios (see the module docstring)."""
+
+    def __init__(self, session: Session, expert: Expert, backend: Backend,
+                 progress: Callable[[str], None] | None = None) -> None:
+        self.session = session
+        self.backend = backend
+        self.progress = progress or (lambda message: None)
+        self.domain = load_domain()
+        entries = session.entries()
+        self.expert = LoggedExpert(expert, session.append,
+                                   [e for e in entries if e.get("type") == "answer"])
+        self.logged_relearns = [e for e in entries if e.get("type") == "relearn"]
+        config = session.config
+        self.offline_run = Path(config.offline_run) if config.offline_run else None
+        self.start_theory = session.folder / "theory-001.lp"
+        if not self.start_theory.is_file():
+            shutil.copyfile(config.theory, self.start_theory)
+        self.theory = self.start_theory
+        self.knowledge = Knowledge.from_file(self.theory)
+        self.forbidden = ForbiddenPairs()
+        self.forbidden_file: Path | None = None
+        self.online: dict[str, list[Example]] = {}
+        self.effects: list[EffectExample] = []
+        self.relearns = 0
+        self.relearn_seconds: list[float] = []
+        self.effect_rules_added = 0
+        self.counter = 0
+        self.spaces: dict[str, tuple[SpaceRule, ...]] = {}
+
+    # -- bookkeeping ----------------------------------------------------------------------------
+    def _next_id(self, prefix: str) -> str:
+        self.counter += 1
+        return f"{prefix}{self.counter}"
+
+    def _example(self, scenario: str, example: Example, label: str) -> None:
+        self.session.record_example(scenario, label, example)
+        if not label.startswith("effect:"):
+            self.online.setdefault(label, []).append(example)
+
+    def _theory_files(self) -> list[Path]:
+        return [self.theory] + ([self.forbidden_file] if self.forbidden_file is not None else [])
+
+    def _forbid(self, state: Sequence[str], action: str) -> None:
+        self.forbidden.add(state, action)
+        text = self.forbidden.program(self.domain)
+        path = self.session.folder / f"forbidden-{len(self.forbidden):03d}.lp"
+        if not path.exists():
+            _write_new(path, text)
+        elif path.read_text(encoding="utf-8") != text:  # torn by a killed run: keep it, write the next
+            path = self.session.new_file("forbidden", ".lp", text)
+        self.forbidden_file = path
+
+    # -- relearning -----------------------------------------------------------------------------
+    def _relearn(self, scenario: str, kinds: Sequence[str], changed: Sequence[EffectExample], why: str) -> None:
+        index = self.relearns
+        self.relearns += 1
+        if index < len(self.logged_relearns):
+            entry = self.logged_relearns[index]
+            self.knowledge = Knowledge.from_dict(entry["knowledge"])
+            self.theory = self.session.folder / entry["theory"]
+            self.relearn_seconds.extend(call["seconds"] for call in entry["calls"])
+            self.effect_rules_added += len(entry["effects_added"])
+            return
+        calls: list[dict[str, Any]] = []
+        for kind in kinds:
+            self.progress(f"{scenario}: relearning {kind}")
+            task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.spaces)
+            task_path = self.session.new_file(kind, ".las", write_task(task), under="tasks")
+            if result.status == "optimal":
+                self.knowledge.preconditions[kind] = [r.replace("; ", ", ") for r in result.hypothesis]
+            calls.append({"kind": kind, "status": result.status, "seconds": result.seconds, "cost": result.cost,
+                          "hypothesis": result.hypothesis, "task": str(task_path.relative_to(self.session.folder))})
+            self.relearn_seconds.append(result.seconds)
+        header = [f"Refined task knowledge (wb refine), version after relearning call {index + 1}",
+                  f"session: {self.session.folder}", f"starting theory: {self.session.config.theory}",
+                  f"relearned: {', '.join(kinds)} after {why} in {scenario}"]
+        with tempfile.TemporaryDirectory(prefix="wb-refine-") as scratch:
+            staged = Path(scratch) / "staged.lp"
+            staged.write_text(self.knowledge.text(header), encoding="utf-8")
+            added = update_effects(self.knowledge, staged, self.effects, changed)
+        self.effect_rules_added += len(added)
+        self.theory = self.session.new_file("theory", ".lp", self.knowledge.text(
+            header + [f"effect rules added: {len(added)}"]))
+        self.session.append({"type": "relearn", "index": index, "scenario": scenario, "kinds": list(kinds), "why": why,
+                             "calls": calls, "effects_added": added,
+                             "theory": self.theory.name, "knowledge": self.knowledge.as_dict()})
+
+    # -- the loop -------------------------------------------------------------------------------
+    def _execute(self, state: tuple[str, ...], action: str) -> tuple[str, ...]:
+        if self.forbidden.forbids(state, action):
+            raise SafetyError(f"{action} was forbidden in this context; it is never executed")
+        return tuple(sorted(self.backend.execute(action)))
+
+    def _alternative(self, state: tuple[str, ...], reason: str) -> str:
+        """The expert's action, re-asked while it is forbidden here or one the world cannot do.
+
+        Refused answers are logged like any other (so a resumed session replays the same questions)
+        but become no example; they are passed back as refused so a person sees them marked.
+        """
+        refused = set(self.forbidden.in_state(state))
+        for _attempt in range(ALTERNATIVE_ATTEMPTS):
+            action = self.expert.alternative(state, refused, reason)
+            label_of(action)
+            if action not in refused and self.backend.can_execute(state, action):
+                return action
+            self.progress(f"refused {action}: forbidden here or not executable")
+            refused.add(action)
+        raise SafetyError(f"the expert named {ALTERNATIVE_ATTEMPTS} actions that are forbidden here or "
+                          "cannot be executed")
+
+    def _effects(self, scenario: str, state: tuple[str, ...], action: str,
+                 after: tuple[str, ...]) -> list[EffectExample]:
+        examples = effect_examples(self.counter + 1, state, action, after)
+        self.counter += len(examples)
+        for effect in examples:
+            self._example(scenario, effect.example, f"effect:{effect.direction}")
+        self.effects.extend(examples)
+        return examples
+
+    def run_scenario(self, name: str) -> ScenarioOutcome:
+        scenario = load_scenario(name)
+        outcome = ScenarioOutcome(scenario.name)
+        state = tuple(sorted(self.backend.reset(scenario.state)))
+        limit = self.session.config.max_actions
+        while not goal_holds(state) and len(outcome.actions) < limit:
+            self.expert.context = {"scenario": scenario.name, "step": len(outcome.actions)}
+            self.progress(f"{scenario.name}: planning from step {len(outcome.actions)}")
+            try:
+                proposal = plan(state, self._theory_files())
+            except NoResultError:
+                action = self._alternative(state, "no_plan")
+                outcome.expert_choices += 1
+                self._example(scenario.name, alternative_example(self._next_id("on"), state, action), label_of(action))
+                after = self._execute(state, action)
+                outcome.actions.append(action)
+                self.session.append_once({"type": "executed", "scenario": scenario.name,
+                                          "step": len(outcome.actions), "action": action, "after": list(after)})
+                changed = self._effects(scenario.name, state, action, after)
+                self._relearn(scenario.name, [label_of(action)], changed, "no plan")
+                state = after
+                continue
+            for step, proposed in enumerate(proposal.actions):
+                self.expert.context = {"scenario": scenario.name, "step": len(outcome.actions)}
+                if self.forbidden.forbids(state, proposed):
+                    raise SafetyError(f"the planner proposed {proposed}, forbidden in this context")
+                allowing = rules_allowing(self.knowledge.preconditions.get(label_of(proposed), []), state,
+                                          proposed, self.domain)
+                approved = self.expert.review(state, proposed, allowing)
+                if approved:
+                    self._example(scenario.name, approved_example(self._next_id("on"), state, proposed),
+                                  label_of(proposed))
+                    executed = proposed
+                else:
+                    self._example(scenario.name, forbidden_example(self._next_id("on"), state, proposed),
+                                  label_of(proposed))
+                    self._forbid(state, proposed)
+                    outcome.forbidden += 1
+                    executed = self._alternative(state, "forbidden")
+                    self._example(scenario.name, alternative_example(self._next_id("on"), state, executed),
+                                  label_of(executed))
+                after = self._execute(state, executed)
+                outcome.actions.append(executed)
+                self.session.append_once({"type": "executed", "scenario": scenario.name,
+                                          "step": len(outcome.actions), "action": executed, "after": list(after)})
+                changed = self._effects(scenario.name, state, executed, after)
+                state = after
+                if not approved:
+                    kinds = list(dict.fromkeys([label_of(proposed), label_of(executed)]))
+                    self._relearn(scenario.name, kinds, changed, "a forbidden action")
+                    outcome.replans += 1
+                    break
+                if set(after) != set(proposal.states[step + 1]):
+                    outcome.replans += 1
+                    break
+                if goal_holds(state) or len(outcome.actions) >= limit:
+                    break
+        outcome.goal_reached = goal_holds(state)
+        self.session.append_once({"type": "scenario_end", "scenario": scenario.name,
+                                  "actions": len(outcome.actions), "goal_reached": outcome.goal_reached})
+        return outcome
+
+    def run(self) -> SessionResult:
+        outcomes = []
+        try:
+            for name in self.session.config.scenarios:
+                outcomes.append(self.run_scenario(name))
+        finally:
+            self.backend.close()
+        return SessionResult(outcomes, self.relearn_seconds, len(self.relearn_seconds), self.effect_rules_added,
+                             self.start_theory, self.theory, self.session.folder, self.expert.replayed,
+                             Path(self.session.config.theory))
+
+
+def _write_new(path: Path, text: str) -> Path:
+    """Claim ``path`` (O_EXCL: never replace a file) and write ``text`` durably."""
+    handle = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+    with os.fdopen(handle, "w", encoding="utf-8") as sink:
+        sink.write(text)
+        sink.flush()
+        os.fsync(sink.fileno())
+    return path

@@ -1,0 +1,150 @@
+"""Relearning after a forbidden action: the two labels' preconditions and the changed effects.
+
+Preconditions: the label's task is its OFFLINE task (``<kind>.las`` in the starting theory's run
+folder; without one, the bias ``asp/bias/peg_transfer/<kind>.las``) plus every online example of
+that label so far; the built-in learner's optimal hypothesis replaces the label's rules.
+
+Effects: effect examples are positive and have no exclusions, so the shortest rule covering them
+(``terminated(at(V1,ring,V2)) :- at(V1,ring,V2).``) would fire after every action; running the
+learner on them alone is ill-posed. Instead, for every (direction, fluent signature) that changed,
+each online example the current effect rules do not reproduce (``effects_of`` in its context) gets
+the rule lifted from it as the offline ranking lifts one (``pipeline.effects.lift``): the fluent's
+values bound to the action's arguments or to atoms of the context — the minimal addition that
+covers it, anchored on the action.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+from workbench.errors import BadInputError
+from workbench.learner import Example, LearningResult, LearningTask, SpaceRule, learn, read_task
+from workbench.learner.space import generate_space
+from workbench.pipeline.arguments import HEADS
+from workbench.pipeline.effects import fluent_signature, lift
+from workbench.planning import effects_of
+from workbench.refinement.examples import EffectExample, label_of
+from workbench.resources import asp_path
+from workbench.theory import load_theory
+
+__all__ = ["Knowledge", "RelearnOutcome", "precondition_task", "relearn_label", "update_effects",
+           "MAX_RULE_LENGTH"]
+
+#: Literals per rule, as offline (``wb offline --max-rule-length`` default).
+MAX_RULE_LENGTH = 5
+
+
+def _commas(rule: str) -> str:
+    return rule.replace("; ", ", ")
+
+
+@dataclass
+class Knowledge:
+    """A theory as the loop edits it: precondition rules per label, other constraints, effects."""
+
+    preconditions: dict[str, list[str]] = field(default_factory=dict)
+    constraints: list[str] = field(default_factory=list)
+    effects: list[str] = field(default_factory=list)
+
+    @classmethod
+    def from_file(cls, path: Path) -> "Knowledge":
+        theory = load_theory([path])
+        knowledge = cls({kind: [] for kind in HEADS})
+        for rule in theory.rules:
+            text = _commas(rule.text)
+            if rule.role == "precondition":
+                knowledge.preconditions.setdefault(label_of(text.split(" :- ", 1)[0].rstrip(".")), []).append(text)
+            elif rule.role == "constraint":
+                knowledge.constraints.append(text)
+            else:
+                knowledge.effects.append(text)
+        return knowledge
+
+    def text(self, header: Sequence[str]) -> str:
+        lines = [f"% {line}" for line in header] + [""]
+        for kind in HEADS:
+            lines.append(f"% precondition of {kind}")
+            lines.extend(self.preconditions.get(kind, []))
+        if self.constraints:
+            lines.append("% constraints")
+            lines.extend(self.constraints)
+        lines.append("% effects")
+        lines.extend(self.effects)
+        return "\n".join(lines) + "\n"
+
+    def as_dict(self) -> dict[str, object]:
+        return {"preconditions": self.preconditions, "constraints": self.constraints, "effects": self.effects}
+
+    @classmethod
+    def from_dict(cls, payload: dict[str, object]) -> "Knowledge":
+        pre = payload.get("preconditions", {})
+        if not isinstance(pre, dict):
+            raise BadInputError("bad knowledge record in the session log")
+        return cls({str(k): list(v) for k, v in pre.items()}, list(payload.get("constraints", [])),  # type: ignore[call-overload]
+                   list(payload.get("effects", [])))  # type: ignore[call-overload]
+
+
+@dataclass(frozen=True)
+class RelearnOutcome:
+    kind: str
+    result: LearningResult
+    task_text: str
+    examples: int
+
+
+def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Example]) -> LearningTask:
+    """The offline task of ``kind`` (or its bare bias) with the online examples appended."""
+    source = offline_run / f"{kind}.las" if offline_run is not None else None
+    if source is None or not source.is_file():
+        source = asp_path("bias", "peg_transfer", f"{kind}.las")
+    task = read_task(source)
+    return replace(task, examples=tuple(task.examples) + tuple(online), source=str(source))
+
+
+def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example],
+                  spaces: dict[str, tuple[SpaceRule, ...]] | None = None) -> tuple[LearningTask, LearningResult]:
+    """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
+
+    The hypothesis space depends only on the bias, not on the examples, so it is generated once per
+    label and session (``spaces``) and handed to the learner as an explicit space afterwards. The
+    returned task is the one without the space (as ILASP would read it).
+    """
+    task = precondition_task(kind, offline_run, online)
+    started = time.perf_counter()
+    key = f"{kind}:{task.source}"
+    if spaces is not None and key in spaces:
+        space = spaces[key]
+    else:
+        space = tuple(generate_space(task, max_rule_length=MAX_RULE_LENGTH).space)
+        if spaces is not None:
+            spaces[key] = space
+    result = learn(replace(task, space=space), max_rule_length=MAX_RULE_LENGTH)
+    result.seconds = time.perf_counter() - started
+    return task, result
+
+
+def _slot(example: EffectExample) -> tuple[str, str]:
+    return example.direction, fluent_signature(example.fluent)
+
+
+def update_effects(knowledge: Knowledge, theory_file: Path, examples: Sequence[EffectExample],
+                   changed: Sequence[EffectExample]) -> list[str]:
+    """Add the lifted rule of every uncovered example in the slots of ``changed``; the rules added."""
+    slots = {_slot(e) for e in changed}
+    added: list[str] = []
+    current = load_theory([theory_file])
+    for example in examples:
+        if _slot(example) not in slots:
+            continue
+        predicted = effects_of(example.state, example.action, current)
+        if example.fluent in predicted[0 if example.direction == "initiated" else 1]:
+            continue
+        rule = lift(example.direction, example.fluent, example.action, example.state)
+        if rule is None or rule in knowledge.effects or rule in added:
+            continue
+        added.append(rule)
+    knowledge.effects.extend(added)
+    return added

@@ -1,0 +1,61 @@
+"""Starting or resuming a session from the command line's choices (shared by ``wb refine`` and the report)."""
+
+from __future__ import annotations
+
+import datetime as _dt
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from workbench.errors import BadInputError
+from workbench.refinement.backends import BACKENDS, make_backend
+from workbench.refinement.examples import ONLINE_PENALTY
+from workbench.refinement.experts import Expert, OracleExpert
+from workbench.refinement.loop import RefinementLoop, SessionResult
+from workbench.refinement.session import SessionConfig, create_session, default_session_dir, open_session
+from workbench.refinement.summary import newest_offline_theory, offline_run_of
+from workbench.scenarios import load_scenario
+
+__all__ = ["EXPERTS", "make_expert", "start_session", "resume_session"]
+
+EXPERTS = ("human", "oracle")
+
+
+def make_expert(name: str) -> Expert:
+    if name == "oracle":
+        return OracleExpert()
+    if name == "human":
+        from workbench.refinement.terminal import HumanExpert
+
+        return HumanExpert()
+    raise BadInputError(f"unknown expert {name!r} (choose one of {', '.join(EXPERTS)})")
+
+
+def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, theory: Path | None,
+                  session: Path | None, root: Path, max_actions: int = 60,
+                  progress: Callable[[str], None] | None = None) -> SessionResult:
+    """A new session over ``scenarios`` from ``theory`` (default: the newest offline A_sem theory)."""
+    if backend not in BACKENDS:
+        raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
+    names = tuple(load_scenario(s).name for s in scenarios)
+    start = theory.resolve() if theory is not None else newest_offline_theory(root)
+    if not start.is_file():
+        raise BadInputError.missing_file(start, "theory file")
+    live = make_expert(expert) if isinstance(expert, str) else expert
+    created = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    run = offline_run_of(start)
+    config = SessionConfig(names, live.name, backend, str(start), str(run) if run else None, ONLINE_PENALTY,
+                           max_actions, created)
+    folder = session or default_session_dir(root)
+    handle = create_session(folder, config)
+    return RefinementLoop(handle, live, make_backend(backend), progress).run()
+
+
+def resume_session(folder: Path, expert: str | Expert | None = None,
+                   progress: Callable[[str], None] | None = None) -> SessionResult:
+    """Continue an interrupted session: replay its log, then go on with the live expert."""
+    handle = open_session(folder)
+    if expert is None or isinstance(expert, str):
+        live = make_expert(expert or handle.config.expert)
+    else:
+        live = expert
+    return RefinementLoop(handle, live, make_backend(handle.config.backend), progress).run()
