@@ -174,14 +174,16 @@ def bench_learner_command(
         return
     from rich.table import Table
 
-    columns = ("task", "status", "cost", "parse_s", "coverage_s", "search_s", "total_s", "cpu_s", "peak_mib")
-    table = Table(title=f"wb bench learner: best of {repeat} (seconds; cpu = process time; "
-                        "peak = Python allocations, tracemalloc)")
-    for column in columns:
-        table.add_column(column, justify="left" if column in ("task", "status") else "right", no_wrap=True)
+    columns = {"task": "task", "status": "status", "cost": "cost", "parse_s": "parse", "coverage_s": "coverage",
+               "search_s": "search", "total_s": "total", "cpu_s": "cpu", "peak_mib": "MiB"}
+    table = Table(title=f"wb bench learner: best of {repeat}; seconds (cpu = process time), "
+                        "peak MiB of Python allocations (tracemalloc)")
+    for key, title in columns.items():
+        table.add_column(title, justify="left" if key in ("task", "status") else "right", no_wrap=True)
     for row in rows:
-        table.add_row(*(str(row[c]) for c in columns))
-    stdout().print(table)
+        table.add_row(*(f"{row[k]:.3f}" if k.endswith("_s") else str(row[k]) for k in columns))
+    console = stdout()
+    console.print(table, width=max(console.width, 100))
 
 
 def register(app: typer.Typer, bench_app: typer.Typer) -> None:
