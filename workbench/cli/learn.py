@@ -182,8 +182,12 @@ def bench_learner_command(
         table.add_column(title, justify="left" if key in ("task", "status") else "right", no_wrap=True)
     for row in rows:
         table.add_row(*(f"{row[k]:.3f}" if k.endswith("_s") else str(row[k]) for k in columns))
+    from rich.console import Console
+
     console = stdout()
-    console.print(table, width=max(console.width, 100))
+    if console.width < 100:  # piped output: no terminal width to respect, keep every column whole
+        console = Console(width=100)
+    console.print(table)
 
 
 def register(app: typer.Typer, bench_app: typer.Typer) -> None:
