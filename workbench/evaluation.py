@@ -92,14 +92,6 @@ def random_contexts(count: int, seed: int = 0, domain: Domain | None = None) -> 
     return contexts
 
 
-def _add_statements(solver: Solver, statements: Sequence[object]) -> None:
-    from clingo import ast
-
-    with ast.ProgramBuilder(solver.control) as builder:
-        for statement in statements:
-            builder.add(statement)
-
-
 def _batch(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[str] | None,
            roles: Sequence[str]) -> list[clingo.Symbol]:
     domain = theory.domain
@@ -113,7 +105,7 @@ def _batch(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[
         if actions is not None:
             facts.append(f"occurs({clingo.parse_term(actions[index - 1])},{index}).")
     solver.add("\n".join(facts), origin="<contexts>")
-    _add_statements(solver, theory.timed_statements(roles))
+    solver.add_statements(theory.timed_statements(roles))
     solver.ground([("base", [])] + [("step", [clingo.Number(i)]) for i in range(1, len(contexts) + 1)])
     symbols: list[clingo.Symbol] = []
 

@@ -73,15 +73,6 @@ def _theory(theory: Theory | Iterable[str | Path] | None, domain: Domain) -> The
     return load_theory(files, domain) if files else ground_truth(domain)
 
 
-def _add_statements(solver: Solver, statements: Sequence[ast.AST]) -> None:
-    try:
-        with ast.ProgramBuilder(solver.control) as builder:
-            for statement in statements:
-                builder.add(statement)
-    except RuntimeError as error:
-        solver._raise(None, error)
-
-
 def _base_solver(domain: Domain, theory: Theory, state: Iterable[str], encodings: Sequence[str],
                  roles: Sequence[str] = ("precondition", "constraint", "effect"),
                  arguments: Sequence[str] = ()) -> Solver:
@@ -92,7 +83,7 @@ def _base_solver(domain: Domain, theory: Theory, state: Iterable[str], encodings
     for encoding in encodings:
         solver.load(asp_path("planning", encoding))
     solver.add(state_program(state), origin="<state>")
-    _add_statements(solver, theory.timed_statements(roles))
+    solver.add_statements(theory.timed_statements(roles))
     return solver
 
 
@@ -130,7 +121,7 @@ def _plan(state: Iterable[str], theory: Theory | Iterable[str | Path] | None = N
     budget = EXPLORE_BUDGET if explore_budget is None else explore_budget
     limit = CONFLICT_LIMIT if conflict_limit is None else conflict_limit
     solver = _base_solver(domain, theory, state, ("sequential.lp", "goal_check.lp"))
-    _add_statements(solver, compile_goal(domain))
+    solver.add_statements(compile_goal(domain))
     # Only the plan and its states are read from a model (reading all atoms costs more than solving).
     solver.add("#show occurs/2. #show holds/2.", origin="<plan>")
     solver.ground([("base", [])])
@@ -426,7 +417,7 @@ def effects_of(state: Iterable[str], action: str, theory: Theory | Iterable[str 
     solver.load(asp_path("planning", "transition.lp"))
     solver.add(state_program(state), origin="<state>")
     solver.add(f"occurs({_parse_action(action, domain)},1).", origin="<action>")
-    _add_statements(solver, theory.timed_statements(("effect",)))
+    solver.add_statements(theory.timed_statements(("effect",)))
     solver.ground([("base", []), ("step", [clingo.Number(1)])])
     initiated: list[str] = []
     terminated: list[str] = []
@@ -449,7 +440,7 @@ def goal_holds(state: Iterable[str], domain: Domain | None = None) -> bool:
     solver.load(domain.signature_file)
     solver.add(state_program(state, predicate="holds_now"), origin="<state>")
     solver.add("holds(F,0) :- holds_now(F).", origin="<state>")
-    _add_statements(solver, compile_goal(domain))
+    solver.add_statements(compile_goal(domain))
     solver.ground([("base", []), ("check", [clingo.Number(0)])])
     reached: list[bool] = []
     def on_model(model: clingo.Model) -> None:

@@ -11,6 +11,7 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 
 import clingo
+from clingo import ast
 
 from workbench.errors import AspError, BadInputError, Position
 
@@ -71,6 +72,16 @@ class Solver:
             self.control.add(name, list(parameters), text)
         except RuntimeError as error:
             self._raise(origin, error)
+
+    def add_statements(self, statements: Iterable[ast.AST]) -> None:
+        """Add already-built AST statements (programs rewritten on clingo's AST, never on text)."""
+        self.messages.clear()
+        try:
+            with ast.ProgramBuilder(self.control) as builder:
+                for statement in statements:
+                    builder.add(statement)
+        except RuntimeError as error:
+            self._raise(None, error)
 
     def ground(self, parts: Sequence[tuple[str, Sequence[clingo.Symbol]]] = (("base", ()),)) -> None:
         self.messages.clear()
