@@ -48,23 +48,19 @@ class Theory:
     def by_role(self, role: str) -> list[TheoryRule]:
         return [r for r in self.rules if r.role == role]
 
-    def timed_statements(self, roles: Sequence[str] = _ROLES, alternative: bool = False,
+    def timed_statements(self, roles: Sequence[str] = _ROLES,
                          state_variable: str | None = None) -> list[ast.AST]:
         """The ``#program step(t).`` statements for the selected roles.
 
         Every action's preconditions, constraints and effects are evaluated for ALL ground actions
         (``possible(A,t)``, ``blocked(A,t)``, ``init_by(A,F,t)``, ``term_by(A,F,t)``); the planner's
-        encodings decide which action occurs.  With ``alternative`` the same rules are evaluated
-        over the state ``alt(F,t)`` into ``alt_possible/2`` etc. (used by partial-order reduction).
-        With ``state_variable`` V, both ``t-1`` and ``t`` are the variable V: the rules are evaluated
+        encodings decide which action occurs.  With ``state_variable`` V, both ``t-1`` and ``t`` are the variable V: the rules are evaluated
         over many states ``holds(F,V)`` at once (the planner's breadth-first lower bound).
         """
         if state_variable is not None:
             variable = state_variable
             rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "holds", [f, ast.Variable(loc, variable)]),
                                  time=lambda loc: ast.Variable(loc, variable))
-        elif alternative:
-            rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "alt", [f, _t(loc)]), prefix="alt_")
         else:
             rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "holds", [f, _t_minus_1(loc)]))
         statements: list[ast.AST] = [ast.Program(_LOC, "step", [ast.Id(_LOC, "t")])]
@@ -114,12 +110,11 @@ class _Rewriter(ast.Transformer):
     """
 
     def __init__(self, domain: Domain, state: Callable[[ast.AST, ast.Location], ast.AST],
-                 prefix: str = "", stamp_derived: bool = False,
+                 stamp_derived: bool = False,
                  time: Callable[[ast.Location], ast.AST] | None = None) -> None:
         self.domain = domain
         self.state = state
         self.time = time or _t
-        self.prefix = prefix
         self.stamp_derived = stamp_derived  # goal files: other atoms get the time as last argument
         self.actions: list[ast.AST] = []
 
@@ -152,18 +147,18 @@ class _Rewriter(ast.Transformer):
         head = statement.head
         positive = ast.Sign.NoSign
         if rule.role == "precondition":
-            head = ast.Literal(loc, positive, _atom(loc, self.prefix + "possible", [head.atom.symbol, self.time(loc)]))
+            head = ast.Literal(loc, positive, _atom(loc, "possible", [head.atom.symbol, self.time(loc)]))
         elif rule.role == "constraint":
             if len({str(a) for a in self.actions}) != 1:
                 raise BadInputError("a constraint of a theory must mention exactly one action "
                                     "(one action happens per step)", rule.position, rule.text)
-            head = ast.Literal(loc, positive, _atom(loc, self.prefix + "blocked", [self.actions[0], self.time(loc)]))
+            head = ast.Literal(loc, positive, _atom(loc, "blocked", [self.actions[0], self.time(loc)]))
         else:
             if len({str(a) for a in self.actions}) != 1:
                 raise BadInputError("an effect rule must mention exactly one action", rule.position, rule.text)
             name = "init_by" if head.atom.symbol.name == "initiated" else "term_by"
             fluent = head.atom.symbol.arguments[0]
-            head = ast.Literal(loc, positive, _atom(loc, self.prefix + name, [self.actions[0], fluent, self.time(loc)]))
+            head = ast.Literal(loc, positive, _atom(loc, name, [self.actions[0], fluent, self.time(loc)]))
         return ast.Rule(loc, head, body)
 
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+from workbench.data.model import action_kind
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.learner import Example
@@ -35,10 +36,7 @@ ONLINE_PENALTY = 100
 
 def label_of(action: str) -> str:
     """The label (kind) an action or head belongs to: ``move(psm1,peg,red)`` → ``move_peg``."""
-    text = action.strip()
-    name, _, rest = text.partition("(")
-    args = [a.strip() for a in rest.rstrip(")").split(",")] if rest else []
-    kind = f"move_{args[1]}" if name == "move" and len(args) == 3 else name
+    kind = action_kind(action.replace(" ", ""))
     if kind not in HEADS:
         raise BadInputError(f"{action} is not an action of any label ({', '.join(HEADS)})")
     return kind
