@@ -17,6 +17,7 @@ from typing import Any
 
 from workbench import __version__
 from workbench.evaluation import ACTION_HEADS, FLUENT_HEADS, Evaluation, evaluate
+from workbench.pipeline.truth_labelled import TRUTH_CONTEXTS, TRUTH_SEED
 from workbench.planning import ground_truth
 from workbench.theory import load_theory
 
@@ -54,18 +55,31 @@ def _rules(path: str) -> list[str]:
 
 
 def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int = 1000, seed: int = 0,
-                   progress: Callable[[str], None] | None = None) -> dict[str, Any]:
-    """Run and evaluate every variant; returns the payload the Markdown is rendered from."""
-    from workbench.pipeline.offline import run_offline
+                   progress: Callable[[str], None] | None = None, truth_contexts: int | None = TRUTH_CONTEXTS
+                   ) -> dict[str, Any]:
+    """Run and evaluate every variant; returns the payload the Markdown is rendered from.
+
+    With ``truth_contexts`` N, one more row learns from N random contexts labelled by the ground truth
+    (another seed than the evaluation's): what the bias and learner reach from complete examples.
+    """
+    from workbench.pipeline.offline import OfflineResult, run_offline
+    from workbench.pipeline.truth_labelled import run_truth_labelled
 
     truth = ground_truth()
     variants: list[VariantResult] = []
     segments = 0
-    for name, phi, baseline in VARIANTS:
+    runs_to_do: list[tuple[str, str, bool]] = list(VARIANTS)
+    if truth_contexts:
+        runs_to_do.append((truth_name(truth_contexts), "truth", False))
+    for name, phi, baseline in runs_to_do:
         if progress:
             progress(f"learning {name}")
-        result = run_offline(data, phi=phi, baseline=baseline, out=runs)
-        segments = result.segments
+        result: OfflineResult
+        if phi == "truth":
+            result = run_truth_labelled(truth_contexts or TRUTH_CONTEXTS, TRUTH_SEED, out=runs)
+        else:
+            result = run_offline(data, phi=phi, baseline=baseline, out=runs)
+            segments = result.segments
         if progress:
             progress(f"evaluating {name}")
         started = time.perf_counter()
@@ -89,6 +103,10 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
         "variants": variants,
         "preconditions_only": loose,
     }
+
+
+def truth_name(count: int) -> str:
+    return f"ground-truth labels ({count} random contexts)"
 
 
 def _cell(summary: dict[str, Any], key: str = "f1") -> str:
@@ -153,7 +171,8 @@ def _render_variants(payload: dict[str, Any]) -> list[str]:
     ]
     for v in variants:
         paper = PAPER_TABLE2.get(v.name)
-        lines.append(f"| {v.name} | {v.phi_accuracy:.3f} | {v.skip.mean_f1} | {v.agree.mean_f1} | {v.skip.mean_f1_arm} | "
+        accuracy = "– (no Φ)" if v.phi == "truth" else f"{v.phi_accuracy:.3f}"
+        lines.append(f"| {v.name} | {accuracy} | {v.skip.mean_f1} | {v.agree.mean_f1} | {v.skip.mean_f1_arm} | "
                      f"{'–' if paper is None else paper} | {v.skip.effects_mean_f1} | {v.learn_seconds:.1f} | "
                      f"{v.eval_seconds:.1f} |")
     lines += ["", "### Preconditions: F1 per head, median (IQR), convention skip", "",
@@ -184,9 +203,25 @@ def _render_variants(payload: dict[str, Any]) -> list[str]:
         "(column *agree*) raises every variant, because most heads are infeasible in most contexts; the paper does "
         "not say which convention it used.",
         "4. **What the recordings can teach.** Each task's examples come only from the recorded contexts; a "
-        "constraint is learned only where some recorded context violates it. The rules learned per variant:",
-        "",
+        "constraint is learned only where some recorded context violates it.",
     ]
+    truth = [v for v in variants if v.phi == "truth"]
+    oracle = [v for v in variants if v.phi == "oracle"]
+    if truth:
+        t = truth[0]
+        lines.append(
+            f"5. **What the bias can express.** The row *{t.name}* learns with the same biases and learner from "
+            "complete examples: random legal contexts (drawn with another seed than the evaluation's) labelled by "
+            "the ground truth, every feasible grounding of a head included and every other one excluded "
+            "(`wb offline --truth-contexts N`). It reaches a mean F1 of "
+            f"**{t.skip.mean_f1}**" + (f" against the oracle's {oracle[0].skip.mean_f1}" if oracle else "") + " ("
+            + ", ".join(f"`{h}` {_cell(t.skip.per_head[h])}" for h in ACTION_HEADS)
+            + "). The difference to the oracle row (correct labels, recorded contexts only) is what the 69 "
+            "recordings cannot teach. What this row still misses is what rules of at most 5 literals over the "
+            "bias's atoms cannot state: the ground truth's `move(A,peg,C)` needs *the ring is on no peg* and "
+            "*the target peg is free*, existential negations (`not placed(ring,C,peg,_)`) that a safe mode-declared "
+            "rule cannot contain; the ground truth states them as constraints.")
+    lines += ["", "The rules learned per variant:", ""]
     for v in variants:
         lines += [f"#### {v.name}", "", f"Theory: `{v.theory}`", "", "```"] + v.rules + ["```", ""]
     return lines

@@ -2,7 +2,8 @@
 
 A theory file (the ground truth or a learned one) speaks about ONE state, in the vocabulary of the
 recordings: a precondition is ``ACTION :- BODY.``, a constraint ``:- ACTION, BODY.``, an effect
-``initiated(F) :- ACTION, BODY.`` or ``terminated(F) :- ...``.  For planning, clingo parses the file and
+``initiated(F) :- ACTION, BODY.`` or ``terminated(F) :- ...``, and a definition ``p(X) :- BODY.`` (a new
+concept over one state, with no action: learned rules may use it).  For planning, clingo parses the file and
 each rule is rewritten on its AST (never on its text) into the ``step(t)`` part: fluents in bodies
 become ``holds(F,t-1)``, actions ``occurs(A,t)``, precondition heads the choice ``{occurs(A,t)}``
 (aggregate preconditions, eq. agg_trans), effect heads ``initiated(F,t)``/``terminated(F,t)``.
@@ -20,17 +21,20 @@ from clingo import Symbol, ast
 from workbench.domain import Domain, load_domain
 from workbench.errors import AspError, BadInputError, Position
 
-__all__ = ["Theory", "TheoryRule", "load_theory", "compile_goal", "EFFECT_HEADS"]
+__all__ = ["Theory", "TheoryRule", "load_theory", "compile_goal", "EFFECT_HEADS", "DEFINITION"]
 
 EFFECT_HEADS = ("initiated", "terminated")
 _ROLES = ("precondition", "constraint", "effect")
+# A definition (``occupied(P) :- placed(ring,_,peg,P).``) names a concept over ONE state; it is
+# part of every timed program, whatever roles are selected, since other rules may use it.
+DEFINITION = "definition"
 
 
 @dataclass(frozen=True)
 class TheoryRule:
     """One rule of a theory, with its role and where it came from."""
 
-    role: str  # precondition | constraint | effect
+    role: str  # precondition | constraint | effect | definition
     head: str  # predicate/arity of the head ("" for constraints)
     text: str
     statement: ast.AST = field(compare=False, repr=False)
@@ -48,6 +52,11 @@ class Theory:
     def by_role(self, role: str) -> list[TheoryRule]:
         return [r for r in self.rules if r.role == role]
 
+    @property
+    def defined(self) -> frozenset[tuple[str, int]]:
+        """Signatures of the theory's own state concepts (the heads of its definitions)."""
+        return frozenset(_definition_signature(r) for r in self.rules if r.role == DEFINITION)
+
     def timed_statements(self, roles: Sequence[str] = _ROLES,
                          state_variable: str | None = None) -> list[ast.AST]:
         """The ``#program step(t).`` statements for the selected roles.
@@ -60,12 +69,14 @@ class Theory:
         if state_variable is not None:
             variable = state_variable
             rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "holds", [f, ast.Variable(loc, variable)]),
-                                 time=lambda loc: ast.Variable(loc, variable))
+                                 time=lambda loc: ast.Variable(loc, variable), defined=self.defined,
+                                 state_time=lambda loc: ast.Variable(loc, variable))
         else:
-            rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "holds", [f, _t_minus_1(loc)]))
+            rewriter = _Rewriter(self.domain, state=lambda f, loc: _atom(loc, "holds", [f, _t_minus_1(loc)]),
+                                 defined=self.defined, state_time=_t_minus_1)
         statements: list[ast.AST] = [ast.Program(_LOC, "step", [ast.Id(_LOC, "t")])]
         for rule in self.rules:
-            if rule.role in roles:
+            if rule.role in roles or rule.role == DEFINITION:
                 statements.append(rewriter.rule(rule))
         return statements
 
@@ -111,10 +122,14 @@ class _Rewriter(ast.Transformer):
 
     def __init__(self, domain: Domain, state: Callable[[ast.AST, ast.Location], ast.AST],
                  stamp_derived: bool = False,
-                 time: Callable[[ast.Location], ast.AST] | None = None) -> None:
+                 time: Callable[[ast.Location], ast.AST] | None = None,
+                 defined: frozenset[tuple[str, int]] = frozenset(),
+                 state_time: Callable[[ast.Location], ast.AST] | None = None) -> None:
         self.domain = domain
         self.state = state
         self.time = time or _t
+        self.defined = defined  # the theory's definitions: stamped with the state's time
+        self.state_time = state_time or self.time
         self.stamp_derived = stamp_derived  # goal files: other atoms get the time as last argument
         self.actions: list[ast.AST] = []
 
@@ -130,6 +145,8 @@ class _Rewriter(ast.Transformer):
             return _atom(loc, "action", [atom.symbol])
         if sig in self.domain.static_signatures:
             return atom
+        if sig in self.defined:
+            return _stamped(atom, self.state_time(loc))
         if self.stamp_derived:
             term = atom.symbol
             arguments = list(term.arguments) if term.ast_type == ast.ASTType.Function else []
@@ -146,7 +163,12 @@ class _Rewriter(ast.Transformer):
         body = [self(literal) for literal in statement.body]
         head = statement.head
         positive = ast.Sign.NoSign
-        if rule.role == "precondition":
+        if rule.role == DEFINITION:
+            if self.actions:
+                raise BadInputError("a definition describes one state: it cannot mention an action",
+                                    rule.position, rule.text)
+            head = ast.Literal(loc, positive, self(head.atom))
+        elif rule.role == "precondition":
             head = ast.Literal(loc, positive, _atom(loc, "possible", [head.atom.symbol, self.time(loc)]))
         elif rule.role == "constraint":
             if len({str(a) for a in self.actions}) != 1:
@@ -164,6 +186,19 @@ class _Rewriter(ast.Transformer):
 
 def _atom(location: ast.Location, name: str, arguments: list[ast.AST]) -> ast.AST:
     return ast.SymbolicAtom(ast.Function(location, name, arguments, 0))
+
+
+def _stamped(atom: ast.AST, time: ast.AST) -> ast.AST:
+    """``p(X)`` → ``p(X,time)``: a defined concept holds in one state."""
+    term = atom.symbol
+    arguments = list(term.arguments) if term.ast_type == ast.ASTType.Function else []
+    name = term.name if term.ast_type == ast.ASTType.Function else term.symbol.name
+    return _atom(term.location, name, arguments + [time])
+
+
+def _definition_signature(rule: TheoryRule) -> tuple[str, int]:
+    name, arity = rule.head.rsplit("/", 1)
+    return name, int(arity)
 
 
 def _classify(statement: ast.AST, domain: Domain) -> TheoryRule:
@@ -191,7 +226,11 @@ def _classify(statement: ast.AST, domain: Domain) -> TheoryRule:
             raise BadInputError("an effect rule must mention the action that causes it", where, text)
         return TheoryRule("effect", f"{sig[0]}/1", text, statement, where)
     name = f"{sig[0]}/{sig[1]}" if sig else str(head)
-    raise BadInputError(f"head {name} is neither an action nor initiated/terminated of a fluent", where, text)
+    if sig is not None and sig not in domain.fluent_signatures and sig not in domain.static_signatures \
+            and sig[0] not in EFFECT_HEADS and not _mentions_action(statement, domain):
+        return TheoryRule(DEFINITION, name, text, statement, where)
+    raise BadInputError(f"head {name} is neither an action, initiated/terminated of a fluent, nor a new "
+                        "concept defined over one state", where, text)
 
 
 def _mentions_action(statement: ast.AST, domain: Domain) -> bool:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from workbench.domain import load_domain
@@ -136,7 +138,7 @@ def test_unknown_action_is_bad_input() -> None:
 
 
 @pytest.mark.parametrize("text, message", [
-    ("at(A,ring,C) :- move(A,ring,C).", "neither an action nor initiated/terminated"),
+    ("at(A,ring,C) :- move(A,ring,C).", "neither an action, initiated/terminated"),
     ("grasp(A,ring,C) :- at(A,ring,C), foo(A).", "foo/1 is neither a fluent"),
     (":- closed_gripper(A).", "must mention an action"),
     ("initiated(at(A,ring,C)) :- at(A,ring,C).", "must mention the action"),
@@ -148,3 +150,49 @@ def test_malformed_theories_are_refused_with_position(tmp_path, text: str, messa
         feasible_actions(PEGS, load_theory([path]))
     assert message in str(error.value)
     assert f"{path}:2:" in str(error.value)
+
+
+def _truth_with_a_definition(tmp_path) -> Path:  # type: ignore[no-untyped-def]
+    """The ground truth with its "no move to an occupied peg" constraint stated through a definition."""
+    folder = load_domain().folder
+    constraints = (folder / "constraints.lp").read_text()
+    original = ":- move(A, peg, P), placed(ring, C, peg, P)."
+    assert original in constraints
+    path = tmp_path / "defined.lp"
+    path.write_text((folder / "preconditions.lp").read_text() + (folder / "effects.lp").read_text()
+                    + constraints.replace(original, "occupied(P) :- placed(ring, C, peg, P).\n"
+                                                    ":- move(A, peg, P), occupied(P)."))
+    return path
+
+
+def test_a_definition_is_a_concept_over_one_state(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from workbench.evaluation import batch_feasible, random_contexts
+    from workbench.planning import ground_truth, plan
+    from workbench.scenarios import load_scenario
+    from workbench.theory import DEFINITION
+
+    defined = load_theory([_truth_with_a_definition(tmp_path)])
+    assert [r.head for r in defined.by_role(DEFINITION)] == ["occupied/1"]
+    truth = ground_truth()
+    contexts = random_contexts(60, seed=3)
+    assert batch_feasible(defined, contexts) == batch_feasible(truth, contexts)
+    # The definition matters: without it the same contexts allow moves to occupied pegs.
+    dropped = tmp_path / "dropped.lp"
+    dropped.write_text("\n".join(line for line in _truth_with_a_definition(tmp_path).read_text().splitlines()
+                                 if "occupied(P)." not in line) + "\n")
+    assert batch_feasible(load_theory([dropped]), contexts) != batch_feasible(truth, contexts)
+    # Planning (incremental solving and the breadth-first lower bound) sees the concept at every step.
+    start = load_scenario("blue_red").state
+    assert plan(start, defined).actions == plan(start, truth).actions
+
+
+@pytest.mark.parametrize("text, message", [
+    ("occupied(P) :- move(A,peg,P).", "neither an action"),
+    ("occupied(P) :- placed(ring,C,peg,P).\ngrasp(A,ring,C) :- at(A,ring,C), free(A).", "free/1 is neither"),
+])
+def test_definitions_are_checked(tmp_path, text: str, message: str) -> None:  # type: ignore[no-untyped-def]
+    path = tmp_path / "theory.lp"
+    path.write_text(text + "\n")
+    with pytest.raises(BadInputError) as error:
+        feasible_actions(PEGS, load_theory([path]))
+    assert message in str(error.value)

@@ -70,3 +70,9 @@ def test_data_fetch_json(app: typer.Typer, traces: Path, tmp_path: Path) -> None
     assert result.exit_code == 0, result.output
     payload = json.loads(result.stdout)
     assert len(payload["files"]) == 6 and payload["dest"] == str(tmp_path / "c")
+
+
+def test_truth_contexts_take_no_recording_options(app: typer.Typer) -> None:
+    result = CliRunner().invoke(app, ["offline", "--truth-contexts", "5", "--phi", "kin"])
+    assert result.exit_code == 2
+    assert "--truth-contexts" in result.output and "Traceback" not in result.output

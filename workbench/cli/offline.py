@@ -55,34 +55,50 @@ def offline_command(
     workers: Annotated[int, typer.Option("--workers", min=1, help="Processes learning actions in parallel.")] = 2,
     max_rule_length: Annotated[int, typer.Option("--max-rule-length", min=2, help="Longest rule, head included.")]
     = 5,
+    truth_contexts: Annotated[Optional[int], typer.Option(
+        "--truth-contexts", min=1, metavar="N",
+        help="Instead of recordings: learn from N random legal contexts labelled by the ground truth "
+             "(complete examples; shows what the bias and learner can reach).")] = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Learn preconditions and effects from recordings (Algorithm 1) into a new versioned theory."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from workbench.errors import BadInputError
     from workbench.pipeline.offline import DEFAULT_OUT, run_offline
+    from workbench.pipeline.truth_labelled import run_truth_labelled
 
-    dirs = _data_dirs(data)
+    if truth_contexts is not None and (data or baseline or phi != Phi.sem or others != Others.group):
+        raise BadInputError("--truth-contexts learns from the ground truth's labels: it takes no --data, --phi, "
+                            "--baseline or --others")
+    dirs = _data_dirs(data) if truth_contexts is None else []
+    source = phi.value if truth_contexts is None else f"{truth_contexts} truth-labelled contexts"
     console = stderr()
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TimeElapsedColumn(), console=console, disable=json_output, transient=True) as progress:
-        bar = progress.add_task(f"learning ({phi.value})", total=None)
+        bar = progress.add_task(f"learning ({source})", total=None)
 
         def on_start(kinds: list[str]) -> None:
-            progress.update(bar, total=len(kinds), description=f"learning {len(kinds)} actions ({phi.value})")
+            progress.update(bar, total=len(kinds), description=f"learning {len(kinds)} actions ({source})")
 
         def on_task(kind: str, result: "LearningResult") -> None:
             progress.update(bar, advance=1, description=f"learned {kind}: {result.status}")
 
-        result = run_offline(dirs, phi.value, baseline, out or DEFAULT_OUT, workers=workers,
-                             max_rule_length=max_rule_length, others=others.value, on_task=on_task,
-                             on_start=on_start)
+        if truth_contexts is None:
+            result = run_offline(dirs, phi.value, baseline, out or DEFAULT_OUT, workers=workers,
+                                 max_rule_length=max_rule_length, others=others.value, on_task=on_task,
+                                 on_start=on_start)
+        else:
+            result = run_truth_labelled(truth_contexts, out=out or DEFAULT_OUT, workers=workers,
+                                        max_rule_length=max_rule_length, on_task=on_task, on_start=on_start)
     if json_output:
         emit_json(result.to_json())
         return
     from rich.table import Table
 
-    table = Table(title=f"wb offline --phi {phi.value}{' --baseline' if baseline else ''}")
+    title = f"wb offline --phi {phi.value}{' --baseline' if baseline else ''}" if truth_contexts is None \
+        else f"wb offline --truth-contexts {truth_contexts}"
+    table = Table(title=title)
     for column in ("action", "status", "cost", "examples", "seconds", "hypothesis"):
         table.add_column(column, overflow="fold", justify="right" if column in ("cost", "examples", "seconds") else "left")
     for r in result.reports:

@@ -28,6 +28,8 @@ def offline_report_command(
                                                 help="Also record this many noisy executions of each recorded "
                                                      "scenario in the simulator and report Table 2 on them.")] = 0,
     sim_noise: Annotated[float, typer.Option("--sim-noise", min=0.0, max=1.0)] = 0.5,
+    truth_contexts: Annotated[int, typer.Option("--truth-contexts", min=0, help="Also learn from this many random "
+                                                "contexts labelled by the ground truth (0: skip).")] = 150,
     json_: Annotated[bool, typer.Option("--json")] = False,
 ) -> None:
     """Table 2: learn with A_sem, A_kin, the baseline and the oracle, evaluate, write Markdown."""
@@ -44,19 +46,21 @@ def offline_report_command(
     folders = [str(d) for d in (data or default_data_dirs())]
     console = Console(stderr=True)
     with console.status("running the offline pipeline") as status:
-        payload = offline_report(folders, runs, contexts, seed, progress=lambda m: status.update(m))
+        payload = offline_report(folders, runs, contexts, seed, progress=lambda m: status.update(m),
+                                 truth_contexts=truth_contexts or None)
         simulated = None
         if sim_executions:
             target = next_free_path(runs, "simulated", "")
             dataset = record_simulated(target, sim_executions, sim_noise, seed,
                                        progress=lambda name: status.update(f"recording {name}"))
             report = offline_report([str(target / "traces")], runs, contexts, seed,
-                                    progress=lambda m: status.update(f"{m} (simulated)"))
+                                    progress=lambda m: status.update(f"{m} (simulated)"), truth_contexts=None)
             simulated = {"dataset": dataset, "report": report}
     command = "wb report offline" + "".join(f" --data {d}" for d in (data or [])) + \
         (f" --contexts {contexts}" if contexts != 1000 else "") + (f" --seed {seed}" if seed else "") + \
         (f" --sim-executions {sim_executions}" if sim_executions else "") + \
-        (f" --sim-noise {sim_noise}" if sim_executions and sim_noise != 0.5 else "")
+        (f" --sim-noise {sim_noise}" if sim_executions and sim_noise != 0.5 else "") + \
+        (f" --truth-contexts {truth_contexts}" if truth_contexts != 150 else "")
     write_text_atomic(out, render_offline(payload, command, simulated), overwrite=True)
     summary = {"report": str(out), "variants": [
         {"name": v.name, "theory": v.theory, "phi_accuracy": v.phi_accuracy, "mean_f1": v.skip.mean_f1,

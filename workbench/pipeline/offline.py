@@ -25,10 +25,11 @@ from workbench.learner import LearningResult, LearningTask, learn, write_task
 from workbench.pipeline.arguments import constants_of
 from workbench.pipeline.cdpi import bias_path, task_for
 from workbench.pipeline.effects import EffectRanking, rank_effects
-from workbench.pipeline.theory import Provenance, TaskReport, theory_text
+from workbench.pipeline.theory import Provenance, TaskReport, background_definitions, theory_text
 from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
 
-__all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "claim_run_dir", "DEFAULT_OUT", "OTHERS"]
+__all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "claim_run_dir", "DEFAULT_OUT",
+           "OTHERS"]
 
 #: Where runs go when no ``--out`` is given (relative to the working directory).
 DEFAULT_OUT = Path("runs") / "offline"
@@ -156,23 +157,45 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
     started = time.perf_counter()
     prepared = prepare(data, phi, baseline, bias_dir, others)
     run_dir = claim_run_dir(out, phi, baseline)
+    provenance = Provenance(
+        data=tuple(prepared.dataset.paths()), phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
+        engine=engine, bias=tuple(prepared.bias[k] for k in ACTION_KINDS),
+        examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
+                  + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")),
+        created=_now(), version=__version__)
+    return learn_and_write(run_dir, prepared.tasks, prepared.kept, provenance, started, engine, workers,
+                           max_rule_length, on_task, on_start, segments=len(prepared.dataset),
+                           motions=prepared.motions, others=others)
+
+
+def _now() -> str:
+    return datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequence[ActionContextTuple],
+                    provenance: Provenance, started: float, engine: str = "builtin", workers: int = 2,
+                    max_rule_length: int = 5, on_task: Callable[[str, LearningResult], None] | None = None,
+                    on_start: Callable[[list[str]], None] | None = None, segments: int = 0,
+                    motions: Sequence[str] = (), others: str = "group") -> OfflineResult:
+    """Write the tasks into ``run_dir``, learn them (in parallel processes), rank the effects of
+    ``kept`` and write the theory (never overwriting one) and ``run.json``."""
     task_paths: dict[str, Path] = {}
-    for kind, task in prepared.tasks.items():
+    for kind, task in tasks.items():
         path = run_dir / f"{kind}.las"
         path.write_text(write_task(task), encoding="utf-8")
         task_paths[kind] = path
-    learnable = [k for k, t in prepared.tasks.items() if t.examples]
+    learnable = [k for k, t in tasks.items() if t.examples]
     if on_start:
         on_start(learnable)
     results: dict[str, LearningResult] = {}
     if workers <= 1 or len(learnable) <= 1:
         for kind in learnable:
-            results[kind] = _learn(prepared.tasks[kind], max_rule_length, engine)
+            results[kind] = _learn(tasks[kind], max_rule_length, engine)
             if on_task:
                 on_task(kind, results[kind])
     else:
         with ProcessPoolExecutor(max_workers=min(workers, len(learnable), os.cpu_count() or 1)) as pool:
-            futures = {pool.submit(_learn, prepared.tasks[k], max_rule_length, engine): k for k in learnable}
+            futures = {pool.submit(_learn, tasks[k], max_rule_length, engine): k for k in learnable}
             for future in as_completed(futures):
                 kind = futures[future]
                 results[kind] = future.result()
@@ -181,23 +204,18 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
     reports = []
     for kind in ACTION_KINDS:
         learned = results.get(kind)
-        task = prepared.tasks[kind]
+        task = tasks[kind]
         if learned is None:
             reports.append(TaskReport(kind, "no examples", 0, 0, 0, 0.0, 0, str(task_paths[kind]), ()))
             continue
         reports.append(TaskReport(kind, learned.status, learned.cost, learned.length, learned.penalty,
                                   learned.seconds, len(task.examples), str(task_paths[kind]),
                                   tuple(learned.hypothesis)))
-    effects = rank_effects(prepared.kept)
-    provenance = Provenance(
-        data=tuple(prepared.dataset.paths()), phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
-        engine=engine, bias=tuple(prepared.bias[k] for k in ACTION_KINDS),
-        examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
-                  + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")),
-        created=datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"), version=__version__)
+    effects = rank_effects(kept)
     notes = [(e.rule, f"{e.kind}, score {e.score:.2f}, {e.support} example{'' if e.support == 1 else 's'}")
              for e in effects.chosen]
-    text = theory_text(provenance, reports, notes)
+    definitions = background_definitions([tasks[k].background for k in ACTION_KINDS])
+    text = theory_text(provenance, reports, notes, definitions)
     theory = run_dir / f"theory-{run_dir.name.split('-', 1)[0]}.lp"
     try:
         with open(theory, "x", encoding="utf-8") as sink:
@@ -205,8 +223,8 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
     except FileExistsError:
         raise BadInputError("theory file already exists; refusing to overwrite", None) from None
     seconds = time.perf_counter() - started
-    outcome = OfflineResult(run_dir, theory, [task_paths[k] for k in ACTION_KINDS], phi, baseline,
-                           prepared.phi_accuracy, seconds, reports, effects, len(prepared.kept),
-                           len(prepared.dataset), prepared.motions, others, results)
+    outcome = OfflineResult(run_dir, theory, [task_paths[k] for k in ACTION_KINDS], provenance.phi,
+                            provenance.baseline, provenance.phi_accuracy, seconds, reports, effects, len(kept),
+                            segments, list(motions), others, results)
     (run_dir / "run.json").write_text(json.dumps(outcome.to_json(), indent=2) + "\n", encoding="utf-8")
     return outcome

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = ["TaskReport", "Provenance", "theory_text", "write_theory", "next_versioned", "content_hash",
-           "parse_header"]
+           "parse_header", "background_definitions"]
 
 
 @dataclass(frozen=True)
@@ -60,12 +60,17 @@ def content_hash(rules_text: str) -> str:
     return hashlib.sha256(rules_text.encode("utf-8")).hexdigest()
 
 
-def theory_text(provenance: Provenance, tasks: Sequence[TaskReport], effects: Sequence[tuple[str, str]]) -> str:
-    """The whole file: header, then one block of preconditions per action, then the effects.
+def theory_text(provenance: Provenance, tasks: Sequence[TaskReport], effects: Sequence[tuple[str, str]],
+                definitions: Sequence[str] = ()) -> str:
+    """The whole file: header, the bias's definitions, one block of preconditions per action, the effects.
 
     ``effects`` are (rule, note) pairs; the note (label and score) goes in a comment above it.
+    ``definitions`` are the background rules of the biases, which learned rules may use.
     """
     lines: list[str] = []
+    if definitions:
+        lines.append("% definitions (background of the bias: concepts over one state)")
+        lines.extend(definitions)
     for task in tasks:
         lines.append(f"% precondition of {task.kind}: {task.status}, cost {task.cost}")
         lines.extend(_body_commas(r) for r in task.hypothesis)
@@ -89,6 +94,22 @@ def theory_text(provenance: Provenance, tasks: Sequence[TaskReport], effects: Se
                       f"{task.penalty}), {task.seconds:.2f} s, {task.examples} examples, {task.task_path}")
     header.append(f"% sha256 of the rules below: {content_hash(body)}")
     return "\n".join(header) + "\n\n" + body
+
+
+def background_definitions(backgrounds: Sequence[str]) -> list[str]:
+    """The rules of the tasks' backgrounds, each once, in order (clingo parses them)."""
+    from clingo import ast
+
+    rules: list[str] = []
+
+    def keep(statement: ast.AST) -> None:
+        if statement.ast_type == ast.ASTType.Rule and str(statement) not in rules:
+            rules.append(str(statement))
+
+    for text in backgrounds:
+        if text.strip():
+            ast.parse_string(text, keep)
+    return rules
 
 
 def next_versioned(folder: Path, stem: str = "theory", suffix: str = ".lp") -> Path:

@@ -1,0 +1,98 @@
+"""Learning from random legal contexts labelled by the ground truth: how far the bias and learner reach.
+
+The recordings show a few task states, and a condition they never violate cannot be learned from them.
+Labelled by the ground truth, random legal contexts (the evaluation's generator, with another seed)
+give complete examples instead: per context and action kind, the feasible ground actions are the
+inclusions and the kind's other groundings the exclusions. Learning from them with the same bias and
+learner separates what the bias can express from what the recordings can teach (``wb report offline``).
+"""
+
+from __future__ import annotations
+
+import random
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+from pathlib import Path
+
+from workbench import __version__
+from workbench.data.model import ACTION_KINDS, action_kind
+from workbench.domain import Domain, load_domain
+from workbench.evaluation import batch_feasible, random_contexts
+from workbench.learner import Example, LearningResult, LearningTask, parse_task
+from workbench.pipeline.arguments import Constants, constants_of, head_groundings
+from workbench.pipeline.cdpi import bias_path, context_program
+from workbench.pipeline.offline import DEFAULT_OUT, OfflineResult, _now, claim_run_dir, learn_and_write
+from workbench.pipeline.theory import Provenance
+from workbench.pipeline.tuples import ActionContextTuple
+from workbench.planning import ground_truth, successor
+
+__all__ = ["TRUTH_SEED", "TRUTH_CONTEXTS", "truth_tasks", "truth_tuples", "run_truth_labelled"]
+
+#: The evaluation draws its contexts with seed 0 by default; the training contexts are another sample.
+TRUTH_SEED = 1
+TRUTH_CONTEXTS = 150
+#: Every example is certain; the penalty only ranks them against rule lengths (as ρ = 1 offline).
+PENALTY = 100
+
+
+def domain_constants(domain: Domain) -> Constants:
+    """The arms, rings and pegs of the whole domain (every fluent it declares)."""
+    return constants_of([[str(f) for f in domain.fluents]])
+
+
+def truth_tasks(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]], constants: Constants,
+                bias_dir: str | Path | None = None) -> dict[str, LearningTask]:
+    """One task per action kind: its bias plus one complete example per context."""
+    tasks: dict[str, LearningTask] = {}
+    for kind in ACTION_KINDS:
+        path = bias_path(kind, bias_dir)
+        bias = parse_task(path.read_text(encoding="utf-8"), path=str(path))
+        groundings = head_groundings(kind, constants)
+        examples = []
+        for number, (context, actions) in enumerate(zip(contexts, feasible)):
+            inclusions = tuple(a for a in groundings if a in actions)
+            exclusions = tuple(a for a in groundings if a not in actions)
+            examples.append(Example(f"c{number}", "pos", PENALTY, inclusions, exclusions, context_program(context)))
+        tasks[kind] = replace(bias, examples=tuple(examples), source=None)
+    return tasks
+
+
+def truth_tuples(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]], seed: int,
+                 domain: Domain) -> list[ActionContextTuple]:
+    """For the effect ranking: one feasible action per context (drawn with ``seed``) and its successor."""
+    truth = ground_truth(domain)
+    rng = random.Random(seed)
+    tuples = []
+    for number, (context, actions) in enumerate(zip(contexts, feasible)):
+        if not actions:
+            continue
+        action = rng.choice(sorted(actions))
+        after = successor(context, action, truth, domain)
+        kind = action_kind(action)
+        arm = action[action.index("(") + 1:].split(",")[0].rstrip(")")
+        tuples.append(ActionContextTuple(number, "truth", ACTION_KINDS.index(kind), kind, 1.0, (arm,),
+                                         tuple(context), tuple(after), (action,)))
+    return tuples
+
+
+def run_truth_labelled(count: int = TRUTH_CONTEXTS, seed: int = TRUTH_SEED, out: str | Path = DEFAULT_OUT,
+                       workers: int = 2, max_rule_length: int = 5, bias_dir: str | Path | None = None,
+                       on_task: Callable[[str, LearningResult], None] | None = None,
+                       on_start: Callable[[list[str]], None] | None = None) -> OfflineResult:
+    """Learn a theory from ``count`` ground-truth-labelled random contexts into ``out/NNN-truth``."""
+    started = time.perf_counter()
+    domain = load_domain()
+    contexts = random_contexts(count, seed, domain)
+    feasible = batch_feasible(ground_truth(domain), contexts)
+    tasks = truth_tasks(contexts, feasible, domain_constants(domain), bias_dir)
+    tuples = truth_tuples(contexts, feasible, seed, domain)
+    run_dir = claim_run_dir(out, "truth", False)
+    provenance = Provenance(
+        data=(f"{count} random legal contexts (seed {seed}) labelled by the ground truth",), phi="ground truth",
+        phi_accuracy=1.0, baseline=False, engine="builtin",
+        bias=tuple(str(bias_path(k, bias_dir)) for k in ACTION_KINDS),
+        examples="one complete example per context: feasible groundings included, the others excluded",
+        created=_now(), version=__version__)
+    return learn_and_write(run_dir, tasks, tuples, provenance, started, "builtin", workers, max_rule_length,
+                           on_task, on_start, segments=count)
