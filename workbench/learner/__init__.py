@@ -12,12 +12,14 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from workbench.learner.engine import learn
+    from workbench.learner.incremental import IncrementalLearner
     from workbench.learner.parser import TaskSyntaxError, parse_task, read_task
     from workbench.learner.task import Example, LearningResult, LearningTask, ModeDecl, Modes, SpaceRule
     from workbench.learner.writer import write_task
 
 __all__ = [
     "Example",
+    "IncrementalLearner",
     "LearningResult",
     "LearningTask",
     "ModeDecl",
@@ -32,6 +34,7 @@ __all__ = [
 
 _HOMES = {
     "learn": "engine",
+    "IncrementalLearner": "incremental",
     "TaskSyntaxError": "parser",
     "parse_task": "parser",
     "read_task": "parser",

@@ -11,13 +11,13 @@ Why it is fast: instances share most of their facts, so each ground atom is stor
 bitmask of the instances holding it and bodies are joined over these distinct atoms, AND-ing masks
 — all instances at once. The positive part of a body (its core) is joined once per distinct core
 and shared by every rule that has it; negated literals and comparisons are packed filters over
-the core's rows, also computed once per (core, literal). See :class:`_Evaluator`.
+the core's rows, also computed once per (core, literal). See :func:`rule_signatures`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 
 import clingo
@@ -27,9 +27,8 @@ from workbench.learner.instances import Instance, UnsupportedTaskError, matches
 from workbench.learner.syntax import Atom, BodyLiteral, Rule, SyntaxProblem, Term, parse_rule, render_term, term_vars
 from workbench.learner.task import LearningTask
 
-__all__ = ["RuleEffect", "compute_coverage", "hypothesis_masks", "parse_space", "learned_predicates"]
-
-Rows = dict[tuple[Term, ...], int]  # head-variable values -> mask of instances where the body holds
+__all__ = ["RuleEffect", "Signature", "PreparedSpace", "compute_coverage", "hypothesis_masks", "parse_space",
+           "learned_predicates", "prepare_space", "rule_signatures", "collapse", "instance_pairs", "effect_of"]
 
 
 @dataclass(frozen=True)
@@ -86,46 +85,20 @@ def _compare(op: str, left: Term, right: Term) -> bool:
     return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b}[op]
 
 
-class _Evaluator:
-    """Joins rule bodies over the distinct ground atoms of all instances, with instance bitmasks.
+class _Tables:
+    """What a literal or head is, independent of any instance (shared by evaluators of one space).
 
-    A rule's positive literals (its *core*) are joined first, over all their variables; cores
-    are shared by many rules and built incrementally (a core is a smaller core joined with one
-    literal), and their rows are few (under 10 for almost every core of a reference space, since
-    the instances hold only ~50 distinct atoms). A core's row masks are packed into one integer;
-    each (core, negated literal or comparison) pair gives a packed filter, computed once, so a rule
-    is a few big-integer ANDs, then its rows are projected onto the head variables.
+    Keyed by identity: the parser hands out one object per distinct literal text, and the stored
+    literal keeps the id valid. Hashing the nested tuples at each use costs far more.
     """
 
-    def __init__(self, instances: list[Instance]) -> None:
-        self.all = (1 << len(instances)) - 1
-        self.mask: dict[Term, int] = {}
-        for k, instance in enumerate(instances):
-            bit = 1 << k
-            for atom in instance.atoms:
-                self.mask[atom] = self.mask.get(atom, 0) | bit
-        self.by_predicate: dict[tuple[str, int], list[Term]] = {}
-        for atom in sorted(self.mask):
-            if atom[0] == "f":
-                self.by_predicate.setdefault((atom[1], len(atom[2])), []).append(atom)
-        self.indexes: dict[tuple[int, tuple[str, ...], tuple[str, ...]],
-                           dict[tuple[Term, ...], list[tuple[tuple[Term, ...], int]]]] = {}
+    def __init__(self) -> None:
         self.infos: dict[int, tuple[BodyLiteral, frozenset[str], bool, tuple[str, int] | None]] = {}
         self.heads_vars: dict[Term, frozenset[str]] = {}
         self.heads_sorted: dict[Term, tuple[str, ...]] = {}
-        self.cores: dict[tuple[int, ...], tuple[tuple[str, ...], list[tuple[tuple[Term, ...], int]]]] = {
-            (): ((), [((), self.all)])}
-        self.width = max(1, len(instances))
-        self.packs: dict[tuple[int, ...], tuple[tuple[str, ...], list[tuple[tuple[Term, ...], int]], int]] = {}
-        self.filters: dict[tuple[tuple[int, ...], int], int] = {}
-        self.projections: dict[tuple[tuple[int, ...], tuple[str, ...]], list[tuple[Term, ...]]] = {}
 
     def info(self, literal: BodyLiteral) -> tuple[frozenset[str], bool, tuple[str, int] | None]:
-        """(variables, positive?, predicate signature) of a literal.
-
-        Keyed by identity: the parser hands out one object per distinct literal text, and the
-        stored literal keeps the id valid. Hashing the nested tuples at each use costs far more.
-        """
+        """(variables, positive?, predicate signature) of a literal."""
         found = self.infos.get(id(literal))
         if found is None:
             signature = (literal.term[1], len(literal.term[2])) if isinstance(literal, Atom) else None
@@ -146,8 +119,27 @@ class _Evaluator:
     def sorted_head_vars(self, head: Term | None) -> tuple[str, ...]:
         return () if head is None else self.heads_sorted[head]
 
-    def _index(self, literal: Atom, shared: tuple[str, ...],
-               new: tuple[str, ...]) -> dict[tuple[Term, ...], list[tuple[tuple[Term, ...], int]]]:
+
+class _Atoms:
+    """The distinct ground atoms of some instances, each with the bitmask of the instances holding it."""
+
+    def __init__(self, instances: list[Instance]) -> None:
+        self.all = (1 << len(instances)) - 1
+        self.width = max(1, len(instances))
+        self.mask: dict[Term, int] = {}
+        for k, instance in enumerate(instances):
+            bit = 1 << k
+            for atom in instance.atoms:
+                self.mask[atom] = self.mask.get(atom, 0) | bit
+        self.by_predicate: dict[tuple[str, int], list[Term]] = {}
+        for atom in sorted(self.mask):
+            if atom[0] == "f":
+                self.by_predicate.setdefault((atom[1], len(atom[2])), []).append(atom)
+        self.indexes: dict[tuple[int, tuple[str, ...], tuple[str, ...]],
+                           dict[tuple[Term, ...], list[tuple[tuple[Term, ...], int]]]] = {}
+
+    def index(self, literal: Atom, shared: tuple[str, ...],
+              new: tuple[str, ...]) -> dict[tuple[Term, ...], list[tuple[tuple[Term, ...], int]]]:
         """A positive literal's ground instances keyed by the values of its already-bound variables."""
         key = (id(literal), shared, new)
         found = self.indexes.get(key)
@@ -162,96 +154,8 @@ class _Evaluator:
             self.indexes[key] = found
         return found
 
-    def core(self, positives: Sequence[BodyLiteral]) -> tuple[tuple[str, ...], list[tuple[tuple[Term, ...], int]]]:
-        """Rows (values of the core's variables, instance mask) of a conjunction of positive atoms."""
-        key = tuple(sorted(id(l) for l in positives))
-        found = self.cores.get(key)
-        if found is None:
-            last = self.infos[key[-1]][0]
-            names, rows = self.core([self.infos[i][0] for i in key[:-1]])
-            literal_vars = sorted(_literal_vars(last))
-            shared = tuple(v for v in literal_vars if v in names)
-            new = tuple(v for v in literal_vars if v not in names)
-            index = self._index(last, shared, new)  # type: ignore[arg-type]
-            at = [names.index(v) for v in shared]
-            joined: list[tuple[tuple[Term, ...], int]] = []
-            for row, mask in rows:
-                for values, extra in index.get(tuple([row[i] for i in at]), ()):
-                    both = mask & extra
-                    if both:
-                        joined.append((row + values, both))
-            found = (names + new, joined)
-            self.cores[key] = found
-        return found
 
-    def _packed(self, key: tuple[int, ...]) -> tuple[tuple[str, ...], list[tuple[tuple[Term, ...], int]], int]:
-        """A core's rows with their masks packed into one integer (row i at bits W·i…W·i+W-1)."""
-        found = self.packs.get(key)
-        if found is None:
-            names, rows = self.core([self.infos[i][0] for i in key])
-            packed = 0
-            for i, (_, mask) in enumerate(rows):
-                packed |= mask << (self.width * i)
-            found = (names, rows, packed)
-            self.packs[key] = found
-        return found
-
-    def _filter(self, key: tuple[int, ...], literal: BodyLiteral) -> int:
-        """Packed masks of the core's rows where a negated literal or a comparison holds."""
-        cache_key = (key, id(literal))
-        found = self.filters.get(cache_key)
-        if found is None:
-            names, rows, _ = self._packed(key)
-            found = 0
-            if isinstance(literal, Atom):
-                build = _builder(literal.term, list(names))
-                for i, (row, _) in enumerate(rows):
-                    found |= (self.all & ~self.mask.get(build(row), 0)) << (self.width * i)
-            else:
-                left, right = _builder(literal.left, list(names)), _builder(literal.right, list(names))
-                for i, (row, _) in enumerate(rows):
-                    if _compare(literal.op, left(row), right(row)):
-                        found |= self.all << (self.width * i)
-            self.filters[cache_key] = found
-        return found
-
-    def _head_values(self, key: tuple[int, ...], head_vars: tuple[str, ...]) -> list[tuple[Term, ...]]:
-        cache_key = (key, head_vars)
-        found = self.projections.get(cache_key)
-        if found is None:
-            names, rows, _ = self._packed(key)
-            at = [names.index(v) for v in head_vars]
-            found = [tuple([row[i] for i in at]) for row, _ in rows]
-            self.projections[cache_key] = found
-        return found
-
-    def surviving(self, prepared: _Prepared) -> tuple[tuple[int, ...], int]:
-        """The core key and the packed masks of its rows that pass the rule's checks (0: never fires)."""
-        _, key, checks = prepared
-        found = self.packs.get(key)
-        surviving = (found if found is not None else self._packed(key))[2]
-        filters = self.filters
-        for literal in checks:
-            if not surviving:
-                break
-            packed = filters.get((key, id(literal)))
-            surviving &= packed if packed is not None else self._filter(key, literal)
-        return key, surviving
-
-    def project(self, key: tuple[int, ...], head_vars: tuple[str, ...], surviving: int) -> Rows:
-        """Head-variable values → mask of instances, from a core's surviving packed rows."""
-        out: Rows = {}
-        width, everything = self.width, self.all
-        for i, values in enumerate(self._head_values(key, head_vars)):
-            mask = (surviving >> (width * i)) & everything
-            if mask:
-                out[values] = out.get(values, 0) | mask
-        return out
-
-    def heads(self, prepared: _Prepared) -> Rows:
-        """Head-variable values → mask of instances in which the body holds for them."""
-        key, surviving = self.surviving(prepared)
-        return self.project(key, prepared[0], surviving) if surviving else {}
+_CoreRows = list[tuple[tuple[Term, ...], int]]  # (values of the core's variables, instance mask)
 
 
 def _builder(term: Term, names: list[str]) -> Callable[[tuple[Term, ...]], Term]:
@@ -297,12 +201,12 @@ _Prepared = tuple[tuple[str, ...], tuple[int, ...], list[BodyLiteral]]
 
 
 def _check_rule(task: LearningTask, index: int, rule: Rule, learned: set[tuple[str, int]],
-                evaluator: "_Evaluator") -> _Prepared:
+                tables: _Tables) -> _Prepared:
     """Refuse recursive or unsafe rules; return the head variables (sorted), the core key (sorted
     ids of the positive literals) and the other body literals (negated atoms, comparisons)."""
-    infos = evaluator.infos
+    infos = tables.infos
     head = rule.head
-    head_vars = evaluator.head_vars(head)
+    head_vars = tables.head_vars(head)
     positive_vars: frozenset[str] = frozenset()
     needed = head_vars
     positives: list[int] = []
@@ -310,7 +214,7 @@ def _check_rule(task: LearningTask, index: int, rule: Rule, learned: set[tuple[s
     for literal in rule.body:
         found = infos.get(id(literal))
         if found is None:
-            evaluator.info(literal)
+            tables.info(literal)
             found = infos[id(literal)]
         _, literal_vars, positive, signature = found
         if signature in learned:
@@ -329,11 +233,11 @@ def _check_rule(task: LearningTask, index: int, rule: Rule, learned: set[tuple[s
         raise BadInputError(f"space rule {index} is unsafe (variables {', '.join(sorted(unsafe))})",
                             _rule_position(task, index), task.space[index].text)
     positives.sort()
-    return evaluator.sorted_head_vars(head), tuple(positives), checks
+    return tables.sorted_head_vars(head), tuple(positives), checks
 
 
 class _Signatures:
-    """Turns a rule's (head values → instance mask) rows into its two signature bitmasks."""
+    """What a derived head atom does to the instances: the pieces of the signature bitmasks."""
 
     def __init__(self, instances: list[Instance]) -> None:
         self.instances = instances
@@ -376,72 +280,319 @@ class _Signatures:
             self.expanded[mask] = found
         return found
 
-    def of(self, rule: Rule, head_vars: tuple[str, ...], rows: Rows) -> tuple[int, int]:
-        violates = supplies = 0
-        if rule.kind == "constraint":
-            return rows.get((), 0) & self.alive, 0
-        head = rule.head
-        for values, mask in rows.items():
-            mask &= self.alive
-            if not mask:
-                continue
-            atom = _substitute(head, dict(zip(head_vars, values)))  # type: ignore[arg-type]
-            excluded, supplied = self.atom(atom)
-            if rule.kind == "normal":
-                violates |= mask & excluded
-            if supplied:
-                supplies |= supplied & self.expand(mask)
-        if violates:
-            supplies &= ~self.expand(violates)
-        return violates, supplies
+    def head(self, atom: Term, normal: bool) -> tuple[int, int, int]:
+        """(excluded, supplied, relevant) of a derived head atom: ``relevant`` are the (alive)
+        instances where deriving it changes the signature (an exclusion of a normal head, or an
+        unmet inclusion); other instances of a row can be ignored."""
+        excluded, supplied = self.atom(atom)
+        relevant = excluded if normal else 0
+        if supplied:
+            for n in _bits(supplied):
+                relevant |= 1 << self.pairs[n][0]
+        return excluded, supplied, relevant
 
-    def effect(self, violates: int, supplies: int) -> RuleEffect:
-        return RuleEffect(frozenset(k for k in range(len(self.instances)) if violates >> k & 1),
-                          frozenset(p for n, p in enumerate(self.pairs) if supplies >> n & 1))
+
+def _bits(mask: int) -> list[int]:
+    """The positions of the set bits of ``mask``, lowest first."""
+    out = []
+    while mask:
+        low = mask & -mask
+        out.append(low.bit_length() - 1)
+        mask ^= low
+    return out
+
+
+def instance_pairs(instances: Sequence[Instance]) -> list[tuple[int, int]]:
+    """The unmet (instance, inclusion) pairs in signature-bit order (bit n is pair n)."""
+    return [(k, i) for k, instance in enumerate(instances) for i in instance.need]
+
+
+def effect_of(violates: int, supplies: int, pairs: Sequence[tuple[int, int]]) -> RuleEffect:
+    """A signature's bitmasks as sets: violated instances, supplied pairs (bit n is ``pairs[n]``)."""
+    return RuleEffect(frozenset(_bits(violates)), frozenset(pairs[n] for n in _bits(supplies)))
+
+
+Signature = tuple[int, int]  # (violated instances, supplied pairs), as bitmasks
+
+
+_Plan = tuple[int, Atom, tuple[str, ...], tuple[str, ...], list[int]]  # parent, literal, shared, new, at
+
+
+@dataclass
+class PreparedSpace:
+    """A space checked and indexed once, independent of any instances.
+
+    ``plan`` lists every core (a conjunction of positive literals, keyed by the sorted ids of its
+    literals) after its parent, the core one literal shorter: core c is its parent joined with a
+    literal whose ``shared`` variables are at positions ``at`` of the parent's row and whose
+    ``new`` ones extend it (``names[c]``: the core's variables in row order). ``groups`` are the
+    rules (ascending space indices) of each core and their head ids, in order of first use. ``rule_info[r]`` is rule
+    r's (ids of its negated literals and comparisons, head id); ``heads[h]`` is a head id's (kind,
+    head atom, sorted head variables): rules of one core with the same head id and the same
+    surviving rows have the same signature.
+    """
+
+    rules: list[Rule]
+    lengths: list[int]
+    plan: list[_Plan]
+    names: list[tuple[str, ...]]
+    groups: list[tuple[int, list[int], tuple[int, ...]]]
+    rule_info: list[tuple[tuple[int, ...], int]]
+    heads: list[tuple[str, Term | None, tuple[str, ...]]]
+    tables: _Tables
+    builders: dict[tuple[int, int], tuple[Callable[[tuple[Term, ...]], Term], ...]] = field(default_factory=dict)
+    projections: dict[tuple[int, tuple[str, ...]], list[int]] = field(default_factory=dict)
+    head_builders: dict[int, Callable[[tuple[Term, ...]], Term]] = field(default_factory=dict)
+
+    def head_builder(self, head_id: int) -> Callable[[tuple[Term, ...]], Term]:
+        """A function building a head atom from its variables' values (sorted by name)."""
+        found = self.head_builders.get(head_id)
+        if found is None:
+            _, head, head_vars = self.heads[head_id]
+            found = self.head_builders[head_id] = _builder(head, list(head_vars))  # type: ignore[arg-type]
+        return found
+
+    def builder(self, core: int, literal: BodyLiteral) -> tuple[Callable[[tuple[Term, ...]], Term], ...]:
+        """Functions building a check's atom (or a comparison's two sides) from a row of ``core``."""
+        key = (core, id(literal))
+        found = self.builders.get(key)
+        if found is None:
+            names = list(self.names[core])
+            if isinstance(literal, Atom):
+                found = (_builder(literal.term, names),)
+            else:
+                found = (_builder(literal.left, names), _builder(literal.right, names))
+            self.builders[key] = found
+        return found
+
+    def projection(self, core: int, head_vars: tuple[str, ...]) -> list[int]:
+        """Positions of the head variables in a row of ``core``."""
+        key = (core, head_vars)
+        found = self.projections.get(key)
+        if found is None:
+            names = self.names[core]
+            found = self.projections[key] = [names.index(v) for v in head_vars]
+        return found
+
+
+def prepare_space(task: LearningTask, rules: list[Rule],
+                  learned: set[tuple[str, int]] | None = None) -> PreparedSpace:
+    """Check every rule (recursion, safety: the first bad rule in space order raises) and index them."""
+    learned = learned_predicates(rules) if learned is None else learned
+    tables = _Tables()
+    prepared = [_check_rule(task, index, rule, learned, tables) for index, rule in enumerate(rules)]
+    infos = tables.infos
+    plan: list[_Plan] = [(-1, None, (), (), [])]  # type: ignore[list-item]  # the empty core
+    names: list[tuple[str, ...]] = [()]
+    cores: dict[tuple[int, ...], int] = {(): 0}
+
+    def core(key: tuple[int, ...]) -> int:
+        found = cores.get(key)
+        if found is None:
+            parent = core(key[:-1])
+            literal = infos[key[-1]][0]
+            parent_names = names[parent]
+            literal_vars = sorted(_literal_vars(literal))
+            shared = tuple(v for v in literal_vars if v in parent_names)
+            new = tuple(v for v in literal_vars if v not in parent_names)
+            found = cores[key] = len(plan)
+            plan.append((parent, literal, shared, new, [parent_names.index(v) for v in shared]))  # type: ignore[arg-type]
+            names.append(parent_names + new)
+        return found
+
+    head_ids: dict[tuple[str, Term | None], int] = {}
+    heads: list[tuple[str, Term | None, tuple[str, ...]]] = []
+    groups: dict[int, list[int]] = {}
+    rule_info = []
+    for index, (head_vars, key, checks) in enumerate(prepared):
+        rule = rules[index]
+        head_id = head_ids.get((rule.kind, rule.head))
+        if head_id is None:
+            head_id = head_ids[(rule.kind, rule.head)] = len(heads)
+            heads.append((rule.kind, rule.head, head_vars))
+        rule_info.append((tuple(id(literal) for literal in checks), head_id))
+        groups.setdefault(core(key), []).append(index)
+    grouped = [(c, members, tuple(dict.fromkeys(rule_info[r][1] for r in members))) for c, members in groups.items()]
+    return PreparedSpace(rules, [r.length for r in task.space], plan, names, grouped, rule_info, heads, tables)
+
+
+def _core_rows(space: PreparedSpace, atoms: _Atoms) -> list[_CoreRows]:
+    """Every core's rows on the instances of ``atoms`` (parents before children: one join each)."""
+    rows: list[_CoreRows] = [[((), atoms.all)]] if atoms.all else [[]]
+    empty: _CoreRows = []
+    for parent, literal, shared, new, at in space.plan[1:]:
+        above = rows[parent]
+        if not above:
+            rows.append(empty)
+            continue
+        index = atoms.index(literal, shared, new)
+        if not index:
+            rows.append(empty)
+            continue
+        joined: _CoreRows = []
+        for row, mask in above:
+            for values, extra in index.get(tuple([row[i] for i in at]), ()):
+                both = mask & extra
+                if both:
+                    joined.append((row + values, both))
+        rows.append(joined)
+    return rows
+
+
+def rule_signatures(space: PreparedSpace, instances: list[Instance],
+                    check: Callable[[], None] | None = None) -> dict[int, Signature]:
+    """Space index → signature on ``instances``, for every rule whose signature is not (0, 0).
+
+    A signature is a union over instances (bit k of ``violates`` is instance k; the supplied pairs
+    are :func:`instance_pairs` order), so the signature on a list of instances is the signatures on
+    its parts side by side: the incremental learner relies on this.
+
+    A core's row masks are packed into one integer (row i at bits W·i…W·i+W-1, W instances); a
+    negated literal or a comparison is a packed filter over the core's rows, computed once per
+    (core, literal); so a rule is a few big-integer ANDs, then its surviving rows are projected on
+    the head variables and matched against the instances' inclusions and exclusions.
+    """
+    atoms = _Atoms(instances)
+    signatures = _Signatures(instances)
+    if check is not None:
+        check()
+    core_rows = _core_rows(space, atoms)
+    rule_info, heads, infos = space.rule_info, space.heads, space.tables.infos
+    width, everything = atoms.width, atoms.all
+    alive, expand, head_effect = signatures.alive, signatures.expand, signatures.head
+    head_effects: dict[tuple[int, tuple[Term, ...]], tuple[int, int, int]] = {}
+    out: dict[int, Signature] = {}
+    done, next_check = 0, 1024
+    for c, members, head_ids in space.groups:
+        if check is not None and done >= next_check:
+            check()
+            next_check += 1024
+        done += len(members)
+        rows = core_rows[c]
+        if not rows:
+            continue
+        # Per head: the packed row masks restricted to the instances where the row's head matters
+        # (the rest cannot change a signature); the rules start from these.
+        starts: dict[int, int] = {}
+        effects: dict[int, list[tuple[int, int, int] | None]] = {}
+        union = 0
+        for head_id in head_ids:
+            kind, _, head_vars = heads[head_id]
+            start = 0
+            if kind == "constraint":
+                for i, (_, mask) in enumerate(rows):
+                    start |= (mask & alive) << (width * i)
+            else:
+                at = space.projection(c, head_vars)
+                build = space.head_builder(head_id)
+                normal = kind == "normal"
+                row_effects: list[tuple[int, int, int] | None] = []
+                for i, (row, mask) in enumerate(rows):
+                    value = tuple([row[j] for j in at])
+                    effect = head_effects.get((head_id, value))
+                    if effect is None:
+                        effect = head_effects[(head_id, value)] = head_effect(build(value), normal)
+                    mask &= effect[2]
+                    if mask:
+                        start |= mask << (width * i)
+                        row_effects.append(effect)
+                    else:
+                        row_effects.append(None)
+                effects[head_id] = row_effects
+            starts[head_id] = start
+            union |= start
+        if not union:
+            continue
+        active = [i for i in range(len(rows)) if (union >> (width * i)) & everything]
+        filters: dict[int, int] = {}
+        known: dict[tuple[int, int], Signature] = {}
+        for index in members:
+            checks, head_id = rule_info[index]
+            surviving = starts[head_id]
+            if not surviving:
+                continue
+            for literal_id in checks:
+                found = filters.get(literal_id)
+                if found is None:
+                    found = filters[literal_id] = _filter(space, c, infos[literal_id][0], rows, active, atoms)
+                surviving &= found
+                if not surviving:
+                    break
+            if not surviving:
+                continue
+            signature = known.get((head_id, surviving))
+            if signature is None:
+                violates = supplies = 0
+                kind = heads[head_id][0]
+                if kind == "constraint":
+                    for i in active:
+                        violates |= (surviving >> (width * i)) & everything
+                else:
+                    normal = kind == "normal"
+                    row_effects = effects[head_id]
+                    for i in active:
+                        mask = (surviving >> (width * i)) & everything
+                        if not mask:
+                            continue
+                        excluded, supplied, _ = row_effects[i]  # type: ignore[misc]
+                        if normal:
+                            violates |= mask & excluded
+                        if supplied:
+                            supplies |= supplied & expand(mask)
+                    if violates:
+                        supplies &= ~expand(violates)
+                signature = known[(head_id, surviving)] = (violates, supplies)
+            if signature != (0, 0):
+                out[index] = signature
+    return out
+
+
+def _filter(space: PreparedSpace, core: int, literal: BodyLiteral, rows: _CoreRows, active: list[int],
+            atoms: _Atoms) -> int:
+    """Packed masks of the core's rows (those in ``active``) where a negated literal or a comparison holds."""
+    found = 0
+    width, everything = atoms.width, atoms.all
+    build = space.builder(core, literal)
+    if isinstance(literal, Atom):
+        atom_of, mask_of = build[0], atoms.mask
+        for i in active:
+            found |= (everything & ~mask_of.get(atom_of(rows[i][0]), 0)) << (width * i)
+    else:
+        left, right = build
+        for i in active:
+            row = rows[i][0]
+            if _compare(literal.op, left(row), right(row)):
+                found |= everything << (width * i)
+    return found
+
+
+def collapse(signatures: dict[int, Signature], lengths: Sequence[int]) -> dict[Signature, int]:
+    """Signature → its representative: the shortest rule (ties: the later one, see search.lp)."""
+    best: dict[Signature, int] = {}
+    for index in sorted(signatures):
+        signature = signatures[index]
+        seen = best.get(signature)
+        if seen is None or lengths[index] <= lengths[seen]:
+            best[signature] = index
+    return best
 
 
 def compute_coverage(task: LearningTask, rules: list[Rule], instances: list[Instance],
                      check: Callable[[], None] | None = None,
                      learned: set[tuple[str, int]] | None = None) -> dict[int, RuleEffect]:
     """Representative space index → effect; rules that change no instance are dropped."""
-    learned = learned_predicates(rules) if learned is None else learned
-    evaluator = _Evaluator(instances)
-    signatures = _Signatures(instances)
-    lengths = [r.length for r in task.space]
-    best: dict[tuple[int, int], int] = {}
-    # Rules with the same head, core and surviving rows have the same signature (common: most
-    # negated literals filter nothing), so the projection and signature are computed once.
-    known: dict[tuple[str, Term | None, tuple[int, ...], int], tuple[int, int]] = {}
-    for index, rule in enumerate(rules):
-        if check is not None and index % 1024 == 0:
-            check()
-        prepared = _check_rule(task, index, rule, learned, evaluator)
-        key, surviving = evaluator.surviving(prepared)
-        if not surviving:
-            continue
-        known_key = (rule.kind, rule.head, key, surviving)
-        signature = known.get(known_key)
-        if signature is None:
-            signature = signatures.of(rule, prepared[0], evaluator.project(key, prepared[0], surviving))
-            known[known_key] = signature
-        if signature == (0, 0):
-            continue
-        seen = best.get(signature)
-        if seen is None or lengths[index] <= lengths[seen]:  # ties: the later rule (see search.lp)
-            best[signature] = index
-    return {index: signatures.effect(*sig) for sig, index in sorted(best.items(), key=lambda item: item[1])}
+    space = prepare_space(task, rules, learned)
+    best = collapse(rule_signatures(space, instances, check), space.lengths)
+    pairs = instance_pairs(instances)
+    return {index: effect_of(*signature, pairs)
+            for signature, index in sorted(best.items(), key=lambda item: item[1])}
 
 
 def hypothesis_masks(task: LearningTask, rules: list[Rule],
                      instances: list[Instance]) -> tuple[int, int, dict[tuple[int, int], int]]:
     """The union of the rules' signatures: (violated instances, supplied pairs, pair → bit index)."""
-    learned = learned_predicates(rules)
-    evaluator = _Evaluator(instances)
-    signatures = _Signatures(instances)
     violated = supplied = 0
-    for index, rule in enumerate(rules):
-        prepared = _check_rule(task, index, rule, learned, evaluator)
-        v, s = signatures.of(rule, prepared[0], evaluator.heads(prepared))
+    for v, s in rule_signatures(prepare_space(task, rules), instances).values():
         violated |= v
         supplied |= s
-    return violated, supplied, {pair: n for n, pair in enumerate(signatures.pairs)}
+    return violated, supplied, {pair: n for n, pair in enumerate(instance_pairs(instances))}

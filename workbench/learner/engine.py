@@ -3,17 +3,17 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from workbench.errors import BadInputError, NoResultError, Position
 from workbench.learner.coverage import compute_coverage, learned_predicates, parse_space
 from workbench.learner.instances import compute_instances
-from workbench.learner.search import search
-from workbench.learner.syntax import render_rule
+from workbench.learner.search import SearchOutcome, search
+from workbench.learner.syntax import Rule, render_rule
 from workbench.learner.task import LearningResult, LearningTask
 
-__all__ = ["learn", "Progress", "ENGINES"]
+__all__ = ["learn", "build_result", "Progress", "ENGINES"]
 
 #: ``progress(stage)`` is called as each stage starts ("space", "coverage", "search").
 Progress = Callable[[str], None]
@@ -74,7 +74,15 @@ def learn(task: LearningTask, *, max_rule_length: int = 5, engine: str = "builti
     lengths = [r.length for r in task.space]
     outcome = search(effects, lengths, instances, task.examples, task.max_penalty, check)
     timings["search"] = time.perf_counter() - t1
-    seconds = time.perf_counter() - started
+    return build_result(task, rules, outcome, time.perf_counter() - started, timings, lengths)
+
+
+def build_result(task: LearningTask, rules: list[Rule], outcome: SearchOutcome, seconds: float,
+                 timings: dict[str, float], lengths: Sequence[int] | None = None) -> LearningResult:
+    """The :class:`LearningResult` of a search outcome on ``task`` (its space parsed as ``rules``,
+    ``lengths`` the space rules' lengths if already known)."""
+    if lengths is None:
+        lengths = [r.length for r in task.space]
     if outcome.chosen is None:
         return LearningResult("unsatisfiable", space_size=len(task.space), seconds=seconds, timings=timings)
     hypothesis = [render_rule(rules[i]) for i in outcome.chosen]

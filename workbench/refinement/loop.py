@@ -26,14 +26,14 @@ from typing import Any
 
 from workbench.domain import load_domain
 from workbench.errors import NoResultError, WorkbenchError
-from workbench.learner import Example, SpaceRule, write_task
+from workbench.learner import Example, write_task
 from workbench.planning import goal_holds, plan
 from workbench.refinement.backends import Backend
 from workbench.refinement.examples import (EffectExample, alternative_example, approved_example,
                                            effect_examples, forbidden_example, label_of)
 from workbench.refinement.experts import Expert, LoggedExpert
 from workbench.refinement.explain import rules_allowing
-from workbench.refinement.relearning import Knowledge, relearn_label, update_effects
+from workbench.refinement.relearning import Knowledge, Learners, relearn_label, update_effects
 from workbench.refinement.safety import ForbiddenPairs
 from workbench.refinement.session import Session
 from workbench.scenarios import load_scenario
@@ -104,7 +104,7 @@ class RefinementLoop:
         self.relearn_seconds: list[float] = []
         self.effect_rules_added = 0
         self.counter = 0
-        self.spaces: dict[str, tuple[SpaceRule, ...]] = {}
+        self.learners: Learners = {}  # one incremental learner per label and task file
 
     # -- bookkeeping ----------------------------------------------------------------------------
     def _next_id(self, prefix: str) -> str:
@@ -143,7 +143,7 @@ class RefinementLoop:
         calls: list[dict[str, Any]] = []
         for kind in kinds:
             self.progress(f"{scenario}: relearning {kind}")
-            task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.spaces)
+            task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners)
             task_path = self.session.new_file(kind, ".las", write_task(task), under="tasks")
             if result.status == "optimal":
                 self.knowledge.preconditions[kind] = [r.replace("; ", ", ") for r in result.hypothesis]

@@ -2,7 +2,11 @@
 
 Preconditions: the label's task is its OFFLINE task (``<kind>.las`` in the starting theory's run
 folder; without one, the bias ``asp/bias/peg_transfer/<kind>.las``) plus every online example of
-that label so far; the built-in learner's optimal hypothesis replaces the label's rules.
+that label so far; the built-in learner's optimal hypothesis replaces the label's rules. The
+offline task is the same at every call of a session, so each (label, task file) gets one
+:class:`~workbench.learner.IncrementalLearner` (the task read, its space generated and its coverage
+computed once): a call evaluates only the online examples it has not seen yet, and the result is
+exactly ``learn()``'s on the whole task.
 
 Effects: effect examples are positive and have no exclusions, so the shortest rule covering them
 (``terminated(at(V1,ring,V2)) :- at(V1,ring,V2).``) would fire after every action; running the
@@ -21,16 +25,15 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from workbench.errors import BadInputError
-from workbench.learner import Example, LearningResult, LearningTask, SpaceRule, learn, read_task
-from workbench.learner.space import generate_space
+from workbench.learner import Example, IncrementalLearner, LearningResult, LearningTask, learn, read_task
 from workbench.pipeline.arguments import HEADS
 from workbench.pipeline.effects import fluent_signature, lift
 from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
 from workbench.resources import asp_path
-from workbench.theory import load_theory
+from workbench.theory import DEFINITION, load_theory
 
-__all__ = ["Knowledge", "RelearnOutcome", "precondition_task", "relearn_label", "update_effects",
+__all__ = ["Knowledge", "RelearnOutcome", "Learners", "precondition_task", "relearn_label", "update_effects",
            "MAX_RULE_LENGTH"]
 
 #: Literals per rule, as offline (``wb offline --max-rule-length`` default).
@@ -43,11 +46,13 @@ def _commas(rule: str) -> str:
 
 @dataclass
 class Knowledge:
-    """A theory as the loop edits it: precondition rules per label, other constraints, effects."""
+    """A theory as the loop edits it: precondition rules per label, other constraints, effects, and
+    definitions (new one-state concepts such as ``occupied(P) :- placed(ring,C,peg,P).``)."""
 
     preconditions: dict[str, list[str]] = field(default_factory=dict)
     constraints: list[str] = field(default_factory=list)
     effects: list[str] = field(default_factory=list)
+    definitions: list[str] = field(default_factory=list)
 
     @classmethod
     def from_file(cls, path: Path) -> "Knowledge":
@@ -59,12 +64,17 @@ class Knowledge:
                 knowledge.preconditions.setdefault(label_of(text.split(" :- ", 1)[0].rstrip(".")), []).append(text)
             elif rule.role == "constraint":
                 knowledge.constraints.append(text)
+            elif rule.role == DEFINITION:
+                knowledge.definitions.append(text)
             else:
                 knowledge.effects.append(text)
         return knowledge
 
     def text(self, header: Sequence[str]) -> str:
         lines = [f"% {line}" for line in header] + [""]
+        if self.definitions:
+            lines.append("% definitions")
+            lines.extend(self.definitions)
         for kind in HEADS:
             lines.append(f"% precondition of {kind}")
             lines.extend(self.preconditions.get(kind, []))
@@ -76,15 +86,17 @@ class Knowledge:
         return "\n".join(lines) + "\n"
 
     def as_dict(self) -> dict[str, object]:
-        return {"preconditions": self.preconditions, "constraints": self.constraints, "effects": self.effects}
+        return {"preconditions": self.preconditions, "constraints": self.constraints, "effects": self.effects,
+                "definitions": self.definitions}
 
     @classmethod
     def from_dict(cls, payload: dict[str, object]) -> "Knowledge":
+        """From :meth:`as_dict`; records written before definitions existed have none."""
         pre = payload.get("preconditions", {})
         if not isinstance(pre, dict):
             raise BadInputError("bad knowledge record in the session log")
         return cls({str(k): list(v) for k, v in pre.items()}, list(payload.get("constraints", [])),  # type: ignore[call-overload]
-                   list(payload.get("effects", [])))  # type: ignore[call-overload]
+                   list(payload.get("effects", [])), list(payload.get("definitions", [])))  # type: ignore[call-overload]
 
 
 @dataclass(frozen=True)
@@ -95,33 +107,48 @@ class RelearnOutcome:
     examples: int
 
 
-def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Example]) -> LearningTask:
-    """The offline task of ``kind`` (or its bare bias) with the online examples appended."""
+#: One incremental learner per (label, offline task file), kept for a session (see :func:`relearn_label`).
+Learners = dict[str, IncrementalLearner]
+
+
+def _task_source(kind: str, offline_run: Path | None) -> Path:
+    """``<kind>.las`` of the offline run, else the label's bare bias."""
     source = offline_run / f"{kind}.las" if offline_run is not None else None
     if source is None or not source.is_file():
         source = asp_path("bias", "peg_transfer", f"{kind}.las")
+    return source
+
+
+def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Example]) -> LearningTask:
+    """The offline task of ``kind`` (or its bare bias) with the online examples appended."""
+    source = _task_source(kind, offline_run)
     task = read_task(source)
     return replace(task, examples=tuple(task.examples) + tuple(online), source=str(source))
 
 
 def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example],
-                  spaces: dict[str, tuple[SpaceRule, ...]] | None = None) -> tuple[LearningTask, LearningResult]:
+                  learners: Learners | None = None) -> tuple[LearningTask, LearningResult]:
     """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
 
-    The hypothesis space depends only on the bias, not on the examples, so it is generated once per
-    label and session (``spaces``) and handed to the learner as an explicit space afterwards. The
-    returned task is the one without the space (as ILASP would read it).
+    The offline task (read once), its hypothesis space (generated once) and its coverage do not
+    depend on the online examples, so ``learners`` keeps one :class:`IncrementalLearner` per label
+    and task file for the session; each call then evaluates only the online examples it has not
+    seen, with the same result as ``learn()`` on the whole task. Without ``learners`` the whole task
+    is learned from scratch. The returned task is the one without the space (as ILASP would read it).
     """
-    task = precondition_task(kind, offline_run, online)
     started = time.perf_counter()
-    key = f"{kind}:{task.source}"
-    if spaces is not None and key in spaces:
-        space = spaces[key]
+    source = _task_source(kind, offline_run)
+    if learners is None:
+        task = precondition_task(kind, offline_run, online)
+        result = learn(task, max_rule_length=MAX_RULE_LENGTH)
     else:
-        space = tuple(generate_space(task, max_rule_length=MAX_RULE_LENGTH).space)
-        if spaces is not None:
-            spaces[key] = space
-    result = learn(replace(task, space=space), max_rule_length=MAX_RULE_LENGTH)
+        key = f"{kind}:{source}"
+        learner = learners.get(key)
+        if learner is None:
+            learner = learners[key] = IncrementalLearner(read_task(source), max_rule_length=MAX_RULE_LENGTH)
+        base = learner.task
+        task = replace(base, examples=tuple(base.examples) + tuple(online), source=str(source))
+        result = learner.learn(online)
     result.seconds = time.perf_counter() - started
     return task, result
 

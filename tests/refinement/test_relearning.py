@@ -1,0 +1,77 @@
+"""relearn_label's per-session incremental learners, and definitions in the edited knowledge."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from workbench.learner import Example, IncrementalLearner, learn
+from workbench.refinement.examples import alternative_example, forbidden_example
+from workbench.refinement.relearning import Knowledge, Learners, precondition_task, relearn_label
+
+THEORY = """\
+occupied(P) :- placed(ring,C,peg,P).
+move(A,ring,C) :- reachable(A,ring,C), not closed_gripper(A).
+:- move(A,peg,P), occupied(P).
+initiated(at(A,ring,C)) :- move(A,ring,C).
+"""
+
+OFFLINE = """\
+#pos(ex1@50, {move(psm1,ring,red)}, {}, {reachable(psm1,ring,red).}).
+#pos(ex2@50, {}, {move(_,ring,_)}, {reachable(psm1,ring,red). closed_gripper(psm1).}).
+2 ~ move(V1,ring,V2) :- reachable(V1,ring,V2).
+3 ~ move(V1,ring,V2) :- reachable(V1,ring,V2); not closed_gripper(V1).
+3 ~ move(V1,ring,V2) :- reachable(V1,ring,V2); at(V1,ring,V2).
+4 ~ move(V1,ring,V2) :- reachable(V1,ring,V2); not closed_gripper(V1); not at(V1,center).
+3 ~ move(V1,ring,V2) :- reachable(V1,ring,V2); not placed(ring,V2,peg,V2).
+"""
+
+STATE = ("reachable(psm1,ring,blue)", "reachable(psm1,ring,red)", "reachable(psm2,ring,green)")
+
+
+def test_definitions_are_kept_apart_written_first_and_carried(tmp_path: Path) -> None:
+    path = tmp_path / "theory.lp"
+    path.write_text(THEORY, encoding="utf-8")
+    knowledge = Knowledge.from_file(path)
+    assert knowledge.definitions == ["occupied(P) :- placed(ring,C,peg,P)."]
+    assert knowledge.effects == ["initiated(at(A,ring,C)) :- move(A,ring,C)."]
+    text = knowledge.text(["header"])
+    lines = text.splitlines()
+    assert lines[2:4] == ["% definitions", "occupied(P) :- placed(ring,C,peg,P)."]
+    assert lines.index("% definitions") < lines.index("% precondition of release")
+    again = tmp_path / "again.lp"
+    again.write_text(text, encoding="utf-8")
+    assert Knowledge.from_file(again) == knowledge
+    assert Knowledge.from_dict(knowledge.as_dict()) == knowledge
+    old_record = {k: v for k, v in knowledge.as_dict().items() if k != "definitions"}
+    assert Knowledge.from_dict(old_record).definitions == []
+    # Without definitions the text has no such section (as before definitions existed).
+    knowledge.definitions = []
+    assert "% definitions" not in knowledge.text(["header"])
+
+
+def test_relearn_label_reuses_one_learner_per_label_and_task(tmp_path: Path) -> None:
+    (tmp_path / "move_ring.las").write_text(OFFLINE, encoding="utf-8")
+    learners: Learners = {}
+    online: list[Example] = []
+    batches = [
+        [forbidden_example("on1", ("at(psm1,center)", "reachable(psm1,ring,red)"), "move(psm1,ring,red)")],
+        [alternative_example("on2", ("reachable(psm2,ring,green)",), "move(psm2,ring,green)")],
+        [alternative_example("on3", ("placed(ring,red,peg,red)", "reachable(psm1,ring,red)"), "move(psm1,ring,red)"),
+         forbidden_example("on4", STATE, "move(psm1,ring,blue)")],
+    ]
+    hypotheses = []
+    for batch in batches:
+        online.extend(batch)
+        task, result = relearn_label("move_ring", tmp_path, online, learners)
+        assert task == precondition_task("move_ring", tmp_path, online)
+        expected = learn(task)
+        assert (result.status, result.hypothesis, result.cost, result.uncovered) == (
+            expected.status, expected.hypothesis, expected.cost, expected.uncovered)
+        assert result.seconds > 0
+        _, fresh = relearn_label("move_ring", tmp_path, online)  # no cache: learned from scratch
+        assert (fresh.hypothesis, fresh.cost) == (result.hypothesis, result.cost)
+        hypotheses.append(result.hypothesis)
+    assert hypotheses[0] == ["move(V1,ring,V2) :- reachable(V1,ring,V2), not closed_gripper(V1), not at(V1,center)."]
+    assert hypotheses[2] == []  # on4 forbids a move every rule of this space allows
+    assert list(learners) == [f"move_ring:{tmp_path / 'move_ring.las'}"]
+    assert isinstance(learners[f"move_ring:{tmp_path / 'move_ring.las'}"], IncrementalLearner)
