@@ -70,8 +70,8 @@ def render_refine(payload: dict[str, Any], command: str, backend: str) -> str:
         "the task's constraints, which the mode biases cannot express, so the offline A_sem theory scores "
         f"{_num(payload['f1_before'], 3)} here where the paper reports 0.88 for its own evaluation. How far the "
         "biases reach from complete examples (random contexts labelled by the ground truth, "
-        "`wb offline --truth-contexts 150`) is the row *ground-truth labels* of docs/results/offline.md: no "
-        "sequence of expert answers can take the refined theory above it.",
+        "`wb offline --truth-contexts 150`) is the row *ground-truth labels* of docs/results/offline.md; the "
+        "session's examples are far fewer than those.",
         "- Seconds per learner run include everything the call does; the first call per label also builds the "
         "label's incremental learner (its hypothesis space and the offline examples' coverage).",
         "",
