@@ -92,6 +92,10 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
     # Evidence for the discussion: the ground truth's own preconditions, without its constraints.
     folder = truth.domain.folder
     loose = evaluate(load_theory([folder / "preconditions.lp", folder / "effects.lp"]), truth, contexts, seed, "skip")
+    # And the other way round: the oracle's learned theory given the ground truth's own constraints.
+    oracle = [v for v in variants if v.phi == "oracle"]
+    constrained = evaluate(load_theory([oracle[0].theory, folder / "constraints.lp"]), truth, contexts, seed,
+                           "skip") if oracle else None
     return {
         "created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "version": __version__,
@@ -102,6 +106,7 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
         "seed": seed,
         "variants": variants,
         "preconditions_only": loose,
+        "oracle_with_constraints": constrained,
     }
 
 
@@ -221,6 +226,15 @@ def _render_variants(payload: dict[str, Any]) -> list[str]:
             "bias's atoms cannot state: the ground truth's `move(A,peg,C)` needs *the ring is on no peg* and "
             "*the target peg is free*, existential negations (`not placed(ring,C,peg,_)`) that a safe mode-declared "
             "rule cannot contain; the ground truth states them as constraints.")
+    constrained: Evaluation | None = payload.get("oracle_with_constraints")
+    if constrained is not None and oracle:
+        lines.append(
+            f"{6 if truth else 5}. **Learning constraints would not close the gap on these recordings.** The "
+            "oracle's learned theory "
+            "together with the ground truth's own `constraints.lp` scores a mean F1 of "
+            f"**{constrained.mean_f1}** (" + ", ".join(f"`{h}` {_cell(constrained.per_head[h])}" for h in ACTION_HEADS)
+            + "): even a learner that found every constraint of the ground truth would keep the preconditions "
+            "the recorded contexts support.")
     lines += ["", "The rules learned per variant:", ""]
     for v in variants:
         lines += [f"#### {v.name}", "", f"Theory: `{v.theory}`", "", "```"] + v.rules + ["```", ""]
