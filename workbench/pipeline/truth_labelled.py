@@ -13,6 +13,7 @@ import random
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import replace
+from datetime import datetime, timezone
 from pathlib import Path
 
 from workbench import __version__
@@ -22,12 +23,12 @@ from workbench.evaluation import batch_feasible, random_contexts
 from workbench.learner import Example, LearningResult, LearningTask, parse_task
 from workbench.pipeline.arguments import Constants, constants_of, head_groundings
 from workbench.pipeline.cdpi import bias_path, context_program
-from workbench.pipeline.offline import DEFAULT_OUT, OfflineResult, _now, claim_run_dir, learn_and_write
+from workbench.pipeline.offline import DEFAULT_OUT, OfflineResult, claim_run_dir, learn_and_write
 from workbench.pipeline.theory import Provenance
 from workbench.pipeline.tuples import ActionContextTuple
 from workbench.planning import ground_truth, successor
 
-__all__ = ["TRUTH_SEED", "TRUTH_CONTEXTS", "truth_tasks", "truth_tuples", "run_truth_labelled"]
+__all__ = ["TRUTH_SEED", "TRUTH_CONTEXTS", "domain_constants", "truth_tasks", "truth_tuples", "run_truth_labelled"]
 
 #: The evaluation draws its contexts with seed 0 by default; the training contexts are another sample.
 TRUTH_SEED = 1
@@ -93,6 +94,6 @@ def run_truth_labelled(count: int = TRUTH_CONTEXTS, seed: int = TRUTH_SEED, out:
         phi_accuracy=1.0, baseline=False, engine="builtin",
         bias=tuple(str(bias_path(k, bias_dir)) for k in ACTION_KINDS),
         examples="one complete example per context: feasible groundings included, the others excluded",
-        created=_now(), version=__version__)
+        created=datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"), version=__version__)
     return learn_and_write(run_dir, tasks, tuples, provenance, started, "builtin", workers, max_rule_length,
                            on_task, on_start, segments=count)
