@@ -29,3 +29,4 @@ def test_report_refine_on_the_example_theory(repo_root: Path, tmp_path: Path, mo
     session = Path(summary["session"])
     assert (tmp_path / session / "log.jsonl").is_file() and (tmp_path / summary["final_theory"]).is_file()
     assert "ground-truth labels" in text
+    assert f"scores a mean F1 of {summary['f1_after_with_truth_constraints']:.3f}" in text

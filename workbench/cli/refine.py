@@ -101,7 +101,7 @@ def refine_report_command(
     from workbench.io import write_text_atomic
     from workbench.refinement.report import MARKER, render_refine
     from workbench.refinement.run import start_session
-    from workbench.refinement.summary import summarize
+    from workbench.refinement.summary import f1_with_truth_constraints, summarize
 
     if out.exists() and MARKER not in out.read_text(encoding="utf-8", errors="replace"):
         raise BadInputError("refusing to overwrite a file that is not a generated report", Position(str(out)))
@@ -111,6 +111,7 @@ def refine_report_command(
                                progress=lambda m: status.update(m))
         status.update("evaluating F1 before and after (1000 contexts)")
         payload = summarize(result)
+        payload["f1_after_with_truth_constraints"] = f1_with_truth_constraints(result.final_theory)
     for key in ("origin_theory", "start_theory", "final_theory", "session"):  # the report names paths as run from here
         payload[key] = os.path.relpath(payload[key])
     command = "wb report refine" + (f" --backend {backend}" if backend != "sim" else "") + \

@@ -72,6 +72,9 @@ def render_refine(payload: dict[str, Any], command: str, backend: str) -> str:
         "biases reach from complete examples (random contexts labelled by the ground truth, "
         "`wb offline --truth-contexts 150`) is the row *ground-truth labels* of docs/results/offline.md; the "
         "session's examples are far fewer than those.",
+        "- Learning constraints would not reach the target either: the final theory together with the ground "
+        "truth's own `constraints.lp` scores a mean F1 of "
+        f"{_num(payload.get('f1_after_with_truth_constraints'), 3)}; what limits it is the relearned preconditions.",
         "- Seconds per learner run include everything the call does; the first call per label also builds the "
         "label's incremental learner (its hypothesis space and the offline examples' coverage).",
         "",

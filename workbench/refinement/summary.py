@@ -13,7 +13,7 @@ from workbench.planning import ground_truth
 from workbench.refinement.loop import SessionResult
 from workbench.theory import load_theory
 
-__all__ = ["summarize", "spread", "newest_offline_theory", "offline_run_of"]
+__all__ = ["summarize", "spread", "newest_offline_theory", "offline_run_of", "f1_with_truth_constraints"]
 
 
 def spread(values: Sequence[float]) -> dict[str, float | None]:
@@ -75,6 +75,14 @@ def summarize(result: SessionResult, contexts: int = 1000, seed: int = 0) -> dic
         "final_theory": str(result.final_theory),
         "session": str(result.session),
     }
+
+
+def f1_with_truth_constraints(theory: Path, contexts: int = 1000, seed: int = 0) -> float | None:
+    """Mean F1 of ``theory`` with the ground truth's own constraints added: what learning every
+    constraint would give on top of the theory's preconditions (evidence for the report)."""
+    truth = ground_truth()
+    with_constraints = load_theory([theory, truth.domain.folder / "constraints.lp"])
+    return evaluate(with_constraints, truth, contexts, seed).mean_f1
 
 
 def newest_offline_theory(root: Path) -> Path:
