@@ -20,6 +20,7 @@ from __future__ import annotations
 import random
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import clingo
@@ -29,7 +30,7 @@ from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.resources import asp_path
 from workbench.solving import Solver
-from workbench.theory import Theory
+from workbench.theory import Theory, load_theory
 
 __all__ = [
     "random_contexts",
@@ -38,6 +39,7 @@ __all__ = [
     "Scores",
     "Evaluation",
     "evaluate",
+    "evaluate_with_truth_constraints",
     "head_of",
     "ACTION_HEADS",
     "FLUENT_HEADS",
@@ -250,6 +252,12 @@ def evaluate(learned: Theory, truth: Theory, contexts: int = 1000, seed: int = 0
     return Evaluation({h: s.summary() for h, s in per_head.items()},
                       {h: s.summary() for h, s in effects.items()}, contexts, seed, both_empty,
                       {h: s.summary() for h, s in per_arm.items()})
+
+
+def evaluate_with_truth_constraints(theory: Path, truth: Theory, contexts: int = 1000, seed: int = 0) -> Evaluation:
+    """``theory`` evaluated with the ground truth's own constraints added: what learning every
+    constraint would give on top of the theory's preconditions (evidence for the reports)."""
+    return evaluate(load_theory([theory, truth.domain.folder / "constraints.lp"]), truth, contexts, seed)
 
 
 def _arm(action: str) -> str:

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from workbench import __version__
-from workbench.evaluation import ACTION_HEADS, FLUENT_HEADS, Evaluation, evaluate
+from workbench.evaluation import ACTION_HEADS, FLUENT_HEADS, Evaluation, evaluate, evaluate_with_truth_constraints
 from workbench.pipeline.truth_labelled import TRUTH_CONTEXTS, TRUTH_SEED
 from workbench.planning import ground_truth
 from workbench.theory import load_theory
@@ -94,8 +94,7 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
     loose = evaluate(load_theory([folder / "preconditions.lp", folder / "effects.lp"]), truth, contexts, seed, "skip")
     # And the other way round: the oracle's learned theory given the ground truth's own constraints.
     oracle = [v for v in variants if v.phi == "oracle"]
-    constrained = evaluate(load_theory([oracle[0].theory, folder / "constraints.lp"]), truth, contexts, seed,
-                           "skip") if oracle else None
+    constrained = evaluate_with_truth_constraints(Path(oracle[0].theory), truth, contexts, seed) if oracle else None
     return {
         "created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "version": __version__,

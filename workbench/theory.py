@@ -148,10 +148,7 @@ class _Rewriter(ast.Transformer):
         if sig in self.defined:
             return _stamped(atom, self.state_time(loc))
         if self.stamp_derived:
-            term = atom.symbol
-            arguments = list(term.arguments) if term.ast_type == ast.ASTType.Function else []
-            name = term.name if term.ast_type == ast.ASTType.Function else term.symbol.name
-            return _atom(loc, name, arguments + [self.time(loc)])
+            return _stamped(atom, self.time(loc))
         raise BadInputError(
             f"{sig[0]}/{sig[1]} is neither a fluent, an action nor a static predicate of the "
             f"{self.domain.name} domain", _position(loc))
@@ -163,10 +160,7 @@ class _Rewriter(ast.Transformer):
         body = [self(literal) for literal in statement.body]
         head = statement.head
         positive = ast.Sign.NoSign
-        if rule.role == DEFINITION:
-            if self.actions:
-                raise BadInputError("a definition describes one state: it cannot mention an action",
-                                    rule.position, rule.text)
+        if rule.role == DEFINITION:  # no action in its body (load_theory's classification)
             head = ast.Literal(loc, positive, self(head.atom))
         elif rule.role == "precondition":
             head = ast.Literal(loc, positive, _atom(loc, "possible", [head.atom.symbol, self.time(loc)]))

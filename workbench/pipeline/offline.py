@@ -13,7 +13,6 @@ import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
-from datetime import datetime, timezone
 from pathlib import Path
 
 from workbench import __version__
@@ -25,7 +24,7 @@ from workbench.learner import LearningResult, LearningTask, learn, write_task
 from workbench.pipeline.arguments import constants_of
 from workbench.pipeline.cdpi import bias_path, task_for
 from workbench.pipeline.effects import EffectRanking, rank_effects
-from workbench.pipeline.theory import Provenance, TaskReport, background_definitions, theory_text
+from workbench.pipeline.theory import Provenance, TaskReport, background_definitions, theory_text, utc_timestamp
 from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
 
 __all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "claim_run_dir", "DEFAULT_OUT",
@@ -162,14 +161,10 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
         engine=engine, bias=tuple(prepared.bias[k] for k in ACTION_KINDS),
         examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
                   + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")),
-        created=_now(), version=__version__)
+        created=utc_timestamp(), version=__version__)
     return learn_and_write(run_dir, prepared.tasks, prepared.kept, provenance, started, engine, workers,
                            max_rule_length, on_task, on_start, segments=len(prepared.dataset),
                            motions=prepared.motions, others=others)
-
-
-def _now() -> str:
-    return datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequence[ActionContextTuple],

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = ["TaskReport", "Provenance", "theory_text", "write_theory", "next_versioned", "content_hash",
-           "parse_header", "background_definitions"]
+           "parse_header", "background_definitions", "utc_timestamp"]
 
 
 @dataclass(frozen=True)
@@ -54,6 +54,13 @@ class Provenance:
 def _body_commas(rule: str) -> str:
     """Rules as the domain writes them: body literals separated by ``, `` (ILASP prints ``; ``)."""
     return rule.replace("; ", ", ")
+
+
+def utc_timestamp() -> str:
+    """The provenance header's creation time."""
+    from datetime import datetime, timezone
+
+    return datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 def content_hash(rules_text: str) -> str:

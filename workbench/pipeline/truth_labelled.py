@@ -13,20 +13,21 @@ import random
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import replace
-from datetime import datetime, timezone
 from pathlib import Path
+
+import clingo
 
 from workbench import __version__
 from workbench.data.model import ACTION_KINDS, action_kind
 from workbench.domain import Domain, load_domain
-from workbench.evaluation import batch_feasible, random_contexts
+from workbench.evaluation import batch_changes, batch_feasible, random_contexts
 from workbench.learner import Example, LearningResult, LearningTask, parse_task
 from workbench.pipeline.arguments import Constants, constants_of, head_groundings
 from workbench.pipeline.cdpi import bias_path, context_program
 from workbench.pipeline.offline import DEFAULT_OUT, OfflineResult, claim_run_dir, learn_and_write
-from workbench.pipeline.theory import Provenance
+from workbench.pipeline.theory import Provenance, utc_timestamp
 from workbench.pipeline.tuples import ActionContextTuple
-from workbench.planning import ground_truth, successor
+from workbench.planning import ground_truth
 
 __all__ = ["TRUTH_SEED", "TRUTH_CONTEXTS", "domain_constants", "truth_tasks", "truth_tuples", "run_truth_labelled"]
 
@@ -61,19 +62,21 @@ def truth_tasks(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]],
 
 def truth_tuples(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]], seed: int,
                  domain: Domain) -> list[ActionContextTuple]:
-    """For the effect ranking: one feasible action per context (drawn with ``seed``) and its successor."""
-    truth = ground_truth(domain)
+    """For the effect ranking: one feasible action per context (drawn with ``seed``) and its successor
+    (all successors in one grounding, as the evaluation computes effects)."""
     rng = random.Random(seed)
+    chosen = [(number, tuple(context), rng.choice(sorted(actions)))
+              for number, (context, actions) in enumerate(zip(contexts, feasible)) if actions]
+    changes = batch_changes(ground_truth(domain), [c for _, c, _ in chosen], [a for _, _, a in chosen])
     tuples = []
-    for number, (context, actions) in enumerate(zip(contexts, feasible)):
-        if not actions:
-            continue
-        action = rng.choice(sorted(actions))
-        after = successor(context, action, truth, domain)
+    for (number, context, action), change in zip(chosen, changes):
+        removed = {f[1:] for f in change if f.startswith("-")}
+        added = {f[1:] for f in change if f.startswith("+")}
+        after = tuple(sorted((set(context) - removed) | added))
         kind = action_kind(action)
-        arm = action[action.index("(") + 1:].split(",")[0].rstrip(")")
+        arm = str(clingo.parse_term(action).arguments[0])
         tuples.append(ActionContextTuple(number, "truth", ACTION_KINDS.index(kind), kind, 1.0, (arm,),
-                                         tuple(context), tuple(after), (action,)))
+                                         context, after, (action,)))
     return tuples
 
 
@@ -94,6 +97,6 @@ def run_truth_labelled(count: int = TRUTH_CONTEXTS, seed: int = TRUTH_SEED, out:
         phi_accuracy=1.0, baseline=False, engine="builtin",
         bias=tuple(str(bias_path(k, bias_dir)) for k in ACTION_KINDS),
         examples="one complete example per context: feasible groundings included, the others excluded",
-        created=datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"), version=__version__)
+        created=utc_timestamp(), version=__version__)
     return learn_and_write(run_dir, tasks, tuples, provenance, started, "builtin", workers, max_rule_length,
                            on_task, on_start, segments=count)

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from workbench.errors import BadInputError, Position
-from workbench.evaluation import evaluate
+from workbench.evaluation import evaluate, evaluate_with_truth_constraints
 from workbench.planning import ground_truth
 from workbench.refinement.loop import SessionResult
 from workbench.theory import load_theory
@@ -78,11 +78,8 @@ def summarize(result: SessionResult, contexts: int = 1000, seed: int = 0) -> dic
 
 
 def f1_with_truth_constraints(theory: Path, contexts: int = 1000, seed: int = 0) -> float | None:
-    """Mean F1 of ``theory`` with the ground truth's own constraints added: what learning every
-    constraint would give on top of the theory's preconditions (evidence for the report)."""
-    truth = ground_truth()
-    with_constraints = load_theory([theory, truth.domain.folder / "constraints.lp"])
-    return evaluate(with_constraints, truth, contexts, seed).mean_f1
+    """Mean F1 of ``theory`` with the ground truth's own constraints added (evidence for the report)."""
+    return evaluate_with_truth_constraints(theory, ground_truth(), contexts, seed).mean_f1
 
 
 def newest_offline_theory(root: Path) -> Path:
