@@ -2,6 +2,11 @@
 
 A scenario file holds the initial state as fluent facts plus ``title("...")`` and, for the
 refinement scenarios of the paper's fig. 4, ``number(N)`` so ``--scenario 2`` finds it.
+
+Files named ``heldout*.lp`` are held-out scenarios: :func:`list_scenarios` (what tests, benchmarks
+and the simulated training data iterate over) leaves them out, :func:`heldout_scenarios` lists them
+and :func:`load_scenario` finds them by name or number, so refinement can be evaluated on initial
+states nothing was tuned on.
 """
 
 from __future__ import annotations
@@ -17,7 +22,10 @@ from workbench.errors import BadInputError
 from workbench.solving import Solver
 from workbench.states import read_state
 
-__all__ = ["Scenario", "list_scenarios", "load_scenario"]
+__all__ = ["Scenario", "list_scenarios", "heldout_scenarios", "load_scenario", "HELDOUT_PREFIX"]
+
+#: The file-name prefix of a held-out scenario.
+HELDOUT_PREFIX = "heldout"
 
 
 @dataclass(frozen=True)
@@ -58,15 +66,21 @@ def _all(domain_name: str) -> tuple[Scenario, ...]:
 
 
 def list_scenarios(domain: Domain | None = None) -> list[Scenario]:
-    """Every shipped scenario: the numbered refinement scenarios first, then the recorded ones."""
-    return list(_all((domain or load_domain()).name))
+    """Every shipped scenario but the held-out ones: the numbered refinement scenarios first, then
+    the recorded ones."""
+    return [s for s in _all((domain or load_domain()).name) if not s.name.startswith(HELDOUT_PREFIX)]
+
+
+def heldout_scenarios(domain: Domain | None = None) -> list[Scenario]:
+    """The held-out scenarios (``heldout*.lp``), by number."""
+    return [s for s in _all((domain or load_domain()).name) if s.name.startswith(HELDOUT_PREFIX)]
 
 
 def load_scenario(name_or_number: str, domain: Domain | None = None) -> Scenario:
     """A scenario by name (``full``) or number (``2``)."""
     key = str(name_or_number).strip()
-    for scenario in list_scenarios(domain):
+    for scenario in _all((domain or load_domain()).name):
         if key == scenario.name or (scenario.number is not None and key == str(scenario.number)):
             return scenario
-    names = ", ".join(s.name + (f" ({s.number})" if s.number is not None else "") for s in list_scenarios(domain))
+    names = ", ".join(s.name + (f" ({s.number})" if s.number is not None else "") for s in _all((domain or load_domain()).name))
     raise BadInputError(f"unknown scenario {key!r}; known: {names}")

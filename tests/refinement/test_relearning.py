@@ -75,3 +75,22 @@ def test_relearn_label_reuses_one_learner_per_label_and_task(tmp_path: Path) -> 
     assert hypotheses[2] == []  # on4 forbids a move every rule of this space allows
     assert list(learners) == [f"move_ring:{tmp_path / 'move_ring.las'}"]
     assert isinstance(learners[f"move_ring:{tmp_path / 'move_ring.las'}"], IncrementalLearner)
+
+
+def test_relearning_uses_the_runs_own_rule_length(tmp_path) -> None:
+    """run.json's max_rule_length bounds relearning; a run without a record keeps the old default."""
+    import json as _json
+
+    import pytest as _pytest
+
+    from workbench.errors import BadInputError
+    from workbench.refinement.relearning import MAX_RULE_LENGTH, run_rule_length
+
+    assert run_rule_length(None) == MAX_RULE_LENGTH
+    assert run_rule_length(tmp_path) == MAX_RULE_LENGTH
+    (tmp_path / "run.json").write_text(_json.dumps({"max_rule_length": 4}), encoding="utf-8")
+    assert run_rule_length(tmp_path) == 4
+    (tmp_path / "run.json").write_text(_json.dumps({"max_rule_length": "four"}), encoding="utf-8")
+    with _pytest.raises(BadInputError, match="max_rule_length 'four'") as caught:
+        run_rule_length(tmp_path)
+    assert "run.json" in str(caught.value.position.path)

@@ -70,7 +70,7 @@ def bench_relearn_command(
 
     from workbench.learner import learn
     from workbench.learner.space import generate_space
-    from workbench.refinement.relearning import MAX_RULE_LENGTH, Learners, precondition_task, relearn_label
+    from workbench.refinement.relearning import Learners, precondition_task, relearn_label, run_rule_length
 
     if not (offline_run / f"{kind}.las").is_file():
         raise BadInputError(f"no {kind}.las in {offline_run} (create a run with `wb offline --out DIR`)")
@@ -84,8 +84,8 @@ def bench_relearn_command(
         started = time.perf_counter()
         task = precondition_task(kind, offline_run, online)
         if space is None:
-            space = generate_space(task, max_rule_length=MAX_RULE_LENGTH).space
-        old = learn(replace(task, space=space), max_rule_length=MAX_RULE_LENGTH)
+            space = generate_space(task, max_rule_length=run_rule_length(offline_run)).space
+        old = learn(replace(task, space=space), max_rule_length=run_rule_length(offline_run))
         old_seconds = time.perf_counter() - started
         _, new = relearn_label(kind, offline_run, online, learners)
         same = (old.status, old.hypothesis, old.cost, old.uncovered) == (new.status, new.hypothesis, new.cost,

@@ -2,7 +2,7 @@
 
 Each execution starts from a random legal state of the evaluation's generator (drawn from the
 training stream, so never one of the evaluation's contexts: ``evaluation.context_purpose``) in which both arms are free and at nothing
-(how a task starts), is planned by the ground truth, and is recorded in the pybullet scene with
+(how a task starts) and which is not a held-out scenario (``scenarios/heldout*.lp``), is planned by the ground truth, and is recorded in the pybullet scene with
 noise and segmented from jaw and speed events only, exactly as ``wb sim record`` records a
 scenario. The recordings are in the real layout, so Φ identifies their segments as it does the
 real ones: the simulator's labels stay in the dataset for evaluation and never reach the learner.
@@ -18,11 +18,16 @@ from workbench.domain import Domain, load_domain
 from workbench.errors import NoResultError
 from workbench.resources import asp_path
 
-__all__ = ["initial_states", "record_random_executions", "SIM_STATE_SEED"]
+__all__ = ["initial_states", "usable_start", "record_random_executions", "SIM_STATE_SEED"]
 
 #: The simulated executions' initial states come from this stream of the state generator (the
 #: evaluation draws with seed 0 by default; ``--seed S`` shifts this stream, not the evaluation's).
 SIM_STATE_SEED = 7919
+
+
+def usable_start(state: tuple[str, ...], taken: list[tuple[str, ...]], held_out: set[tuple[str, ...]]) -> bool:
+    """A drawn state starts a new execution unless one already does or it is a held-out scenario."""
+    return state not in taken and tuple(sorted(state)) not in held_out
 
 
 def initial_states(count: int, seed: int = 0,
@@ -31,8 +36,11 @@ def initial_states(count: int, seed: int = 0,
     from workbench.evaluation import random_contexts
     from workbench.planning import ground_truth, plan
 
+    from workbench.scenarios import heldout_scenarios
+
     domain = domain or load_domain()
     truth = ground_truth(domain)
+    held_out = {tuple(sorted(s.state)) for s in heldout_scenarios(domain)}  # never trained on
     found: list[tuple[tuple[str, ...], list[str], list[tuple[str, ...]]]] = []
     batch = 0
     while len(found) < count:
@@ -40,7 +48,7 @@ def initial_states(count: int, seed: int = 0,
                                      extra=[asp_path("evaluation", "initial_state.lp")]):
             if len(found) >= count:
                 break
-            if any(state == f[0] for f in found):
+            if not usable_start(state, [f[0] for f in found], held_out):
                 continue
             try:
                 result = plan(state, truth, domain=domain)

@@ -19,25 +19,45 @@ covers it, anchored on the action.
 
 from __future__ import annotations
 
+import json
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from workbench.errors import BadInputError
+from workbench.errors import BadInputError, Position
 from workbench.learner import Example, IncrementalLearner, LearningResult, LearningTask, learn, read_task
 from workbench.pipeline.cdpi import bias_path, read_bias
 from workbench.pipeline.arguments import HEADS
 from workbench.pipeline.effects import fluent_signature, lift
 from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
+from workbench.textio import read_text
 from workbench.theory import DEFINITION, load_theory
 
 __all__ = ["Knowledge", "RelearnOutcome", "Learners", "precondition_task", "relearn_label", "update_effects",
-           "MAX_RULE_LENGTH"]
+           "MAX_RULE_LENGTH", "run_rule_length"]
 
-#: Literals per rule, as offline (``wb offline --max-rule-length`` default).
+#: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
+#: ``max_rule_length`` were learned with 5) and for relearning from the bare bias.
 MAX_RULE_LENGTH = 5
+
+
+def run_rule_length(offline_run: Path | None) -> int:
+    """The rule-length bound the offline run was learned with (``run.json``), so relearning a label
+    searches the same language as the run did; :data:`MAX_RULE_LENGTH` when the run has no record."""
+    if offline_run is None:
+        return MAX_RULE_LENGTH
+    record = offline_run / "run.json"
+    if not record.is_file():
+        return MAX_RULE_LENGTH
+    try:
+        value = json.loads(read_text(record, "run record")).get("max_rule_length", MAX_RULE_LENGTH)
+    except (json.JSONDecodeError, AttributeError):
+        raise BadInputError("run.json is not a JSON object", Position(str(record))) from None
+    if not isinstance(value, int) or isinstance(value, bool) or value < 2:
+        raise BadInputError(f"max_rule_length {value!r} is not an integer of at least 2", Position(str(record)))
+    return value
 
 
 def _commas(rule: str) -> str:
@@ -135,7 +155,8 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
                   learners: Learners | None = None) -> tuple[LearningTask, LearningResult]:
     """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
 
-    The offline task (read once), its hypothesis space (generated once) and its coverage do not
+    The offline task (read once), its hypothesis space (generated once, with the run's own rule-length
+    bound, :func:`run_rule_length`) and its coverage do not
     depend on the online examples, so ``learners`` keeps one :class:`IncrementalLearner` per label
     and task file for the session; each call then evaluates only the online examples it has not
     seen, with the same result as ``learn()`` on the whole task. Without ``learners`` the whole task
@@ -145,12 +166,13 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
     source = _task_source(kind, offline_run)
     if learners is None:
         task = precondition_task(kind, offline_run, online)
-        result = learn(task, max_rule_length=MAX_RULE_LENGTH)
+        result = learn(task, max_rule_length=run_rule_length(offline_run))
     else:
         key = f"{kind}:{source}"
         learner = learners.get(key)
         if learner is None:
-            learner = learners[key] = IncrementalLearner(_base_task(kind, source), max_rule_length=MAX_RULE_LENGTH)
+            learner = learners[key] = IncrementalLearner(_base_task(kind, source),
+                                                         max_rule_length=run_rule_length(offline_run))
         base = learner.task
         task = replace(base, examples=tuple(base.examples) + tuple(online), source=str(source))
         result = learner.learn(online)
