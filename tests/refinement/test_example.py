@@ -33,3 +33,6 @@ def test_readme_command_reproduces_the_readme(repo_root: Path, tmp_path: Path, m
     assert all(f'"{action}"' in readme for action in executed) and len(executed) == summary["actions"]
     assert Path(summary["final_theory"]).name in readme
     assert len(summary["relearn_seconds"]) == summary["relearn_calls"]
+    # Per scenario: every relearning call and every forbidden action is counted where it happened.
+    assert sum(s["relearn_calls"] for s in summary["scenarios"]) == summary["relearn_calls"]
+    assert all(s["answers"] >= s["actions"] for s in summary["scenarios"])

@@ -64,6 +64,8 @@ class ScenarioOutcome:
     forbidden: int = 0
     expert_choices: int = 0
     replans: int = 0
+    answers: int = 0  # the expert's answers: reviews of proposed actions and actions it named
+    relearns: int = 0  # learner calls made during the scenario (one per relearned label)
 
 
 @dataclass
@@ -230,6 +232,7 @@ class RefinementLoop:
     def run_scenario(self, name: str) -> ScenarioOutcome:
         scenario = load_scenario(name)
         outcome = ScenarioOutcome(scenario.name)
+        relearns_before = len(self.relearn_seconds)
         state = tuple(sorted(self.backend.reset(scenario.state)))
         self.observe({"event": "scenario", "scenario": scenario.name, "step": 0, "state": list(state),
                       "image": self._snapshot(scenario.name, 0)})
@@ -245,6 +248,7 @@ class RefinementLoop:
                               "state": list(state)})
                 action = self._alternative(state, "no_plan")
                 outcome.expert_choices += 1
+                outcome.answers += 1
                 self._example(scenario.name, alternative_example(self._next_id("on"), state, action), label_of(action))
                 after = self._execute(state, action)
                 outcome.actions.append(action)
@@ -263,6 +267,7 @@ class RefinementLoop:
                               "state": list(state), "remaining": list(proposal.actions[step:]),
                               "rules": allowing})
                 approved = self.expert.review(state, proposed, allowing)
+                outcome.answers += 1
                 if approved:
                     self._example(scenario.name, approved_example(self._next_id("on"), state, proposed),
                                   label_of(proposed))
@@ -273,6 +278,7 @@ class RefinementLoop:
                     self._forbid(state, proposed)
                     outcome.forbidden += 1
                     executed = self._alternative(state, "forbidden")
+                    outcome.answers += 1
                     self._example(scenario.name, alternative_example(self._next_id("on"), state, executed),
                                   label_of(executed))
                 after = self._execute(state, executed)
@@ -291,6 +297,7 @@ class RefinementLoop:
                 if goal_holds(state) or len(outcome.actions) >= limit:
                     break
         outcome.goal_reached = goal_holds(state)
+        outcome.relearns = len(self.relearn_seconds) - relearns_before
         self.session.append_once({"type": "scenario_end", "scenario": scenario.name,
                                   "actions": len(outcome.actions), "goal_reached": outcome.goal_reached})
         return outcome

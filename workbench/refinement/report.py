@@ -105,12 +105,13 @@ def render_refine(payload: dict[str, Any], command: str, backend: str, paper: di
         section(SECTIONS[1]),
         "## Per scenario",
         "",
-        "| scenario | actions | forbidden | expert choices (no plan) | replans | goal |",
-        "|---|---|---|---|---|---|",
+        "| scenario | actions | expert answers | forbidden | expert choices (no plan) | relearn calls | replans | goal |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for row in payload["scenarios"]:
-        lines.append(f"| {row['scenario']} | {row['actions']} | {row['forbidden']} | {row['expert_choices']} | "
-                     f"{row['replans']} | {'yes' if row['goal_reached'] else 'no'} |")
+        lines.append(f"| {row['scenario']} | {row['actions']} | {row['answers']} | {row['forbidden']} | "
+                     f"{row['expert_choices']} | {row['relearn_calls']} | {row['replans']} | "
+                     f"{'yes' if row['goal_reached'] else 'no'} |")
     lines += ["", section(SECTIONS[2]), "## Per head", "",
               "Micro F1 and the paper's protocol (median per-context F1, both sides empty = agreement), before and "
               "after, ours and the paper's published rules.", "",
