@@ -71,6 +71,21 @@ class Domain:
     def scenario_folder(self) -> Path:
         return self.folder / "scenarios"
 
+    @property
+    def bias_folder(self) -> Path:
+        """The mode biases: ``<kind>.las``, ``body.las``, ``definitions.lp``, ``effects.las``."""
+        return self.folder / "bias"
+
+    @property
+    def valid_state_file(self) -> Path:
+        """The legal-state generator of evaluation contexts (and the check of given states)."""
+        return self.folder / "valid_state.lp"
+
+    @property
+    def initial_state_file(self) -> Path:
+        """The extra restriction of initial states of simulated executions."""
+        return self.folder / "initial_state.lp"
+
     def theory_files(self, variant: str = "constraints") -> list[Path]:
         """The ground-truth theory (preconditions, constraints, effects) as files."""
         if variant not in THEORY_VARIANTS:

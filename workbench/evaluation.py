@@ -1,7 +1,7 @@
 """Evaluation of a learned theory against the ground truth (the paper's section 4.1, Table 2).
 
-Random, physically legal contexts come from a state-validity program (``asp/evaluation/
-valid_state.lp``) solved with random seeds.  In each context the feasible ground actions one step
+Random, physically legal contexts come from the domain's state-validity program (``valid_state.lp``
+of the domain folder) solved with random seeds.  In each context the feasible ground actions one step
 ahead under the ground truth and under the learned theory are compared per head
 (``move(A,ring,C)``, ...): precision, recall and F1, summarised by median and IQR over contexts.
 Effects are compared the same way over random (context, feasible action) pairs: the fluents an
@@ -112,7 +112,7 @@ def random_contexts(count: int, seed: int = 0, domain: Domain | None = None,
     rng = random.Random(seed if purpose == "evaluation" else f"{purpose}/{seed}")
     solver = Solver(["1", "--rand-freq=1", "--sign-def=rnd", f"--seed={seed}"])
     solver.load(domain.signature_file)
-    solver.load(asp_path("evaluation", "valid_state.lp"))
+    solver.load(domain.valid_state_file)
     for path in extra:
         solver.load(path)
     solver.ground()

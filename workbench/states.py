@@ -6,7 +6,7 @@ arithmetic is an error with its line (clingo would otherwise read "every atom th
 true"), and so is an atom that is no fluent of the domain.
 
 Legality:
-The legal states of the domain are the answer sets of ``asp/evaluation/valid_state.lp`` (the
+The legal states of the domain are the answer sets of the domain's ``valid_state.lp`` (the
 generator of the evaluation's random contexts, left unchanged).  To check one given state, that
 program is rewritten on clingo's AST so that each of its conditions (an integrity constraint, or
 the upper bound of a choice) derives ``violated(LINE)`` instead of removing a candidate, and
@@ -31,7 +31,7 @@ from workbench.resources import asp_path
 from workbench.solving import Solver, parse_program
 from workbench.textio import read_text
 
-__all__ = ["read_state", "check_state", "state_problems", "LEGAL_STATES", "METADATA"]
+__all__ = ["read_state", "check_state", "state_problems", "METADATA"]
 
 #: Scenario files carry these besides their fluents (see workbench.scenarios).
 METADATA = ("title", "number", "description")
@@ -84,10 +84,6 @@ def read_state(path: str | Path, domain: Domain | None = None, legal: bool = Tru
         check_state(state, path, domain)
     return state
 
-#: The legal-state program (relative to the shipped ``asp/`` folder).
-LEGAL_STATES = ("evaluation", "valid_state.lp")
-
-
 def _loc(node: ast.AST) -> ast.Location:
     return node.location
 
@@ -124,22 +120,24 @@ def _soft(statement: ast.AST) -> list[ast.AST]:
     return [statement]
 
 
-@lru_cache(maxsize=2)
-def _program() -> tuple[ast.AST, ...]:
+@lru_cache(maxsize=4)
+def _program(path: Path) -> tuple[ast.AST, ...]:
     statements: list[ast.AST] = []
-    for statement in parse_program(asp_path(*LEGAL_STATES)):
+    for statement in parse_program(path):
         statements.extend(_soft(statement))
     return tuple(statements)
 
 
-@lru_cache(maxsize=2)
-def _lines() -> tuple[str, ...]:
-    return tuple(read_text(asp_path(*LEGAL_STATES)).splitlines())
+@lru_cache(maxsize=4)
+def _lines(path: Path) -> tuple[str, ...]:
+    return tuple(read_text(path).splitlines())
 
 
-def _condition(line: int) -> str:
+def _condition(path: Path, line: int) -> str:
     """The condition at ``line`` of valid_state.lp, with the comment that says what it means."""
-    lines = _lines()
+    from workbench.pipeline.theory import portable_path
+
+    lines = _lines(path)
     code, _, note = lines[line - 1].partition("%")
     if not note.strip():
         for above in range(line - 2, -1, -1):
@@ -149,7 +147,7 @@ def _condition(line: int) -> str:
             if text.startswith("%"):
                 note = text.lstrip("% ")
                 break
-    name = "/".join(LEGAL_STATES)
+    name = portable_path(path)
     return f"breaks {name}:{line} `{code.strip()}`" + (f" ({note.strip()})" if note.strip() else "")
 
 
@@ -158,7 +156,7 @@ def state_problems(state: Iterable[str], domain: Domain | None = None) -> list[s
     domain = domain or load_domain()
     solver = Solver(["--opt-mode=opt"])
     solver.load(domain.signature_file)
-    solver.add_statements(_program())
+    solver.add_statements(_program(domain.valid_state_file))
     solver.load(asp_path("evaluation", "check_state.lp"))
     solver.add(state_program(state, "given"), origin="<state>")
     solver.ground()
@@ -178,7 +176,7 @@ def state_problems(state: Iterable[str], domain: Domain | None = None) -> list[s
             problems.append(f"{symbol.arguments[0]} must hold as well")
     for symbol in best[0]:
         if symbol.match("violated", 1):
-            problems.append(_condition(symbol.arguments[0].number))
+            problems.append(_condition(domain.valid_state_file, symbol.arguments[0].number))
     return problems
 
 

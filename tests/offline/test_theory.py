@@ -33,7 +33,7 @@ def test_offline_run_writes_tasks_and_a_theory_with_provenance(tiny: Path, tmp_p
     assert header["data"] == portable_path(tiny) and not header["data"].startswith("/")
     assert header["phi"].startswith("oracle (accuracy 1.000")
     assert header["engine"] == "builtin"
-    assert header["bias"].split(", ")[1] == "asp/bias/peg_transfer/grasp.las"
+    assert header["bias"].split(", ")[1] == "asp/domain/peg_transfer/bias/grasp.las"
     assert all(not header[f"task {k}"].split(", ")[-1].startswith("/") for k in ("grasp", "release"))
     assert header["examples"] == "other-label examples from all labels"
     assert header["task grasp"].startswith("optimal, cost 3 (length 3, penalty 0)")
@@ -57,7 +57,7 @@ def test_provenance_paths_are_never_machine_paths(tmp_path: Path, monkeypatch: p
     from workbench.resources import asp_path
 
     repository = Path(__file__).resolve().parents[2]
-    assert portable_path(asp_path("bias", "peg_transfer", "grasp.las")) == "asp/bias/peg_transfer/grasp.las"
+    assert portable_path(asp_path("domain", "peg_transfer", "bias", "grasp.las")) == "asp/domain/peg_transfer/bias/grasp.las"
     assert portable_path(shared_traces() / "full") == "../shared/data/dvrk_peg_transfer/traces/full"
     assert portable_path(repository / "examples" / "offline") == "examples/offline"
     assert portable_path("runs/offline/001-sem/grasp.las") == "runs/offline/001-sem/grasp.las"

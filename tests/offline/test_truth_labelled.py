@@ -63,7 +63,7 @@ def test_a_bias_background_becomes_the_theorys_definitions(tiny: Path, tmp_path:
     from workbench.resources import asp_path
 
     bias = tmp_path / "bias"
-    shutil.copytree(asp_path("bias", "peg_transfer"), bias)
+    shutil.copytree(asp_path("domain", "peg_transfer", "bias"), bias)
     with open(bias / "definitions.lp", "a", encoding="utf-8") as sink:
         sink.write("held(C) :- at(A,ring,C), closed_gripper(A).\n")
     with open(bias / "body.las", "a", encoding="utf-8") as sink:

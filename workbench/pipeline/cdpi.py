@@ -12,7 +12,7 @@ For the task of kind l_j, every kept tuple ⟨l, C_i, ρ⟩ becomes a positive C
 
 The penalty is ``p = round(100·ρ)`` clipped to 1..100, the scale of the reference tasks
 (ρ = 1 → 100). The context C_i is the segment's fluents as facts, never its label. The bias (mode
-declarations) of each kind is ``asp/bias/peg_transfer/<kind>.las`` (its head) read together with the
+declarations) of each kind is ``bias/<kind>.las`` of the domain folder (its head) read together with the
 folder's ``body.las`` (the body language shared by every kind) and ``definitions.lp`` (concepts over
 one state the rules may use); the domain's static facts (``other/2``, ``grey/1``, ...) complete the
 background, so that definitions and rules can use them (:func:`read_bias`).
@@ -29,13 +29,11 @@ from workbench.errors import BadInputError
 from workbench.learner import Example, LearningTask, parse_task
 from workbench.pipeline.arguments import Constants, head_groundings, head_pattern
 from workbench.pipeline.tuples import ActionContextTuple
-from workbench.resources import asp_path
 from workbench.textio import read_text
 
-__all__ = ["penalty_of", "context_program", "examples_for", "task_for", "bias_path", "bias_files", "read_bias",
-           "static_program", "BIAS_DOMAIN", "RULE_LENGTH", "BODY_FILE", "DEFINITIONS_FILE"]
+__all__ = ["penalty_of", "context_program", "examples_for", "task_for", "bias_folder", "bias_path", "bias_files",
+           "read_bias", "static_program", "RULE_LENGTH", "BODY_FILE", "DEFINITIONS_FILE"]
 
-BIAS_DOMAIN = "peg_transfer"
 #: The longest precondition or constraint, head included: the ground truth's longest rule in this
 #: language (docs/learner.md). Runs record it in run.json; refinement relearns with the run's value.
 RULE_LENGTH = 4
@@ -77,19 +75,22 @@ def examples_for(kind: str, tuples: Sequence[ActionContextTuple], constants: Con
     return examples
 
 
-def bias_path(kind: str, bias_dir: str | Path | None = None) -> Path:
-    """The bias file of ``kind``: shipped under ``asp/bias/peg_transfer/`` unless ``bias_dir`` is given."""
-    if bias_dir is None:
-        return asp_path("bias", BIAS_DOMAIN, f"{kind}.las")
-    path = Path(bias_dir) / f"{kind}.las"
+def bias_folder(bias_dir: str | Path | None = None, domain: Domain | None = None) -> Path:
+    """``bias_dir`` if given, else the domain's ``bias/`` folder."""
+    return Path(bias_dir) if bias_dir is not None else (domain or load_domain()).bias_folder
+
+
+def bias_path(kind: str, bias_dir: str | Path | None = None, domain: Domain | None = None) -> Path:
+    """The bias file of ``kind``: in the domain's ``bias/`` folder unless ``bias_dir`` is given."""
+    path = bias_folder(bias_dir, domain) / f"{kind}.las"
     if not path.is_file():
         raise BadInputError.missing_file(path, "bias file")
     return path
 
 
-def bias_files(kind: str, bias_dir: str | Path | None = None) -> list[Path]:
+def bias_files(kind: str, bias_dir: str | Path | None = None, domain: Domain | None = None) -> list[Path]:
     """The files of ``kind``'s bias: its head file, then the folder's shared body and definitions if present."""
-    head = bias_path(kind, bias_dir)
+    head = bias_path(kind, bias_dir, domain)
     return [head] + [p for p in (head.parent / BODY_FILE, head.parent / DEFINITIONS_FILE) if p.is_file()]
 
 
@@ -101,7 +102,7 @@ def static_program(domain: Domain) -> str:
 
 def read_bias(kind: str, bias_dir: str | Path | None = None, domain: Domain | None = None) -> LearningTask:
     """``kind``'s bias as one task: modes from its files, background = static facts + definitions."""
-    files = bias_files(kind, bias_dir)
+    files = bias_files(kind, bias_dir, domain)
     modes_text = "\n".join(read_text(p, "bias file") for p in files if p.suffix == ".las")
     bias = parse_task(modes_text, path=str(files[0]))
     definitions = "\n".join(read_text(p, "bias definitions") for p in files if p.suffix == ".lp")

@@ -34,8 +34,7 @@ from workbench.learner.feasibility import learn_feasibility
 from workbench.learner.space import space_rules
 from workbench.learner.syntax import Atom, parse_atom, parse_rule, render_rule
 from workbench.learner.task import Modes
-from workbench.resources import asp_path
-from workbench.pipeline.cdpi import BIAS_DOMAIN, context_program, penalty_of, read_bias
+from workbench.pipeline.cdpi import bias_folder, context_program, penalty_of, read_bias
 from workbench.pipeline.tuples import ActionContextTuple
 
 __all__ = ["EFFECTS_FILE", "EFFECT_THRESHOLD", "EffectTask", "effect_heads", "effect_tasks", "fluent_rule",
@@ -63,7 +62,7 @@ class EffectTask:
 
 def effect_heads(bias_dir: str | Path | None = None) -> tuple[list[ModeDecl], list[ModeDecl]]:
     """The flat effect heads of ``effects.las`` and its extra body declarations."""
-    path = (asp_path("bias", BIAS_DOMAIN) if bias_dir is None else Path(bias_dir)) / EFFECTS_FILE
+    path = bias_folder(bias_dir) / EFFECTS_FILE
     if not path.is_file():
         raise BadInputError.missing_file(path, "effect bias")
     parsed = parse_task(path.read_text(encoding="utf-8"), path=str(path))

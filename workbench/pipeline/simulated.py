@@ -16,7 +16,6 @@ from typing import Any
 
 from workbench.domain import Domain, load_domain
 from workbench.errors import NoResultError
-from workbench.resources import asp_path
 
 __all__ = ["initial_states", "record_random_executions", "SIM_STATE_SEED"]
 
@@ -37,7 +36,7 @@ def initial_states(count: int, seed: int = 0,
     batch = 0
     while len(found) < count:
         for state in random_contexts(2 * count, SIM_STATE_SEED + 1000 * seed + batch, domain, purpose="training",
-                                     extra=[asp_path("evaluation", "initial_state.lp")]):
+                                     extra=[domain.initial_state_file]):
             if len(found) >= count:
                 break
             if any(state == f[0] for f in found):

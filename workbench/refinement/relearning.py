@@ -1,7 +1,7 @@
 """Relearning after a forbidden action: the two labels' preconditions and the changed effects.
 
 Preconditions: the label's task is its OFFLINE task (``<kind>.las`` in the starting theory's run
-folder; without one, the bias ``asp/bias/peg_transfer/<kind>.las``) plus every online example of
+folder; without one, the domain's bias ``bias/<kind>.las``) plus every online example of
 that label so far; the built-in learner's optimal hypothesis replaces the label's rules. The
 offline task is the same at every call of a session, so each (label, task file) gets one
 :class:`~workbench.learner.IncrementalLearner` (the task read, its space generated and its coverage
