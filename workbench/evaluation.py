@@ -17,7 +17,7 @@ Two metrics are computed from the same comparisons (docs/evaluation.md):
   no true and no predicted atom anywhere has no score ("–") and is left out of the means.
 - ``paper``: the paper's protocol as we read it (Table 2): per-context scores where a context with
   both sides empty counts as agreement (F1 = 1), median and IQR per head, and the mean of the medians
-  over the paper's eleven rows (six action heads, five effect fluents, :data:`PAPER_FLUENTS`).
+  over the paper's eleven rows (six action heads, five effect fluents: ``Domain.paper_fluents``).
 - per-context scores (``per_head``, ``effects``), summarised by median and IQR.  Counting convention
   ``both_empty``: a context where both sides are empty for a head is left out (``"skip"``) or counts
   as agreement (``"agree"``); when one side is empty, the undefined precision (nothing predicted) or
@@ -59,31 +59,12 @@ __all__ = [
     "effect_pairs",
     "evaluate_with_truth_constraints",
     "head_of",
-    "ACTION_HEADS",
-    "FLUENT_HEADS",
-    "PAPER_FLUENTS",
 ]
 
-ACTION_HEADS = ("move(A,ring,C)", "move(A,peg,C)", "move(A,center,C)", "grasp(A,ring,C)",
-                "release(A)", "extract(A,ring,C)")
-FLUENT_HEADS = ("at(A,ring,C)", "at(A,peg,C)", "at(A,center)", "placed(ring,C1,peg,C2)",
-                "closed_gripper(A)", "reachable(A,ring,C)", "reachable(A,peg,C)")
-#: The effect fluents of the paper's Table 2 (its eleven rows are these and the six action heads).
-PAPER_FLUENTS = ("closed_gripper(A)", "at(A,center)", "at(A,ring,C)", "at(A,peg,C)", "placed(ring,C1,peg,C2)")
-_PLACEHOLDER = {"ring": "ring", "peg": "peg", "center": "center"}
 
-
-def head_of(atom: str | clingo.Symbol) -> str:
-    """The schema of a ground action or fluent, e.g. ``move(psm1,peg,red)`` → ``move(A,peg,C)``."""
-    symbol = clingo.parse_term(atom) if isinstance(atom, str) else atom
-    args = [str(a) for a in symbol.arguments]
-    if symbol.name == "placed":
-        return "placed(ring,C1,peg,C2)"
-    if len(args) == 1:
-        return f"{symbol.name}(A)"
-    if len(args) == 2:
-        return f"{symbol.name}(A,{args[1]})"
-    return f"{symbol.name}(A,{_PLACEHOLDER.get(args[1], args[1])},C)"
+def head_of(atom: str | clingo.Symbol, domain: Domain | None = None) -> str:
+    """The evaluation head of a ground action or fluent (:meth:`Domain.head_of`)."""
+    return (domain or load_domain()).head_of(atom)
 
 
 #: Which contexts may be drawn for which purpose: a context's hash puts it in exactly one of the two
@@ -312,10 +293,11 @@ class Evaluation:
                 "micro": self.micro, "paper": self.paper}
 
 
-def _by_head(atoms: Iterable[str], heads: Sequence[str], strip_sign: bool = False) -> dict[str, set[str]]:
+def _by_head(atoms: Iterable[str], heads: Sequence[str], domain: Domain,
+             strip_sign: bool = False) -> dict[str, set[str]]:
     grouped: dict[str, set[str]] = {h: set() for h in heads}
     for atom in atoms:
-        head = head_of(atom[1:] if strip_sign else atom)
+        head = domain.head_of(atom[1:] if strip_sign else atom)
         grouped.setdefault(head, set()).add(atom)
     return grouped
 
@@ -373,29 +355,31 @@ def evaluate_on(learned: Theory, truth: Theory, states: Sequence[tuple[str, ...]
 
 
 def _compare(learned: Theory, truth: TruthOn, both_empty: str) -> Evaluation:
+    domain = truth.theory.domain
+    action_heads, fluent_heads, paper_fluents = domain.action_heads, domain.fluent_heads, domain.paper_fluents
     learned_feasible = batch_feasible(learned, truth.states)
-    per_head = {h: Scores(both_empty) for h in ACTION_HEADS}
-    per_arm = {h: Scores(both_empty) for h in ACTION_HEADS}
-    micro_heads = {h: Counts() for h in ACTION_HEADS}
-    paper_heads = {h: Scores("agree") for h in ACTION_HEADS}
+    per_head = {h: Scores(both_empty) for h in action_heads}
+    per_arm = {h: Scores(both_empty) for h in action_heads}
+    micro_heads = {h: Counts() for h in action_heads}
+    paper_heads = {h: Scores("agree") for h in action_heads}
     for t, p in zip(truth.feasible, learned_feasible):
-        t_by, p_by = _by_head(t, ACTION_HEADS), _by_head(p, ACTION_HEADS)
-        for head in ACTION_HEADS:
+        t_by, p_by = _by_head(t, action_heads, domain), _by_head(p, action_heads, domain)
+        for head in action_heads:
             per_head[head].add(t_by[head], p_by[head])
             per_arm[head].add({_arm(a) for a in t_by[head]}, {_arm(a) for a in p_by[head]})
             micro_heads[head].add(t_by[head], p_by[head])
             paper_heads[head].add(t_by[head], p_by[head])
-    effects = {h: Scores(both_empty) for h in FLUENT_HEADS}
-    micro_effects = {h: Counts() for h in FLUENT_HEADS}
-    paper_effects = {h: Scores("agree") for h in PAPER_FLUENTS}
+    effects = {h: Scores(both_empty) for h in fluent_heads}
+    micro_effects = {h: Counts() for h in fluent_heads}
+    paper_effects = {h: Scores("agree") for h in paper_fluents}
     if truth.pairs:
         pair_states = [s for s, _ in truth.pairs]
         pair_actions = [a for _, a in truth.pairs]
         learned_changes = batch_changes(learned, pair_states, pair_actions) if learned.by_role("effect") \
             else [set() for _ in truth.pairs]
         for t, p in zip(truth.changes, learned_changes):
-            t_by, p_by = _by_head(t, FLUENT_HEADS, True), _by_head(p, FLUENT_HEADS, True)
-            for head in FLUENT_HEADS:
+            t_by, p_by = _by_head(t, fluent_heads, domain, True), _by_head(p, fluent_heads, domain, True)
+            for head in fluent_heads:
                 effects[head].add(t_by[head], p_by[head])
                 micro_effects[head].add(t_by[head], p_by[head])
                 if head in paper_effects:

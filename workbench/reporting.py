@@ -22,8 +22,8 @@ from typing import Any
 
 from workbench import __version__
 from workbench.errors import BadInputError, Position
-from workbench.evaluation import (ACTION_HEADS, FLUENT_HEADS, PAPER_FLUENTS, Evaluation, TruthOn, evaluate,
-                                  evaluate_with_truth_constraints, truth_on_random)
+from workbench.domain import load_domain
+from workbench.evaluation import Evaluation, TruthOn, evaluate, evaluate_with_truth_constraints, truth_on_random
 from workbench.pipeline.theory import portable_path
 from workbench.pipeline.truth_labelled import TRUTH_CONTEXTS, TRUTH_SEED
 from workbench.planning import ground_truth
@@ -33,6 +33,10 @@ from workbench.theory import load_theory
 __all__ = ["VARIANTS", "VariantResult", "PaperRow", "offline_report", "paper_rows", "render_offline",
            "record_simulated", "write_offline_figures", "section", "sections", "check_sections", "offline_sections", "num",
            "compare", "truth_name", "MARKER"]
+
+#: The evaluation heads of the (default) domain the reports are about, read from its folder.
+ACTION_HEADS, FLUENT_HEADS, PAPER_FLUENTS = (load_domain().action_heads, load_domain().fluent_heads,
+                                             load_domain().paper_fluents)
 
 #: (name, phi, baseline) in the order of the paper's Table 2.
 VARIANTS: tuple[tuple[str, str, bool], ...] = (

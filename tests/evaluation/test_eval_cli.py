@@ -10,7 +10,11 @@ from typer.testing import CliRunner
 
 from workbench.cli.app import app
 from workbench.domain import load_domain
-from workbench.evaluation import ACTION_HEADS, FLUENT_HEADS, PAPER_FLUENTS
+from workbench.domain import load_domain
+
+ACTION_HEADS, FLUENT_HEADS, PAPER_FLUENTS = (load_domain().action_heads, load_domain().fluent_heads,
+                                             load_domain().paper_fluents)
+
 
 runner = CliRunner()
 

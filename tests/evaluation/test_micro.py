@@ -6,9 +6,13 @@ from pathlib import Path
 
 import pytest
 
-from workbench.evaluation import ACTION_HEADS, FLUENT_HEADS, Counts, effect_pairs, evaluate, evaluate_on, head_of
+from workbench.evaluation import Counts, effect_pairs, evaluate, evaluate_on, head_of
 from workbench.planning import effects_of, feasible_actions, ground_truth
 from workbench.theory import load_theory
+from workbench.domain import load_domain
+
+ACTION_HEADS, FLUENT_HEADS, PAPER_FLUENTS = (load_domain().action_heads, load_domain().fluent_heads,
+                                             load_domain().paper_fluents)
 
 _PEGS = ("reachable(psm1,peg,red)", "reachable(psm1,peg,blue)", "reachable(psm1,peg,white1)",
          "reachable(psm1,peg,white4)", "reachable(psm2,peg,green)", "reachable(psm2,peg,yellow)",

@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from workbench.evaluation import ACTION_HEADS, PAPER_FLUENTS, evaluate
+from workbench.evaluation import evaluate
 from workbench.planning import ground_truth
 from workbench.reference import PAPER_THEORIES, paper_theory, published
 from workbench.theory import load_theory
+from workbench.domain import load_domain
+
+ACTION_HEADS, FLUENT_HEADS, PAPER_FLUENTS = (load_domain().action_heads, load_domain().fluent_heads,
+                                             load_domain().paper_fluents)
 
 
 @pytest.mark.parametrize("key", sorted(set(PAPER_THEORIES.values())))

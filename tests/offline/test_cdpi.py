@@ -1,4 +1,7 @@
-"""CDPIs (eq. cdpi_exc) on a hand-made trace: the exact .las text, the baseline, the noise filter."""
+"""CDPIs (eq. cdpi_exc) on a hand-made trace: the exact .las text, the baseline, the noise filter.
+
+The exclusions are the head's other groundings over the domain's constants (its sorts), not only
+the constants the trace mentions."""
 
 from __future__ import annotations
 
@@ -8,12 +11,15 @@ import pytest
 
 from workbench.learner import parse_task, write_task
 from workbench.pipeline import prepare
-from workbench.pipeline.arguments import Constants, attach_arguments, head_groundings
+from workbench.domain import load_domain
+from workbench.pipeline.arguments import attach_arguments
 from workbench.pipeline.cdpi import examples_for, penalty_of, read_bias
 from workbench.pipeline.tuples import ActionContextTuple, filter_noise, motion_kinds, same_group
 
 GRASP_EXAMPLES = """\
-#pos(ex2@100, {grasp(psm1,ring,red)}, {grasp(psm2,ring,red)}, {at(psm1,ring,red). reachable(psm1,ring,red).}).
+#pos(ex2@100, {grasp(psm1,ring,red)}, {grasp(psm1,ring,blue), grasp(psm1,ring,green), grasp(psm1,ring,yellow), \
+grasp(psm2,ring,blue), grasp(psm2,ring,green), grasp(psm2,ring,red), grasp(psm2,ring,yellow)}, \
+{at(psm1,ring,red). reachable(psm1,ring,red).}).
 #pos(ex3@100, {}, {grasp(_,ring,_)}, {at(psm1,ring,red). closed_gripper(psm1). reachable(psm1,ring,red).}).
 """
 
@@ -73,12 +79,11 @@ def test_noise_filter_drops_tuples_below_their_labels_mean() -> None:
 
 
 def test_exclusions_are_the_other_groundings_of_the_head() -> None:
-    constants = Constants(("psm1", "psm2"), ("blue", "red"), ("blue", "red", "white1"))
-    assert head_groundings("move_peg", constants) == [
-        "move(psm1,peg,blue)", "move(psm1,peg,red)", "move(psm1,peg,white1)",
-        "move(psm2,peg,blue)", "move(psm2,peg,red)", "move(psm2,peg,white1)"]
+    domain = load_domain()
+    pegs = ["blue", "green", "red", "white1", "white2", "white3", "white4", "yellow"]
+    assert domain.groundings("move_peg") == [f"move({arm},peg,{p})" for arm in ("psm1", "psm2") for p in pegs]
     examples = examples_for("release", [_tuple(7, 1, "release", 0.874, ("release(psm1)",)),
-                                        _tuple(8, 0, "grasp", 0.9, ("grasp(psm1,ring,red)",))], constants)
+                                        _tuple(8, 0, "grasp", 0.9, ("grasp(psm1,ring,red)",))], domain)
     assert [(e.id, e.penalty, e.inclusions, e.exclusions) for e in examples] == [
         ("ex7", 87, ("release(psm1)",), ("release(psm2)",)),
         ("ex8", 90, (), ("release(_)",))]

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from workbench.data import SegmentView, load_dataset
-from workbench.data.model import ACTION_KINDS
+from workbench.domain import load_domain
 from workbench.identification import (
     Identification,
     Kinematic,
@@ -77,7 +77,7 @@ def test_oracle_is_the_upper_bound(traces: Path) -> None:
     dataset = load_dataset([traces])
     result = Oracle({s.index: s.label for s in dataset}).identify(dataset.views(), 6)
     assert np.all(result.confidences[np.arange(69), result.assignment] == 1.0)
-    names = match_labels(result.assignment, dataset.kinds(), ACTION_KINDS, 6)
+    names = match_labels(result.assignment, dataset.kinds(), load_domain().kind_names, 6)
     assert accuracy(result.assignment, dataset.kinds(), names) == 1.0
     with pytest.raises(BadInputError, match="needs the ground-truth labels"):
         make_phi("oracle")
@@ -89,7 +89,7 @@ def test_measured_accuracy_on_the_real_recordings(traces: Path) -> None:
     scores = {}
     for name in ("sem", "kin"):
         result = make_phi(name).identify(dataset.views(), 6)
-        names = match_labels(result.assignment, dataset.kinds(), ACTION_KINDS, 6)
+        names = match_labels(result.assignment, dataset.kinds(), load_domain().kind_names, 6)
         scores[name] = accuracy(result.assignment, dataset.kinds(), names)
     assert scores["sem"] >= 0.88
     assert 0.4 <= scores["kin"] <= scores["sem"] - 0.2

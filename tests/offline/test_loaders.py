@@ -10,7 +10,7 @@ import pytest
 
 from tests.offline.conftest import write_recording
 from workbench.data import Dataset, SegmentView, load_dataset, load_execution, normalise_action, parse_fluents
-from workbench.data.model import action_kind
+from workbench.domain import load_domain
 from workbench.errors import BadInputError
 
 
@@ -34,9 +34,10 @@ def test_contexts_drop_in_hand_and_labels_are_normalised(traces: Path) -> None:
 
 
 def test_normalise_and_kind() -> None:
-    assert normalise_action("release(psm2,none,none)") == "release(psm2)"
-    assert action_kind("move(psm1,center,red)") == "move_center"
-    assert action_kind("release(psm1)") == "release"
+    domain = load_domain()
+    assert normalise_action("release(psm2,none,none)", domain.actions) == "release(psm2)"
+    assert domain.kind_of("move(psm1,center,red)") == "move_center"
+    assert domain.kind_of("release(psm1)") == "release"
 
 
 def test_views_have_no_label_and_chain_contexts(tiny: Path) -> None:

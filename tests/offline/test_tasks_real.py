@@ -11,7 +11,6 @@ from workbench.data import default_data_dirs
 from workbench.data.fetch import fetch
 from workbench.errors import BadInputError
 from workbench.pipeline import prepare
-from workbench.pipeline.arguments import constants_of, head_groundings, head_pattern
 
 FLUENT = re.compile(r"^(at|placed|closed_gripper|reachable)\([a-z0-9_,]+\)$")
 
@@ -19,10 +18,10 @@ FLUENT = re.compile(r"^(at|placed|closed_gripper|reachable)\([a-z0-9_,]+\)$")
 @pytest.mark.parametrize(("phi", "baseline"), [("sem", False), ("kin", False), ("oracle", False), ("sem", True)])
 def test_every_example_is_well_formed(traces: Path, phi: str, baseline: bool) -> None:
     prepared = prepare([traces], phi, baseline)
-    constants = constants_of([s.context for s in prepared.dataset])
+    domain = prepared.domain
     ids = {f"ex{t.index}" for t in prepared.kept}
     for kind, task in prepared.tasks.items():
-        groundings = set(head_groundings(kind, constants))
+        groundings = set(domain.groundings(kind))
         assert task.examples, kind
         for example in task.examples:
             assert example.id in ids and example.kind == "pos" and 1 <= (example.penalty or 0) <= 100
@@ -32,7 +31,7 @@ def test_every_example_is_well_formed(traces: Path, phi: str, baseline: bool) ->
                 assert set(example.inclusions) <= groundings
                 assert set(example.exclusions) == (set() if baseline else groundings - set(example.inclusions))
             else:
-                assert example.exclusions == (head_pattern(kind),)
+                assert example.exclusions == (domain.kind(kind).wildcard,)
 
 
 def test_filter_keeps_at_least_the_mean(traces: Path) -> None:

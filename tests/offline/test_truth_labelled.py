@@ -4,12 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from workbench.data.model import ACTION_KINDS, action_kind
 from workbench.domain import load_domain
 from workbench.evaluation import batch_feasible, random_contexts
 from workbench.learner import learn, parse_task
-from workbench.pipeline.arguments import head_groundings
-from workbench.pipeline.truth_labelled import domain_constants, truth_tasks, truth_tuples
+from workbench.pipeline.truth_labelled import truth_tasks, truth_tuples
 from workbench.planning import ground_truth, successor
 from workbench.theory import DEFINITION, load_theory
 
@@ -18,15 +16,14 @@ def test_each_context_gives_one_complete_example_per_kind() -> None:
     domain = load_domain()
     contexts = random_contexts(4, seed=7)
     feasible = batch_feasible(ground_truth(domain), contexts)
-    constants = domain_constants(domain)
-    assert set(constants.rings) == {"blue", "green", "red", "yellow"} and "white3" in constants.pegs
-    tasks = truth_tasks(contexts, feasible, constants)
-    assert set(tasks) == set(ACTION_KINDS)
+    assert domain.members("ring_color") == ["blue", "green", "red", "yellow"] and "white3" in domain.members("peg_color")
+    tasks = truth_tasks(contexts, feasible, domain)
+    assert set(tasks) == set(domain.kind_names)
     for kind, task in tasks.items():
-        groundings = set(head_groundings(kind, constants))
+        groundings = set(domain.groundings(kind))
         assert len(task.examples) == 4
         for example, context, actions in zip(task.examples, contexts, feasible):
-            assert set(example.inclusions) == {a for a in actions if action_kind(a) == kind}
+            assert set(example.inclusions) == {a for a in actions if domain.kind_of(a) == kind}
             assert set(example.inclusions) | set(example.exclusions) == groundings
             assert not set(example.inclusions) & set(example.exclusions)
             assert example.context == " ".join(f"{atom}." for atom in context)
@@ -43,14 +40,14 @@ def test_effect_tuples_follow_the_ground_truth() -> None:
     assert len({t.index for t in tuples}) == len(tuples)
     for t in tuples:
         assert t.ground[0] in feasible[contexts.index(t.context)] and t.rho == 1.0 \
-            and t.kind == action_kind(t.ground[0])
+            and t.kind == domain.kind_of(t.ground[0])
         assert t.next_context == successor(t.context, t.ground[0], ground_truth(domain), domain)
 
 
 def test_complete_examples_recover_the_ground_truths_grasp() -> None:
     domain = load_domain()
     contexts = random_contexts(30, seed=1)
-    tasks = truth_tasks(contexts, batch_feasible(ground_truth(domain), contexts), domain_constants(domain))
+    tasks = truth_tasks(contexts, batch_feasible(ground_truth(domain), contexts), domain)
     result = learn(tasks["grasp"])
     assert result.status == "optimal" and result.uncovered == []
     assert result.hypothesis == ["grasp(V1,ring,V2) :- at(V1,ring,V2), not closed_gripper(V1)."]

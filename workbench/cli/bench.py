@@ -25,11 +25,12 @@ def _online_rounds(kind: str, rounds: int) -> "list[tuple[Example, ...]]":
     the scenarios' starts, a forbidden grounding of ``kind`` there (``#neg``) and the expert's
     alternative, an allowed one (``#pos`` excluding the label's other groundings)."""
     from workbench.planning import feasible_actions, ground_truth, successor
-    from workbench.refinement.examples import alternative_example, domain_groundings, forbidden_example
+    from workbench.domain import load_domain
+    from workbench.refinement.examples import alternative_example, forbidden_example
     from workbench.scenarios import list_scenarios
 
     truth = ground_truth()
-    groundings = domain_groundings(kind)
+    groundings = load_domain().groundings(kind)
     found: list[tuple[tuple[str, ...], list[str], list[str]]] = []
     seen: set[tuple[str, ...]] = set()
     for scenario in list_scenarios():

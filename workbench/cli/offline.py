@@ -35,6 +35,11 @@ class Others(str, Enum):
     all = "all"
 
 
+class Naming(str, Enum):
+    description = "description"
+    labels = "labels"
+
+
 def _data_dirs(data: Optional[list[Path]]) -> list[Path]:
     from workbench.data import default_data_dirs
 
@@ -66,6 +71,9 @@ def offline_command(
              "truth, recorded with noise, segmented and identified like the real ones; no labels).")] = 0,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the simulated executions (initial states and "
                                        "noise); never the evaluation's contexts.")] = 0,
+    naming: Annotated[Naming, typer.Option("--naming", help="Name Φ's clusters by the kinds their segments fit "
+                                           "(description: the domain's segments.lp, no labels) or by the true labels.")]
+    = Naming.description,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Learn preconditions, constraints and effects from recordings (Algorithm 1) into a new versioned theory."""
@@ -76,9 +84,9 @@ def offline_command(
     from workbench.pipeline.truth_labelled import run_truth_labelled
 
     if truth_contexts is not None and (data or baseline or phi != Phi.sem or others != Others.group
-                                      or sim_executions):
+                                      or sim_executions or naming != Naming.description):
         raise BadInputError("--truth-contexts learns from the ground truth's labels: it takes no --data, --phi, "
-                            "--baseline, --others or --sim-executions")
+                            "--baseline, --others, --naming or --sim-executions")
     from workbench.pipeline.cdpi import RULE_LENGTH
 
     max_rule_length = RULE_LENGTH if max_rule_length is None else max_rule_length
@@ -108,7 +116,7 @@ def offline_command(
         if truth_contexts is None:
             result = run_offline(dirs, phi.value, baseline, out or DEFAULT_OUT, workers=workers,
                                  max_rule_length=max_rule_length, others=others.value, on_task=on_task,
-                                 on_start=on_start)
+                                 on_start=on_start, naming=naming.value)
         else:
             result = run_truth_labelled(truth_contexts, out=out or DEFAULT_OUT, workers=workers,
                                         max_rule_length=max_rule_length, on_task=on_task, on_start=on_start)
@@ -127,7 +135,9 @@ def offline_command(
                       "\n".join(r.hypothesis) or "(none)")
     console_out = stdout()
     console_out.print(table)
-    console_out.print(f"Φ accuracy {result.phi_accuracy:.3f}; {result.kept}/{result.segments} tuples kept; "
+    naming_note = f"clusters named by {result.naming} (agreement with the labels {result.naming_agreement:.2f}); " \
+        if result.naming is not None and result.naming_agreement is not None else ""
+    console_out.print(f"Φ accuracy {result.phi_accuracy:.3f}; {naming_note}{result.kept}/{result.segments} tuples kept; "
                       f"{sum(len(rules) for _, _, rules in result.effects)} effect rules; {result.seconds:.1f} s")
     console_out.print(f"theory: {result.theory}", markup=False, highlight=False)
 

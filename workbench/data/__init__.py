@@ -10,24 +10,20 @@ from workbench.data.fetch import cache_dir, fetch
 from workbench.data.loaders import load_coeffs, load_dataset, load_execution, parse_fluents
 from workbench.data.locate import default_data_dirs
 from workbench.data.model import (
-    ARMS,
     ActionKind,
     Dataset,
     Execution,
     Segment,
     SegmentView,
-    action_kind,
     normalise_action,
 )
 
 __all__ = [
-    "ARMS",
     "ActionKind",
     "Dataset",
     "Execution",
     "Segment",
     "SegmentView",
-    "action_kind",
     "normalise_action",
     "cache_dir",
     "default_data_dirs",

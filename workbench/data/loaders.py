@@ -34,8 +34,6 @@ COEFFS_PER_SEGMENT = 96
 
 _HEADER = re.compile(r"^TIMESTEP\s+(\d+)$")
 _ATOM = re.compile(r"^[a-z][A-Za-z0-9_]*(\((?:[a-z0-9][A-Za-z0-9_]*)(?:,[a-z0-9][A-Za-z0-9_]*)*\))?$")
-_ACTIONS = ("release", "move", "grasp", "extract")
-_DROPPED = ("in_hand",)
 _MAX_STEP = 2**31 - 1
 
 
@@ -66,6 +64,8 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
     every atom checked against the domain's fluents and actions."""
     path = Path(path)
     domain = domain or load_domain()
+    action_names = sorted({name for name, _ in domain.action_signatures})
+    dropped = tuple(domain.settings.get("recordings", {}).get("dropped", ()))
     lines = read_text(path, "fluents file").splitlines()
     blocks: list[FluentBlock] = []
     current: tuple[int, int] | None = None  # (step, header line)
@@ -78,25 +78,25 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
         if not atoms:
             raise BadInputError(f"TIMESTEP {step} has no executed action", Position(str(path), header))
         label_line, label = atoms[-1]
-        if _predicate(label) not in _ACTIONS:
+        if _predicate(label) not in action_names:
             raise BadInputError(
-                f"TIMESTEP {step} must end with the executed action ({', '.join(_ACTIONS)}), got {label!r}",
+                f"TIMESTEP {step} must end with the executed action ({', '.join(action_names)}), got {label!r}",
                 Position(str(path), label_line), excerpt=label)
-        if not _known(normalise_action(label), domain.actions):
+        if not _known(normalise_action(label, domain.actions), domain.actions):
             raise BadInputError(f"{label} is not a ground action of the {domain.name} domain (arity or constants)",
                                 Position(str(path), label_line), excerpt=label)
         context = []
         for number, atom in atoms[:-1]:
-            if _predicate(atom) in _ACTIONS:
+            if _predicate(atom) in action_names:
                 raise BadInputError(f"action {atom!r} inside TIMESTEP {step}: only the last line is the action",
                                     Position(str(path), number), excerpt=atom)
-            if _predicate(atom) in _DROPPED:
+            if _predicate(atom) in dropped:
                 continue
             if not _known(atom, domain.fluents):
                 raise BadInputError(f"{atom} is not a fluent of the {domain.name} domain",
                                     Position(str(path), number), excerpt=atom)
             context.append(atom)
-        blocks.append(FluentBlock(step, header, tuple(sorted(set(context))), normalise_action(label), label_line))
+        blocks.append(FluentBlock(step, header, tuple(sorted(set(context))), normalise_action(label, domain.actions), label_line))
 
     for number, raw in enumerate(lines, start=1):
         text = raw.strip()
@@ -160,11 +160,13 @@ def load_execution(folder: str | Path, first_index: int = 1, domain: Domain | No
     folder = Path(folder)
     if not folder.is_dir():
         raise BadInputError.missing_file(folder, "recording folder")
+    domain = domain or load_domain()
     blocks = parse_fluents(folder / FLUENTS_FILE, domain)
     coeffs = load_coeffs(folder / COEFFS_FILE, len(blocks))
+    kind_of = domain.kind_of
     segments = tuple(
         Segment(index=first_index + k, execution=folder.name, position=k + 1, context=block.context,
-                coeffs=coeffs[k], label=block.label, line=block.label_line)
+                coeffs=coeffs[k], label=block.label, line=block.label_line, kind=kind_of(block.label))
         for k, block in enumerate(blocks))
     return Execution(folder.name, str(folder), segments)
 
@@ -195,7 +197,7 @@ def _is_recording(folder: Path) -> bool:
     return True
 
 
-def load_dataset(paths: Iterable[str | Path]) -> Dataset:
+def load_dataset(paths: Iterable[str | Path], domain: Domain | None = None) -> Dataset:
     """Executions from recording folders, or from folders holding them (e.g. ``traces/``).
 
     Order is the order given, then sub-folder names, so segment numbering is deterministic.
@@ -208,7 +210,7 @@ def load_dataset(paths: Iterable[str | Path]) -> Dataset:
         folders.extend(_recording_folders(path))
     executions: list[Execution] = []
     index = 1
-    domain = load_domain()
+    domain = domain or load_domain()
     for folder in _dedupe(folders):
         execution = load_execution(folder, index, domain)
         executions.append(execution)

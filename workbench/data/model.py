@@ -10,46 +10,36 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
+import clingo
 import numpy as np
 
 __all__ = [
-    "ARMS",
-    "ACTION_KINDS",
     "ActionKind",
     "Segment",
     "SegmentView",
     "Execution",
     "Dataset",
     "normalise_action",
-    "action_kind",
 ]
 
-#: The two patient-side manipulators of the dVRK, in the order of the kinematic blocks.
-ARMS: tuple[str, ...] = ("psm1", "psm2")
-
-#: The six action kinds of peg transfer (|L| = 6), named as the paper's per-action tasks.
+#: The name of an action kind of the domain (``domain.toml``), e.g. the paper's per-action tasks.
 ActionKind = str
-ACTION_KINDS: tuple[ActionKind, ...] = ("release", "grasp", "move_ring", "move_peg", "extract", "move_center")
 
 
-def normalise_action(text: str) -> str:
-    """The domain's spelling of a recorded action: ``release(psm2,none,none)`` → ``release(psm2)``."""
+def normalise_action(text: str, actions: frozenset[clingo.Symbol]) -> str:
+    """The domain's spelling of a recorded action: trailing ``none`` padding dropped until the atom is
+    one of ``actions`` (the recordings pad every action to three arguments)."""
     text = text.strip().replace(" ", "")
-    if text.startswith("release(") and text.endswith(",none,none)"):
-        return text[: -len(",none,none)")] + ")"
-    return text
-
-
-def action_kind(action: str) -> ActionKind:
-    """The kind (abstract action name) of a ground action in the domain's spelling.
-
-    ``move`` has three kinds told apart by its object argument (ring, peg, center).
-    """
-    name, _, rest = action.partition("(")
-    args = rest.rstrip(")").split(",") if rest else []
-    if name == "move" and len(args) >= 2:
-        return f"move_{args[1]}"
-    return name
+    try:
+        symbol = clingo.parse_term(text)
+    except RuntimeError:
+        return text
+    arguments = list(symbol.arguments)
+    while symbol not in actions and symbol.type == clingo.SymbolType.Function and arguments \
+            and str(arguments[-1]) == "none":
+        arguments.pop()
+        symbol = clingo.Function(symbol.name, arguments)
+    return str(symbol) if symbol in actions else text
 
 
 @dataclass(frozen=True)
@@ -80,10 +70,7 @@ class Segment:
     coeffs: np.ndarray = field(repr=False, compare=False)
     label: str
     line: int = 0
-
-    @property
-    def kind(self) -> ActionKind:
-        return action_kind(self.label)
+    kind: ActionKind = ""  # the label's action kind, by unification with the domain's kinds (loaders)
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ oracle, and :mod:`.matching` for naming clusters after the fact (evaluation only
 """
 
 from workbench.identification.base import Identification, Identifier, confidences
-from workbench.identification.matching import accuracy, confusion, match_labels
+from workbench.identification.matching import accuracy, agreement, confusion, match_descriptions, match_labels
 from workbench.identification.phis import PHI_NAMES, Kinematic, Oracle, SemanticKinematic, make_phi
 
 __all__ = [
@@ -15,6 +15,8 @@ __all__ = [
     "accuracy",
     "confusion",
     "match_labels",
+    "match_descriptions",
+    "agreement",
     "PHI_NAMES",
     "Kinematic",
     "Oracle",

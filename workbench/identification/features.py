@@ -12,7 +12,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from workbench.data.model import ARMS, SegmentView
+from workbench.data.model import SegmentView
+from workbench.domain import load_domain
 
 __all__ = ["arm_encoding", "semantic_matrix", "hamming_distances", "kinematic_matrix",
            "euclidean_distances", "block_signature", "acting_arms", "is_two_arm", "is_empty",
@@ -57,9 +58,10 @@ def arm_encoding(view: SegmentView, arm: str) -> np.ndarray:
 SEMANTIC_WEIGHTS = np.array([0.5] * 5 + [3.0, 2.0, 2.0, 2.0, 2.0] * 2)
 
 
-def semantic_matrix(views: Sequence[SegmentView]) -> np.ndarray:
+def semantic_matrix(views: Sequence[SegmentView], agents: Sequence[str] | None = None) -> np.ndarray:
     """Array (segments × arms × features) of the per-arm binary encodings."""
-    return np.array([[arm_encoding(v, arm) for arm in ARMS] for v in views], dtype=np.int8)
+    agents = tuple(agents) if agents is not None else load_domain().agents
+    return np.array([[arm_encoding(v, arm) for arm in agents] for v in views], dtype=np.int8)
 
 
 def hamming_distances(encodings: np.ndarray, weights: np.ndarray | None = None) -> np.ndarray:
@@ -90,7 +92,7 @@ def block_signature(block: np.ndarray, samples: int = 11) -> np.ndarray:
     return np.array([np.polyval(p, t).mean() for p in polys])
 
 
-def acting_arms(views: Sequence[SegmentView]) -> tuple[tuple[str, ...], ...]:
+def acting_arms(views: Sequence[SegmentView], agents: Sequence[str] | None = None) -> tuple[tuple[str, ...], ...]:
     """The arms that move in each segment, from the kinematics alone.
 
     Two-arm segments (second block non-zero): both, block 1 being psm1 and block 2 psm2 by the
@@ -99,6 +101,7 @@ def acting_arms(views: Sequence[SegmentView]) -> tuple[tuple[str, ...], ...]:
     attributed to the arm whose reference its signature is nearest to. Empty segments, or data
     with no two-arm segment, leave the arm open (both arms are candidates).
     """
+    ARMS = tuple(agents) if agents is not None else load_domain().agents
     references: dict[str, list[np.ndarray]] = {arm: [] for arm in ARMS}
     for view in views:
         if is_two_arm(view):

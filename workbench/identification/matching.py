@@ -1,20 +1,25 @@
-"""Naming abstract labels: the exact assignment of clusters to true action kinds.
+"""Naming abstract labels: the exact one-to-one assignment of clusters to action kinds.
 
-Clusters are abstract labels; to report Φ's accuracy (and to name the learned heads, which a
-planner needs as ground actions) each cluster gets the true kind it overlaps most with, under a
-one-to-one assignment maximising the total agreement (the Hungarian problem on the confusion
-counts). With |L| = 6 the exact optimum is found by enumerating the 720 permutations — simpler and
-as exact as a Hungarian implementation.
+Clusters are abstract labels; the learned heads need kinds. Two tables are assigned the same way
+(the Hungarian problem: a one-to-one assignment maximising the total count):
+
+* :func:`match_descriptions`, the naming the pipeline uses: ``C[j, t]`` counts the segments of
+  cluster j that fit kind t by the domain's description (``segments.lp``), no label involved;
+* :func:`match_labels`, for reporting Φ's accuracy only: ``C[j, t]`` counts those whose true
+  kind is t (the confusion counts).
+
+With |L| = 6 the exact optimum is found by enumerating the 720 permutations, simpler and as exact
+as a Hungarian implementation.
 """
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 
 import numpy as np
 
-__all__ = ["confusion", "match_labels", "accuracy"]
+__all__ = ["confusion", "fit_counts", "assign", "match_labels", "match_descriptions", "accuracy", "agreement"]
 
 
 def confusion(assignment: Sequence[int], truth: Sequence[str], names: Sequence[str], k: int) -> np.ndarray:
@@ -26,9 +31,35 @@ def confusion(assignment: Sequence[int], truth: Sequence[str], names: Sequence[s
     return table
 
 
+def fit_counts(assignment: Sequence[int], fits: Sequence[Collection[str]], names: Sequence[str], k: int) -> np.ndarray:
+    """Counts ``C[j, t]`` of segments in cluster ``j`` that fit kind ``names[t]`` (``fits``: per segment)."""
+    table = np.zeros((k, len(names)), dtype=int)
+    for cluster, kinds in zip(assignment, fits, strict=True):
+        for t, name in enumerate(names):
+            if name in kinds:
+                table[cluster, t] += 1
+    return table
+
+
 def match_labels(assignment: Sequence[int], truth: Sequence[str], names: Sequence[str], k: int) -> dict[int, str]:
-    """Cluster → kind, one-to-one, maximising agreement; ties broken by the first permutation."""
-    table = confusion(assignment, truth, names, k)
+    """Cluster → true kind, one-to-one, maximising agreement (for Φ's accuracy)."""
+    return assign(confusion(assignment, truth, names, k), names)
+
+
+def match_descriptions(assignment: Sequence[int], fits: Sequence[Collection[str]], names: Sequence[str],
+                       k: int) -> dict[int, str]:
+    """Cluster → kind, one-to-one, maximising the segments that fit their cluster's kind (no labels)."""
+    return assign(fit_counts(assignment, fits, names, k), names)
+
+
+def agreement(first: dict[int, str], second: dict[int, str]) -> float:
+    """Share of clusters both namings give the same kind."""
+    return sum(1 for j in first if second.get(j) == first[j]) / len(first) if first else 0.0
+
+
+def assign(table: np.ndarray, names: Sequence[str]) -> dict[int, str]:
+    """Row → name, one-to-one, maximising the sum of ``table``; ties broken by the first permutation."""
+    k = table.shape[0]
     if k > 8 or len(names) > 8:
         raise ValueError("exact matching by enumeration is meant for small |L| (at most 8)")
     columns = list(range(len(names)))

@@ -9,11 +9,12 @@ one Φ that reads ground-truth labels — it is constructed with them explicitly
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from workbench.data.model import ACTION_KINDS, SegmentView, action_kind
+from workbench.data.model import SegmentView
+from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.identification.base import Identification, Identifier
 from workbench.identification.cluster import complete_linkage, label_distances
@@ -75,21 +76,22 @@ class Oracle:
     """The ground truth as Φ: ρ = 1 for the true kind, an upper bound on any real Φ.
 
     Built with a ``{segment index: ground action}`` map, the only route labels take into Φ.
-    Labels are numbered in the order of :data:`ACTION_KINDS`.
+    Labels are numbered in the order of the domain's kinds.
     """
 
     labels: dict[int, str]
+    domain: Domain = field(default_factory=load_domain)
     name: str = "oracle"
 
     def identify(self, views: Sequence[SegmentView], n_labels: int) -> Identification:
-        kinds = list(ACTION_KINDS)[:n_labels]
+        kinds = list(self.domain.kind_names)[:n_labels]
         d = np.ones((len(views), n_labels))
         arms: list[tuple[str, ...]] = []
         for row, view in enumerate(views):
             label = self.labels.get(view.index)
             if label is None:
                 raise BadInputError(f"the oracle has no label for segment {view.index}")
-            kind = action_kind(label)
+            kind = self.domain.kind_of(label)
             if kind not in kinds:
                 raise BadInputError(f"segment {view.index}: unknown action kind {kind!r} for the oracle")
             d[row, kinds.index(kind)] = 0.0
@@ -97,7 +99,7 @@ class Oracle:
         return Identification(self.name, tuple(v.index for v in views), d, tuple(arms))
 
 
-def make_phi(name: str, labels: dict[int, str] | None = None) -> Identifier:
+def make_phi(name: str, labels: dict[int, str] | None = None, domain: Domain | None = None) -> Identifier:
     """The Φ called ``name`` (``sem``, ``kin`` or ``oracle``; the oracle needs ``labels``)."""
     if name == "sem":
         return SemanticKinematic()
@@ -106,5 +108,5 @@ def make_phi(name: str, labels: dict[int, str] | None = None) -> Identifier:
     if name == "oracle":
         if labels is None:
             raise BadInputError("the oracle Φ needs the ground-truth labels")
-        return Oracle(labels)
+        return Oracle(labels, domain or load_domain())
     raise BadInputError(f"unknown Φ {name!r}: choose one of {', '.join(PHI_NAMES)}")

@@ -27,7 +27,6 @@ from pathlib import Path
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.learner import Example, LearningTask, parse_task
-from workbench.pipeline.arguments import Constants, head_groundings, head_pattern
 from workbench.pipeline.tuples import ActionContextTuple
 from workbench.textio import read_text
 
@@ -51,14 +50,14 @@ def context_program(context: Sequence[str]) -> str:
     return " ".join(f"{atom}." for atom in context)
 
 
-def examples_for(kind: str, tuples: Sequence[ActionContextTuple], constants: Constants,
+def examples_for(kind: str, tuples: Sequence[ActionContextTuple], domain: Domain,
                  baseline: bool = False, others: Collection[str] | None = None) -> list[Example]:
     """The CDPIs of ``kind``'s task from the kept tuples, in segment order.
 
     ``others``: the kinds whose segments give the "not this action" examples (default: all).
     """
-    groundings = head_groundings(kind, constants)
-    pattern = head_pattern(kind)
+    groundings = domain.groundings(kind)
+    pattern = domain.kind(kind).wildcard
     examples = []
     for t in sorted(tuples, key=lambda t: t.index):
         if t.kind != kind and others is not None and t.kind not in others:
@@ -111,9 +110,8 @@ def read_bias(kind: str, bias_dir: str | Path | None = None, domain: Domain | No
     return replace(bias, background=background)
 
 
-def task_for(kind: str, tuples: Sequence[ActionContextTuple], constants: Constants, baseline: bool = False,
-             bias_dir: str | Path | None = None, others: Collection[str] | None = None,
-             domain: Domain | None = None) -> LearningTask:
+def task_for(kind: str, tuples: Sequence[ActionContextTuple], domain: Domain, baseline: bool = False,
+             bias_dir: str | Path | None = None, others: Collection[str] | None = None) -> LearningTask:
     """The learning task of ``kind``: its bias plus the CDPIs from ``tuples``."""
     bias = read_bias(kind, bias_dir, domain)
-    return replace(bias, examples=tuple(examples_for(kind, tuples, constants, baseline, others)), source=None)
+    return replace(bias, examples=tuple(examples_for(kind, tuples, domain, baseline, others)), source=None)

@@ -24,7 +24,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from workbench.data.model import ARMS
+from workbench.domain import load_domain
 from workbench.pipeline.tuples import ActionContextTuple
 
 __all__ = ["EffectRule", "EffectRanking", "lift", "rank_effects", "fluent_signature"]
@@ -43,7 +43,7 @@ def _typed(args: Sequence[str], action: str | None = None) -> list[tuple[str, st
     for k, arg in enumerate(args):
         if arg in _KEYWORDS:
             types.append(None)
-        elif arg in ARMS:
+        elif arg in load_domain().agents:
             types.append(("arm", arg))
         elif k > 0 and args[k - 1] in ("ring", "peg"):
             types.append((args[k - 1], arg))

@@ -13,7 +13,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from workbench.data.model import action_kind
 from workbench.errors import BadInputError, Position
 from workbench.learner import Example, LearningTask, read_task
 from workbench.pipeline.theory import parse_header
@@ -153,7 +152,8 @@ def read_theory(path: str | Path) -> tuple[dict[str, str], list[TheoryRule]]:
         elif rule.role == "constraint":
             group, provenance = "constraint", note
         else:
-            group = action_kind(str(statement.head).replace(" ", ""))
+            head = str(statement.head).replace(" ", "")
+            group = theory.domain.kind_of(head) if rule.role == "precondition" else head.partition("(")[0]
             provenance = note or header.get(f"task {group}", "")
         rules.append(TheoryRule(with_commas(rule.text), group, rule.role, length, rule.position.line or end_line, provenance))
     return header, rules

@@ -17,21 +17,20 @@ from pathlib import Path
 
 from workbench import __version__
 from workbench.data import Dataset, load_dataset
-from workbench.data.model import ACTION_KINDS
 from workbench.errors import BadInputError
-from workbench.identification import Identification, accuracy, make_phi, match_labels
+from workbench.identification import Identification, accuracy, agreement, make_phi, match_descriptions, match_labels
 from workbench.learner import LearningResult, LearningTask, learn, write_task
 from workbench.limits import die_with_parent
-from workbench.pipeline.arguments import constants_of
-from workbench.domain import load_domain
+from workbench.domain import Domain, load_domain
 from workbench.learner.feasibility import learn_feasibility
+from workbench.pipeline.arguments import fits_of
 from workbench.pipeline.cdpi import RULE_LENGTH, bias_path, task_for
 from workbench.pipeline.effect_tasks import EffectTask, effect_tasks, learn_effects
 from workbench.pipeline.theory import Provenance, TaskReport, background_definitions, theory_text, utc_timestamp
 from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
 
 __all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "claim_run_dir", "DEFAULT_OUT",
-           "OTHERS"]
+           "OTHERS", "NAMINGS"]
 
 #: Where runs go when no ``--out`` is given (relative to the working directory).
 DEFAULT_OUT = Path("runs") / "offline"
@@ -53,6 +52,9 @@ class Prepared:
     bias: dict[str, str]
     motions: list[str]
     others: str
+    domain: Domain
+    naming: str = "description"
+    naming_agreement: float = 1.0  # share of clusters the description naming names as the label naming
 
 
 @dataclass
@@ -75,6 +77,8 @@ class OfflineResult:
     results: dict[str, LearningResult] = field(default_factory=dict)
     max_rule_length: int = RULE_LENGTH
     engine: str = "builtin"
+    naming: str | None = None  # how Φ's clusters were named (NAMINGS); None without clusters
+    naming_agreement: float | None = None
 
     def to_json(self) -> dict[str, object]:
         return {
@@ -83,6 +87,8 @@ class OfflineResult:
             "phi": self.phi,
             "baseline": self.baseline,
             "phi_accuracy": round(self.phi_accuracy, 4),
+            "naming": self.naming,
+            "naming_agreement": None if self.naming_agreement is None else round(self.naming_agreement, 4),
             "seconds": round(self.seconds, 3),
             "run_dir": str(self.run_dir),
             "segments": self.segments,
@@ -101,34 +107,45 @@ class OfflineResult:
 
 
 OTHERS = ("group", "all")
+#: How Φ's clusters are named: by the kinds their segments fit (``description``, segments.lp, no
+#: labels) or by the true labels (``labels``, the Hungarian matching used for Φ's accuracy).
+NAMINGS = ("description", "labels")
 
 
 def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False,
-            bias_dir: str | Path | None = None, others: str = "group") -> Prepared:
+            bias_dir: str | Path | None = None, others: str = "group", domain: Domain | None = None,
+            naming: str = "description") -> Prepared:
     """Load recordings, run Φ (label-blind unless it is the oracle), name clusters, build tasks.
 
     ``others``: which other labels give "not this action" examples — ``group`` (the task's own
-    group, motions or manipulations, as the reference tasks) or ``all``.
+    group, motions or manipulations, as the reference tasks) or ``all``. ``naming``: see :data:`NAMINGS`.
     """
     if others not in OTHERS:
         raise BadInputError(f"unknown --others {others!r} (choose one of {', '.join(OTHERS)})")
-    dataset = load_dataset(data)
+    if naming not in NAMINGS:
+        raise BadInputError(f"unknown --naming {naming!r} (choose one of {', '.join(NAMINGS)})")
+    domain = domain or load_domain()
+    kinds_order = domain.kind_names
+    dataset = load_dataset(data, domain)
     views = dataset.views()
     kinds = dataset.kinds()
     labels = {s.index: s.label for s in dataset} if phi == "oracle" else None
-    identification = make_phi(phi, labels).identify(views, len(ACTION_KINDS))
-    # Naming (evaluation's Hungarian matching): the only use of labels outside the oracle.
-    names = match_labels(identification.assignment, kinds, ACTION_KINDS, identification.n_labels)
-    phi_accuracy = accuracy(identification.assignment, kinds, names)
-    tuples = build_tuples(views, identification, names)
+    identification = make_phi(phi, labels, domain).identify(views, len(kinds_order))
+    arms = [identification.arms[row] if identification.arms else () for row in range(len(views))]
+    fits = fits_of([(a, v.context, v.next_context) for a, v in zip(arms, views)], domain)
+    # The true labels name the clusters only to report Φ's accuracy (and on request, --naming labels).
+    by_labels = match_labels(identification.assignment, kinds, kinds_order, identification.n_labels)
+    by_description = match_descriptions(identification.assignment, fits, kinds_order, identification.n_labels)
+    names = by_description if naming == "description" else by_labels
+    phi_accuracy = accuracy(identification.assignment, kinds, by_labels)
+    tuples = build_tuples(views, identification, names, fits)
     kept = filter_noise(tuples)
-    constants = constants_of([s.context for s in dataset])
     motions = motion_kinds(kept)
-    groups = {kind: same_group(kind, ACTION_KINDS, motions) if others == "group" else None for kind in ACTION_KINDS}
-    tasks = {kind: task_for(kind, kept, constants, baseline, bias_dir, groups[kind]) for kind in ACTION_KINDS}
-    bias = {kind: str(bias_path(kind, bias_dir)) for kind in ACTION_KINDS}
+    groups = {kind: same_group(kind, kinds_order, motions) if others == "group" else None for kind in kinds_order}
+    tasks = {kind: task_for(kind, kept, domain, baseline, bias_dir, groups[kind]) for kind in kinds_order}
+    bias = {kind: str(bias_path(kind, bias_dir, domain)) for kind in kinds_order}
     return Prepared(dataset, phi, baseline, identification, names, phi_accuracy, tuples, kept, tasks, bias,
-                    sorted(motions), others)
+                    sorted(motions), others, domain, naming, agreement(by_description, by_labels))
 
 
 def claim_run_dir(out: str | Path, phi: str, baseline: bool) -> Path:
@@ -163,29 +180,33 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
                 out: str | Path = DEFAULT_OUT, engine: str = "builtin", workers: int = 2,
                 max_rule_length: int = RULE_LENGTH, bias_dir: str | Path | None = None, others: str = "group",
                 on_task: Callable[[str, LearningResult], None] | None = None,
-                on_start: Callable[[list[str]], None] | None = None) -> OfflineResult:
+                on_start: Callable[[list[str]], None] | None = None, domain: Domain | None = None,
+                naming: str = "description") -> OfflineResult:
     """The whole offline pipeline; ``on_task(kind, result)`` is called as each action is learned."""
     started = time.perf_counter()
-    prepared = prepare(data, phi, baseline, bias_dir, others)
+    prepared = prepare(data, phi, baseline, bias_dir, others, domain, naming)
     run_dir = claim_run_dir(out, phi, baseline)
     provenance = Provenance(
         data=tuple(prepared.dataset.paths()), phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
-        engine=engine, bias=tuple(prepared.bias[k] for k in ACTION_KINDS),
+        engine=engine, bias=tuple(prepared.bias[k] for k in prepared.domain.kind_names),
         examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
                   + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")),
         created=utc_timestamp(), version=__version__)
     return learn_and_write(run_dir, prepared.tasks, prepared.kept, provenance, started, engine, workers,
                            max_rule_length, on_task, on_start, segments=len(prepared.dataset),
-                           motions=prepared.motions, others=others)
+                           motions=prepared.motions, others=others, domain=prepared.domain,
+                           naming=(prepared.naming, prepared.naming_agreement))
 
 
 def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequence[ActionContextTuple],
                     provenance: Provenance, started: float, engine: str = "builtin", workers: int = 2,
                     max_rule_length: int = RULE_LENGTH, on_task: Callable[[str, LearningResult], None] | None = None,
                     on_start: Callable[[list[str]], None] | None = None, segments: int = 0,
-                    motions: Sequence[str] = (), others: str = "group") -> OfflineResult:
+                    motions: Sequence[str] = (), others: str = "group", domain: Domain | None = None,
+                    naming: tuple[str, float] | None = None) -> OfflineResult:
     """Write the tasks into ``run_dir``, learn them (in parallel processes), learn the effects of
     ``kept`` and write the theory (never overwriting one) and ``run.json``."""
+    domain = domain or load_domain()
     task_paths: dict[str, Path] = {}
     for kind, task in tasks.items():
         path = run_dir / f"{kind}.las"
@@ -210,7 +231,7 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
                 if on_task:
                     on_task(kind, results[kind])
     reports = []
-    for kind in ACTION_KINDS:
+    for kind in domain.kind_names:
         learned = results.get(kind)
         task = tasks[kind]
         if learned is None:
@@ -219,12 +240,12 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
         reports.append(TaskReport(kind, learned.status, learned.cost, learned.length, learned.penalty,
                                   learned.seconds, len(task.examples), str(task_paths[kind]),
                                   tuple(learned.hypothesis)))
-    effects = learn_effects(effect_tasks(kept, ACTION_KINDS), max_rule_length)
+    effects = learn_effects(effect_tasks(kept, domain.kind_names), max_rule_length)
     notes = [(rule, f"{e.kind}, share {e.share:.2f} of its transitions, {e.support} example"
                     f"{'' if e.support == 1 else 's'}, cost {r.cost}")
              for e, r, rules in effects for rule in rules]
-    definitions = background_definitions([tasks[k].background for k in ACTION_KINDS],
-                                         load_domain().static_signatures)
+    definitions = background_definitions([tasks[k].background for k in domain.kind_names],
+                                         domain.static_signatures)
     text = theory_text(provenance, reports, notes, definitions)
     theory = run_dir / f"theory-{run_dir.name.split('-', 1)[0]}.lp"
     try:
@@ -233,8 +254,9 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
     except FileExistsError:
         raise BadInputError("theory file already exists; refusing to overwrite", None) from None
     seconds = time.perf_counter() - started
-    outcome = OfflineResult(run_dir, theory, [task_paths[k] for k in ACTION_KINDS], provenance.phi,
+    outcome = OfflineResult(run_dir, theory, [task_paths[k] for k in domain.kind_names], provenance.phi,
                             provenance.baseline, provenance.phi_accuracy, seconds, reports, effects, len(kept),
-                            segments, list(motions), others, results, max_rule_length, engine)
+                            segments, list(motions), others, results, max_rule_length, engine,
+                            naming[0] if naming else None, naming[1] if naming else None)
     (run_dir / "run.json").write_text(json.dumps(outcome.to_json(), indent=2) + "\n", encoding="utf-8")
     return outcome

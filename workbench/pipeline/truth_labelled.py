@@ -19,18 +19,16 @@ from pathlib import Path
 import clingo
 
 from workbench import __version__
-from workbench.data.model import ACTION_KINDS, action_kind
 from workbench.domain import Domain, load_domain
 from workbench.evaluation import batch_changes, batch_feasible, random_contexts
 from workbench.learner import Example, LearningResult, LearningTask
-from workbench.pipeline.arguments import Constants, constants_of, head_groundings
 from workbench.pipeline.cdpi import RULE_LENGTH, bias_path, context_program, read_bias
 from workbench.pipeline.offline import DEFAULT_OUT, OfflineResult, claim_run_dir, learn_and_write
 from workbench.pipeline.theory import Provenance, utc_timestamp
 from workbench.pipeline.tuples import ActionContextTuple
 from workbench.planning import ground_truth
 
-__all__ = ["TRUTH_SEED", "TRUTH_CONTEXTS", "domain_constants", "training_contexts", "truth_tasks", "truth_tuples", "run_truth_labelled"]
+__all__ = ["TRUTH_SEED", "TRUTH_CONTEXTS", "training_contexts", "truth_tasks", "truth_tuples", "run_truth_labelled"]
 
 #: The training contexts' seed; they come from the training stream of ``random_contexts``, disjoint from
 #: the evaluation's contexts by construction (whatever either seed).
@@ -40,23 +38,18 @@ TRUTH_CONTEXTS = 300
 PENALTY = 100
 
 
-def domain_constants(domain: Domain) -> Constants:
-    """The arms, rings and pegs of the whole domain (every fluent it declares)."""
-    return constants_of([[str(f) for f in domain.fluents]])
-
-
 def training_contexts(count: int, seed: int = TRUTH_SEED, domain: Domain | None = None) -> list[tuple[str, ...]]:
     """The contexts learned from: the training stream, never an evaluation context (any seeds)."""
     return random_contexts(count, seed, domain, purpose="training")
 
 
-def truth_tasks(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]], constants: Constants,
+def truth_tasks(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]], domain: Domain,
                 bias_dir: str | Path | None = None) -> dict[str, LearningTask]:
     """One task per action kind: its bias plus one complete example per context."""
     tasks: dict[str, LearningTask] = {}
-    for kind in ACTION_KINDS:
-        bias = read_bias(kind, bias_dir)
-        groundings = head_groundings(kind, constants)
+    for kind in domain.kind_names:
+        bias = read_bias(kind, bias_dir, domain)
+        groundings = domain.groundings(kind)
         examples = []
         for number, (context, actions) in enumerate(zip(contexts, feasible)):
             inclusions = tuple(a for a in groundings if a in actions)
@@ -80,9 +73,9 @@ def truth_tuples(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]]
         removed = {f[1:] for f in change if f.startswith("-")}
         added = {f[1:] for f in change if f.startswith("+")}
         after = tuple(sorted((set(context) - removed) | added))
-        kind = action_kind(action)
+        kind = domain.kind_of(action)
         arm = str(clingo.parse_term(action).arguments[0])
-        tuples.append(ActionContextTuple(number, "truth", ACTION_KINDS.index(kind), kind, 1.0, (arm,),
+        tuples.append(ActionContextTuple(number, "truth", domain.kind_names.index(kind), kind, 1.0, (arm,),
                                          context, after, (action,)))
     return tuples
 
@@ -96,13 +89,13 @@ def run_truth_labelled(count: int = TRUTH_CONTEXTS, seed: int = TRUTH_SEED, out:
     domain = load_domain()
     contexts = training_contexts(count, seed, domain)
     feasible = batch_feasible(ground_truth(domain), contexts)
-    tasks = truth_tasks(contexts, feasible, domain_constants(domain), bias_dir)
+    tasks = truth_tasks(contexts, feasible, domain, bias_dir)
     tuples = truth_tuples(contexts, feasible, seed, domain)
     run_dir = claim_run_dir(out, "truth", False)
     provenance = Provenance(
         data=(f"{count} random legal training contexts (seed {seed}) labelled by the ground truth",), phi="ground truth",
         phi_accuracy=1.0, baseline=False, engine="builtin",
-        bias=tuple(str(bias_path(k, bias_dir)) for k in ACTION_KINDS),
+        bias=tuple(str(bias_path(k, bias_dir, domain)) for k in domain.kind_names),
         examples="one complete example per context: feasible groundings included, the others excluded",
         created=utc_timestamp(), version=__version__)
     return learn_and_write(run_dir, tasks, tuples, provenance, started, "builtin", workers, max_rule_length,

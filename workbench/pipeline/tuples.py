@@ -2,8 +2,8 @@
 
 Each segment becomes one tuple: its abstract label (the nearest cluster), its confidence ρ, its
 context, and its ground action(s) G attached from the data (:mod:`.arguments`). Names are given
-to abstract labels by matching clusters to the true kinds (the only place the pipeline uses
-labels, besides the oracle): a planner needs ``grasp(psm1,ring,red)``, not ``action0(psm1)``.
+to abstract labels by the kinds their segments fit (:mod:`.segments`, no labels), so a planner
+gets ground actions of the domain, not ``action0(V1)``.
 """
 
 from __future__ import annotations
@@ -15,7 +15,6 @@ import numpy as np
 
 from workbench.data.model import SegmentView
 from workbench.identification.base import Identification
-from workbench.pipeline.arguments import attach_arguments
 
 __all__ = ["ActionContextTuple", "build_tuples", "filter_noise", "label_means", "motion_kinds", "same_group"]
 
@@ -39,9 +38,10 @@ class ActionContextTuple:
         return bool(self.ground)
 
 
-def build_tuples(views: Sequence[SegmentView], identification: Identification,
-                 names: dict[int, str]) -> list[ActionContextTuple]:
-    """One tuple per segment, labelled by its nearest cluster, named by ``names``."""
+def build_tuples(views: Sequence[SegmentView], identification: Identification, names: dict[int, str],
+                 fits: Sequence[dict[str, tuple[str, ...]]]) -> list[ActionContextTuple]:
+    """One tuple per segment, labelled by its nearest cluster, named by ``names``; its ground action
+    is what ``fits`` (:func:`~workbench.pipeline.arguments.fits_of`) gives for the label's kind."""
     rho = identification.confidences
     assignment = identification.assignment
     result = []
@@ -49,7 +49,7 @@ def build_tuples(views: Sequence[SegmentView], identification: Identification,
         label = assignment[row]
         kind = names[label]
         arms = identification.arms[row] if identification.arms else ()
-        ground = attach_arguments(kind, arms, view.context, view.next_context)
+        ground = fits[row].get(kind, ())
         result.append(ActionContextTuple(view.index, view.execution, label, kind, float(rho[row, label]),
                                          tuple(arms), view.context, view.next_context, ground))
     return result

@@ -20,13 +20,11 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from workbench.data.model import action_kind
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.learner import Example
-from workbench.pipeline.arguments import HEADS, Constants, head_groundings
 
-__all__ = ["ONLINE_PENALTY", "label_of", "domain_constants", "domain_groundings", "context_text",
+__all__ = ["ONLINE_PENALTY", "label_of", "context_text",
            "approved_example", "forbidden_example", "alternative_example", "effect_examples",
            "EffectExample", "changes"]
 
@@ -34,28 +32,13 @@ __all__ = ["ONLINE_PENALTY", "label_of", "domain_constants", "domain_groundings"
 ONLINE_PENALTY = 100
 
 
-def label_of(action: str) -> str:
-    """The label (kind) an action or head belongs to: ``move(psm1,peg,red)`` → ``move_peg``."""
-    kind = action_kind(action.replace(" ", ""))
-    if kind not in HEADS:
-        raise BadInputError(f"{action} is not an action of any label ({', '.join(HEADS)})")
-    return kind
-
-
-def domain_constants(domain: Domain | None = None) -> Constants:
-    """Arms, ring colours and pegs of the domain's signature (the constants H(l) ranges over)."""
+def label_of(action: str, domain: Domain | None = None) -> str:
+    """The label (kind) an action or head belongs to: the kind whose head unifies with it."""
     domain = domain or load_domain()
-    arms = sorted(s.arguments[0].name for s in domain.statics if s.match("arm", 1))
-    rings = sorted(s.arguments[0].name for s in domain.statics if s.match("ring_color", 1))
-    pegs = sorted(s.arguments[0].name for s in domain.statics if s.match("peg_color", 1))
-    if not arms or not rings:
-        raise BadInputError(f"the {domain.name} domain declares no arms or rings")
-    return Constants(arms, rings, pegs)
-
-
-def domain_groundings(kind: str, domain: Domain | None = None) -> list[str]:
-    """H(l): every ground instance of the label's head over the domain's constants."""
-    return head_groundings(kind, domain_constants(domain))
+    try:
+        return domain.kind_of(action.replace(" ", ""))
+    except BadInputError:
+        raise BadInputError(f"{action} is not an action of any label ({', '.join(domain.kind_names)})") from None
 
 
 def context_text(state: Iterable[str], extra: Iterable[str] = ()) -> str:
@@ -64,7 +47,8 @@ def context_text(state: Iterable[str], extra: Iterable[str] = ()) -> str:
 
 
 def approved_example(example_id: str, state: Sequence[str], action: str) -> Example:
-    others = tuple(a for a in domain_groundings(label_of(action)) if a != action)
+    domain = load_domain()
+    others = tuple(a for a in domain.groundings(label_of(action, domain)) if a != action)
     return Example(example_id, "pos", ONLINE_PENALTY, (action,), others, context_text(state))
 
 

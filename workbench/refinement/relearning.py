@@ -27,7 +27,7 @@ from pathlib import Path
 from workbench.errors import BadInputError
 from workbench.learner import Example, IncrementalLearner, LearningResult, LearningTask, learn, read_task
 from workbench.pipeline.cdpi import bias_path, read_bias
-from workbench.pipeline.arguments import HEADS
+from workbench.domain import load_domain
 from workbench.pipeline.effects import fluent_signature, lift
 from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
@@ -57,7 +57,7 @@ class Knowledge:
     @classmethod
     def from_file(cls, path: Path) -> "Knowledge":
         theory = load_theory([path])
-        knowledge = cls({kind: [] for kind in HEADS})
+        knowledge = cls({kind: [] for kind in load_domain().kind_names})
         for rule in theory.rules:
             text = _commas(rule.text)
             if rule.role == "precondition":
@@ -75,7 +75,7 @@ class Knowledge:
         if self.definitions:
             lines.append("% definitions")
             lines.extend(self.definitions)
-        for kind in HEADS:
+        for kind in load_domain().kind_names:
             lines.append(f"% precondition of {kind}")
             lines.extend(self.preconditions.get(kind, []))
         if self.constraints:

@@ -11,8 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from workbench.evaluation import ACTION_HEADS, FLUENT_HEADS, Evaluation
-from workbench.reporting import PaperRow, compare, num, section
+from workbench.evaluation import Evaluation
+from workbench.reporting import ACTION_HEADS, FLUENT_HEADS, PaperRow, compare, num, section
 
 __all__ = ["MARKER", "SECTIONS", "render_refine", "write_refine_figures"]
 
