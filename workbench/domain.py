@@ -89,12 +89,15 @@ class Domain:
     action_signatures: frozenset[Signature] = field(init=False)
     static_signatures: frozenset[Signature] = field(init=False)
     _schemas: dict[str, str] = field(init=False, default_factory=dict, compare=False, hash=False, repr=False)
+    _sorts: dict[str, tuple[str | None, ...] | None] = field(init=False, default_factory=dict, compare=False,
+                                                             hash=False, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "fluent_signatures", frozenset(_sig(s) for s in self.fluents))
         object.__setattr__(self, "action_signatures", frozenset(_sig(s) for s in self.actions))
         object.__setattr__(self, "static_signatures", frozenset(_sig(s) for s in self.statics))
         object.__setattr__(self, "_schemas", {})
+        object.__setattr__(self, "_sorts", {})
 
     # --- kinds -------------------------------------------------------------------------------------
     @property
@@ -143,6 +146,23 @@ class Domain:
     def learned_heads(self) -> dict[str, str]:
         """Kind → the head as learned theories write it (``move(V1,ring,V2)``)."""
         return {k.name: k.learned_head for k in self.kinds}
+
+    def pattern_of(self, atom: str | clingo.Symbol) -> Pattern | None:
+        """The kind head or fluent pattern a ground atom unifies with (``None``: neither)."""
+        symbol = clingo.parse_term(atom) if isinstance(atom, str) else atom
+        for pattern in [k.head for k in self.kinds] + list(self.fluent_patterns):
+            if pattern.unify(symbol) is not None:
+                return pattern
+        return None
+
+    def argument_sorts(self, atom: str) -> tuple[str | None, ...] | None:
+        """The sort of each argument of a ground action or fluent (``None`` where its pattern has a
+        constant); ``None`` for an atom of neither."""
+        if atom not in self._sorts:
+            pattern = self.pattern_of(atom)
+            self._sorts[atom] = None if pattern is None else tuple(
+                pattern.sorts.get(arg) if is_var else None for arg, is_var in zip(pattern.args, pattern.variables))
+        return self._sorts[atom]
 
     # --- evaluation heads --------------------------------------------------------------------------
     @property

@@ -1,132 +1,46 @@
-"""clorm typed predicates for every atom of the peg-transfer signature.
+"""clorm typed predicates derived from a domain's signature: one per fluent and action signature.
 
-They mirror ``asp/domain/peg_transfer/signature.lp`` (a test keeps the two in step) and give Python
-code typed access to states and plans: ``FactBase`` queries instead of string matching.
+Each (name, arity) of the signature's ``fluent/1`` and ``action/1`` atoms becomes a
+:class:`clorm.Predicate` with one constant field per argument (``arg1``, ``arg2``, ...), built
+from the grounded signature, so the classes and the .lp file cannot drift apart.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
+from functools import lru_cache
 
 import clingo
 from clorm import ConstantField, FactBase, Predicate, unify
 
-__all__ = [
-    "At",
-    "AtCenter",
-    "Placed",
-    "ClosedGripper",
-    "Reachable",
-    "Move",
-    "Grasp",
-    "Release",
-    "Extract",
-    "FLUENT_PREDICATES",
-    "ACTION_PREDICATES",
-    "state_facts",
-]
+from workbench.domain import Domain, load_domain
+
+__all__ = ["fluent_predicates", "action_predicates", "state_facts"]
 
 
-class At(Predicate):
-    """at(A, ring|peg, C): the tip of arm A is at a ring or peg of colour C."""
-
-    arm = ConstantField
-    obj = ConstantField
-    color = ConstantField
-
-    class Meta:
-        name = "at"
+def _predicate(name: str, arity: int) -> type[Predicate]:
+    fields = {f"arg{k + 1}": ConstantField for k in range(arity)}
+    meta = type("Meta", (), {"name": name})
+    title = "".join(part.capitalize() for part in name.split("_")) + str(arity)
+    return type(title, (Predicate,), {**fields, "Meta": meta})
 
 
-class AtCenter(Predicate):
-    """at(A, center): arm A is at the centre of the board (handover point)."""
-
-    arm = ConstantField
-    where = ConstantField
-
-    class Meta:
-        name = "at"
+@lru_cache(maxsize=8)
+def _predicates(signatures: frozenset[tuple[str, int]]) -> tuple[type[Predicate], ...]:
+    return tuple(_predicate(name, arity) for name, arity in sorted(signatures))
 
 
-class Placed(Predicate):
-    """placed(ring, C1, peg, C2): ring C1 sits on peg C2."""
-
-    ring = ConstantField
-    ring_color = ConstantField
-    peg = ConstantField
-    peg_color = ConstantField
-
-    class Meta:
-        name = "placed"
+def fluent_predicates(domain: Domain | None = None) -> tuple[type[Predicate], ...]:
+    """One predicate per fluent signature of the domain, sorted by name and arity."""
+    return _predicates((domain or load_domain()).fluent_signatures)
 
 
-class ClosedGripper(Predicate):
-    """closed_gripper(A)."""
-
-    arm = ConstantField
-
-    class Meta:
-        name = "closed_gripper"
+def action_predicates(domain: Domain | None = None) -> tuple[type[Predicate], ...]:
+    """One predicate per action signature of the domain, sorted by name and arity."""
+    return _predicates((domain or load_domain()).action_signatures)
 
 
-class Reachable(Predicate):
-    """reachable(A, ring|peg, C): the object lies on arm A's side."""
-
-    arm = ConstantField
-    obj = ConstantField
-    color = ConstantField
-
-    class Meta:
-        name = "reachable"
-
-
-class Move(Predicate):
-    """move(A, ring|peg|center, C)."""
-
-    arm = ConstantField
-    target = ConstantField
-    color = ConstantField
-
-    class Meta:
-        name = "move"
-
-
-class Grasp(Predicate):
-    """grasp(A, ring, C)."""
-
-    arm = ConstantField
-    obj = ConstantField
-    color = ConstantField
-
-    class Meta:
-        name = "grasp"
-
-
-class Release(Predicate):
-    """release(A)."""
-
-    arm = ConstantField
-
-    class Meta:
-        name = "release"
-
-
-class Extract(Predicate):
-    """extract(A, ring, C)."""
-
-    arm = ConstantField
-    obj = ConstantField
-    color = ConstantField
-
-    class Meta:
-        name = "extract"
-
-
-FLUENT_PREDICATES: tuple[type[Predicate], ...] = (At, AtCenter, Placed, ClosedGripper, Reachable)
-ACTION_PREDICATES: tuple[type[Predicate], ...] = (Move, Grasp, Release, Extract)
-
-
-def state_facts(atoms: Iterable[str]) -> FactBase:
+def state_facts(atoms: Iterable[str], domain: Domain | None = None) -> FactBase:
     """A state's atoms (text) as a typed FactBase; atoms outside the signature are dropped."""
     symbols = [clingo.parse_term(a) for a in atoms]
-    return unify(list(FLUENT_PREDICATES), symbols)
+    return unify(list(fluent_predicates(domain)), symbols)

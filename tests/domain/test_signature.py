@@ -5,7 +5,9 @@ from __future__ import annotations
 from clorm import unify
 
 from workbench.domain import load_domain
-from workbench.predicates import ACTION_PREDICATES, FLUENT_PREDICATES
+from workbench.predicates import action_predicates, fluent_predicates
+
+FLUENT_PREDICATES, ACTION_PREDICATES = fluent_predicates(), action_predicates()
 
 
 def test_every_fluent_unifies_with_exactly_one_predicate() -> None:

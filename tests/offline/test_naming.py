@@ -9,7 +9,7 @@ import pytest
 from workbench.domain import load_domain
 from workbench.identification import match_descriptions
 from workbench.pipeline import prepare
-from workbench.pipeline.segments import segment_fits
+from workbench.segments import segment_fits
 from workbench.solving import Solver
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import statistics
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
@@ -61,7 +61,8 @@ def _online_rounds(kind: str, rounds: int) -> "list[tuple[Example, ...]]":
 def bench_relearn_command(
     offline_run: Annotated[Path, typer.Option("--offline-run", exists=True, file_okay=False,
                                               help="An offline run folder (`wb offline --out DIR`) with KIND.las.")],
-    kind: Annotated[str, typer.Option("--kind", help="The label whose preconditions are relearned.")] = "move_ring",
+    kind: Annotated[Optional[str], typer.Option("--kind", help="The label whose preconditions are relearned "
+                                                "(default: the domain's [bench] relearn_kind, else its first kind).")] = None,
     rounds: Annotated[int, typer.Option("--rounds", min=1, help="Relearning calls, two examples more each.")] = 10,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
@@ -71,8 +72,12 @@ def bench_relearn_command(
 
     from workbench.learner import learn
     from workbench.learner.space import generate_space
+    from workbench.domain import load_domain
     from workbench.refinement.relearning import MAX_RULE_LENGTH, Learners, precondition_task, relearn_label
 
+    domain = load_domain()
+    kind = kind or str(domain.settings.get("bench", {}).get("relearn_kind") or domain.kind_names[0])
+    domain.kind(kind)  # an unknown label is bad input
     if not (offline_run / f"{kind}.las").is_file():
         raise BadInputError(f"no {kind}.las in {offline_run} (create a run with `wb offline --out DIR`)")
     batches = _online_rounds(kind, rounds)

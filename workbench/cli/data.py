@@ -27,7 +27,7 @@ def fetch_command(
     """Download the dVRK recordings and ILASP reference tasks into the cache, with a sha256 manifest."""
     from rich.progress import BarColumn, DownloadColumn, Progress, TextColumn
 
-    from workbench.data.fetch import DEFAULT_BASE_URL, MANIFEST, fetch
+    from workbench.data.fetch import MANIFEST, default_base_url, fetch
 
     console = stderr()
     with Progress(TextColumn("{task.description}"), BarColumn(), DownloadColumn(), console=console,
@@ -40,7 +40,7 @@ def fetch_command(
         def on_bytes(count: int, total: int | None) -> None:
             progress.update(bar, advance=count, total=total)
 
-        root, fetched, missing = fetch(base_url or DEFAULT_BASE_URL, dest, on_file, on_bytes, force=force)
+        root, fetched, missing = fetch(base_url or default_base_url(), dest, on_file, on_bytes, force=force)
     if json_output:
         emit_json({"dest": str(root), "manifest": str(root / MANIFEST),
                    "files": [{"path": f.path, "sha256": f.sha256, "size": f.size} for f in fetched],

@@ -19,7 +19,7 @@ if TYPE_CHECKING:
 
 __all__ = ["sim_app"]
 
-sim_app = typer.Typer(help="The pybullet peg-transfer scene: render, execute plans, record datasets.",
+sim_app = typer.Typer(help="The pybullet scene of the domain: render, execute plans, record datasets.",
                       no_args_is_help=True)
 
 ScenarioOption = Annotated[
@@ -58,7 +58,7 @@ def show(
     width: Annotated[int, typer.Option(min=64, max=1920, help="Image width in pixels.")] = 960,
     height: Annotated[int, typer.Option(min=48, max=1440, help="Image height in pixels.")] = 720,
     labels: Annotated[bool, typer.Option("--labels/--no-labels", help=(
-        "Mark the arms (psm1, psm2) and name the pegs on the image."))] = True,
+        "Mark the arms and name the objects on the image."))] = True,
     as_json: JsonOption = False,
 ) -> None:
     """Lay out a scenario, render the camera image and print the fluents perceived in it.

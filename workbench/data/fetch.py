@@ -21,22 +21,39 @@ import urllib.request
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
+from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, NoResultError, Position
 
-__all__ = ["DEFAULT_BASE_URL", "FetchedFile", "SOURCE_FILES", "cache_dir", "fetch", "MANIFEST"]
+__all__ = ["default_base_url", "FetchedFile", "source_files", "cache_dir", "fetch", "MANIFEST"]
 
-DEFAULT_BASE_URL = "https://raw.githubusercontent.com/danm11694/ILASP_robotics/HEAD/offline_ilasp"
 MANIFEST = "manifest.json"
-_EXECUTIONS = ("full", "blue_red", "fail_test")
-_TASKS = ("grasp", "extract", "move_peg", "release", "move_ring", "move_center")
 
-#: (path in the source repository, path in the cache) for every file fetched.
-SOURCE_FILES: tuple[tuple[str, str], ...] = tuple(
-    [(f"{e}/{f}", f"traces/{e}/{f}") for e in _EXECUTIONS for f in ("fluents.txt", "coeffs.npy")]
-    + [(f"{t}.las", f"ilasp_reference/{t}.las") for t in _TASKS]
-    + [(f"{t}_results.txt", f"ilasp_reference/{t}_results.txt") for t in _TASKS]
-)
+
+def _published(domain: Domain) -> dict[str, Any]:
+    settings = domain.settings.get("recordings", {}).get("fetch")
+    if not isinstance(settings, dict) or "base_url" not in settings:
+        raise BadInputError(f"the {domain.name} domain names no published recordings ([recordings.fetch] in "
+                            f"{domain.folder / 'domain.toml'})")
+    return settings
+
+
+def default_base_url(domain: Domain | None = None) -> str:
+    """Where the domain's published recordings are (``domain.toml [recordings.fetch] base_url``)."""
+    return str(_published(domain or load_domain())["base_url"])
+
+
+def source_files(domain: Domain | None = None) -> tuple[tuple[str, str], ...]:
+    """(path in the source repository, path in the cache) for every file fetched: each execution's
+    ``fluents.txt`` and ``coeffs.npy``, and each reference task with its results."""
+    settings = _published(domain or load_domain())
+    executions = [str(e) for e in settings.get("executions", [])]
+    tasks = [str(t) for t in settings.get("reference_tasks", [])]
+    return tuple(
+        [(f"{e}/{f}", f"traces/{e}/{f}") for e in executions for f in ("fluents.txt", "coeffs.npy")]
+        + [(f"{t}.las", f"ilasp_reference/{t}.las") for t in tasks]
+        + [(f"{t}_results.txt", f"ilasp_reference/{t}_results.txt") for t in tasks])
 
 _CHUNK = 1 << 16
 
@@ -95,17 +112,18 @@ def _recorded(root: Path) -> dict[str, str]:
         return {}
 
 
-def fetch(base_url: str = DEFAULT_BASE_URL, dest: str | Path | None = None,
+def fetch(base_url: str | None = None, dest: str | Path | None = None,
           on_file: Callable[[str, int, int], None] | None = None,
           on_bytes: Callable[[int, int | None], None] | None = None,
           optional_missing: bool = True, force: bool = False) -> tuple[Path, list[FetchedFile], list[str]]:
-    """Download every :data:`SOURCE_FILES` entry under ``dest`` (default :func:`cache_dir`).
+    """Download every :func:`source_files` entry under ``dest`` (default :func:`cache_dir`).
 
     Returns the destination, the fetched files and the sources that were missing. The recordings
     are required (a missing one is an error); reference ILASP files are optional, because the
     public repository names some logs differently across its history.
     """
     root = Path(dest) if dest is not None else cache_dir()
+    base_url = default_base_url() if base_url is None else base_url
     base = base_url.rstrip("/")
     if "://" not in base:
         raise BadInputError(f"--base-url must be a URL (https://... or file://...), got {base_url!r}")
@@ -115,9 +133,10 @@ def fetch(base_url: str = DEFAULT_BASE_URL, dest: str | Path | None = None,
     downloads: list[tuple[Path, Path]] = []  # (temporary, target)
     conflicts: list[Path] = []
     try:
-        for number, (source, relative) in enumerate(SOURCE_FILES, start=1):
+        files = source_files()
+        for number, (source, relative) in enumerate(files, start=1):
             if on_file:
-                on_file(source, number, len(SOURCE_FILES))
+                on_file(source, number, len(files))
             url = f"{base}/{source}"
             target = root / relative
             try:

@@ -1,9 +1,10 @@
 """Features Φ may compute from a segment view: semantic (fluents) and kinematic (coefficients).
 
-The semantic encoding is per arm and binary: what holds for the arm at the segment's start and
-what the segment changed for it (the difference to the next context). Distances between two
-segments take the better of the two arm pairings, so a grasp by psm1 and one by psm2 are as close
-as two grasps by psm1 — the action kind does not depend on the arm.
+The semantic encoding is per agent and binary: which of the domain's features (``features.lp`` of
+the domain folder, named and ordered by ``domain.toml [identification] features``) hold for the
+agent at the segment's start, and which the segment changed (the difference to the next context).
+Distances between two segments take the better of the two agent pairings, so a grasp by psm1 and
+one by psm2 are as close as two grasps by psm1: the action kind does not depend on the arm.
 """
 
 from __future__ import annotations
@@ -13,55 +14,62 @@ from collections.abc import Sequence
 import numpy as np
 
 from workbench.data.model import SegmentView
-from workbench.domain import load_domain
+from workbench.domain import Domain, load_domain
+from workbench.errors import BadInputError
+from workbench.segments import per_segment
 
-__all__ = ["arm_encoding", "semantic_matrix", "hamming_distances", "kinematic_matrix",
+__all__ = ["semantic_matrix", "semantic_weights", "hamming_distances", "kinematic_matrix",
            "euclidean_distances", "block_signature", "acting_arms", "is_two_arm", "is_empty",
-           "jaw_signature", "SEMANTIC_WEIGHTS"]
+           "jaw_signature", "FEATURES_FILE"]
 
 SIGNALS = 8
 DEGREE = 5
 BLOCK = SIGNALS * (DEGREE + 1)
+#: The domain file deriving the semantic features (``start/2`` and ``finish/2`` per agent and feature).
+FEATURES_FILE = "features.lp"
 
 
-def _state(atoms: Sequence[str], arm: str) -> list[int]:
-    atoms_set = set(atoms)
-    held = {a.split(",")[2].rstrip(")") for a in atoms_set if a.startswith(f"at({arm},ring,")}
-    placed_rings = {a.split(",")[1] for a in atoms_set if a.startswith("placed(")}
-    return [
-        int(f"closed_gripper({arm})" in atoms_set),
-        int(bool(held)),
-        int(any(a.startswith(f"at({arm},peg,") for a in atoms_set)),
-        int(f"at({arm},center)" in atoms_set),
-        int(bool(held & placed_rings)),
-    ]
+def _settings(domain: Domain) -> dict[str, object]:
+    settings = dict(domain.settings.get("identification", {}))
+    if not settings.get("features"):
+        raise BadInputError(f"{domain.folder / 'domain.toml'}: [identification] features is missing "
+                            "(the semantic features A_sem uses)")
+    return settings
 
 
-def arm_encoding(view: SegmentView, arm: str) -> np.ndarray:
-    """Binary features of ``arm``: its state at the start, then what became true and false for it."""
-    start = _state(view.context, arm)
-    if view.next_context is None:
-        return np.array(start + [0] * (2 * len(start)), dtype=np.int8)
-    end = _state(view.next_context, arm)
-    # The "ring on a peg" feature must follow the ring held at the start (it stops being held).
-    held = {a.split(",")[2].rstrip(")") for a in view.context if a.startswith(f"at({arm},ring,")}
-    placed_after = {a.split(",")[1] for a in view.next_context if a.startswith("placed(")}
-    end[4] = int(bool(held & placed_after))
-    initiated = [int(e and not s) for s, e in zip(start, end)]
-    terminated = [int(s and not e) for s, e in zip(start, end)]
-    return np.array(start + initiated + terminated, dtype=np.int8)
+def semantic_matrix(views: Sequence[SegmentView], domain: Domain | None = None) -> np.ndarray:
+    """Array (segments × agents × 3·features): each feature at the start, then whether it became
+    true, then whether it became false (no change for the last segment of an execution)."""
+    domain = domain or load_domain()
+    names = [str(n) for n in _settings(domain)["features"]]  # type: ignore[union-attr]
+    derived = per_segment(domain.folder / FEATURES_FILE, [((), v.context, v.next_context) for v in views],
+                          domain, "semantic features")
+    width = len(names)
+    result = np.zeros((len(views), len(domain.agents), 3 * width), dtype=np.int8)
+    for row, (view, atoms) in enumerate(zip(views, derived)):
+        start = {(str(a.arguments[0]), str(a.arguments[1])) for a in atoms if a.match("start", 2)}
+        finish = {(str(a.arguments[0]), str(a.arguments[1])) for a in atoms if a.match("finish", 2)}
+        for column, agent in enumerate(domain.agents):
+            before = [int((agent, n) in start) for n in names]
+            result[row, column, :width] = before
+            if view.next_context is None:
+                continue
+            after = [int((agent, n) in finish) for n in names]
+            result[row, column, width:2 * width] = [int(e and not b) for b, e in zip(before, after)]
+            result[row, column, 2 * width:] = [int(b and not e) for b, e in zip(before, after)]
+    return result
 
 
-#: Weights of the 15 per-arm features in the Hamming distance: the state at the start counts half
-#: (the other arm's pose is mostly irrelevant to what this segment does), the gripper's change
-#: counts most (the jaw is the most reliable sensor), the other changes in between.
-SEMANTIC_WEIGHTS = np.array([0.5] * 5 + [3.0, 2.0, 2.0, 2.0, 2.0] * 2)
-
-
-def semantic_matrix(views: Sequence[SegmentView], agents: Sequence[str] | None = None) -> np.ndarray:
-    """Array (segments × arms × features) of the per-arm binary encodings."""
-    agents = tuple(agents) if agents is not None else load_domain().agents
-    return np.array([[arm_encoding(v, arm) for arm in agents] for v in views], dtype=np.int8)
+def semantic_weights(domain: Domain | None = None) -> np.ndarray:
+    """Weights of the per-agent features in the Hamming distance (``domain.toml [identification]``):
+    ``state_weight`` for each feature at the start, ``change_weights`` for its changes."""
+    settings = _settings(domain or load_domain())
+    names = settings["features"]
+    changes = [float(w) for w in settings.get("change_weights", [1.0] * len(names))]  # type: ignore[arg-type]
+    if len(changes) != len(names):  # type: ignore[arg-type]
+        raise BadInputError("[identification] change_weights must give one weight per feature")
+    state = float(settings.get("state_weight", 1.0))  # type: ignore[arg-type]
+    return np.array([state] * len(changes) + changes * 2)
 
 
 def hamming_distances(encodings: np.ndarray, weights: np.ndarray | None = None) -> np.ndarray:
@@ -101,7 +109,7 @@ def acting_arms(views: Sequence[SegmentView], agents: Sequence[str] | None = Non
     attributed to the arm whose reference its signature is nearest to. Empty segments, or data
     with no two-arm segment, leave the arm open (both arms are candidates).
     """
-    ARMS = tuple(agents) if agents is not None else load_domain().agents
+    ARMS = tuple(agents) if agents is not None else load_domain().agents  # the recordings' block order
     references: dict[str, list[np.ndarray]] = {arm: [] for arm in ARMS}
     for view in views:
         if is_two_arm(view):

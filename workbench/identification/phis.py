@@ -19,12 +19,12 @@ from workbench.errors import BadInputError
 from workbench.identification.base import Identification, Identifier
 from workbench.identification.cluster import complete_linkage, label_distances
 from workbench.identification.features import (
-    SEMANTIC_WEIGHTS,
     acting_arms,
     euclidean_distances,
     hamming_distances,
     jaw_signature,
     semantic_matrix,
+    semantic_weights,
 )
 
 __all__ = ["SemanticKinematic", "Kinematic", "Oracle", "PHI_NAMES", "make_phi"]
@@ -38,10 +38,11 @@ def _normalised(distances: np.ndarray) -> np.ndarray:
     return distances / float(np.median(positive)) if positive.size else distances
 
 
-def _cluster(phi: str, views: Sequence[SegmentView], distances: np.ndarray, n_labels: int) -> Identification:
+def _cluster(phi: str, views: Sequence[SegmentView], distances: np.ndarray, n_labels: int,
+             domain: Domain) -> Identification:
     assignment = complete_linkage(distances, n_labels)
     d = label_distances(distances, assignment, n_labels)
-    return Identification(phi, tuple(v.index for v in views), d, acting_arms(views))
+    return Identification(phi, tuple(v.index for v in views), d, acting_arms(views, domain.agents))
 
 
 @dataclass(frozen=True)
@@ -53,12 +54,14 @@ class SemanticKinematic:
 
     semantic_weight: float = 0.7
     name: str = "sem"
+    domain: Domain = field(default_factory=load_domain)
 
     def identify(self, views: Sequence[SegmentView], n_labels: int) -> Identification:
-        semantic = _normalised(hamming_distances(semantic_matrix(views), SEMANTIC_WEIGHTS))
+        encodings = semantic_matrix(views, self.domain)
+        semantic = _normalised(hamming_distances(encodings, semantic_weights(self.domain)))
         kinematic = _normalised(euclidean_distances(jaw_signature(views)))
         mixed = self.semantic_weight * semantic + (1.0 - self.semantic_weight) * kinematic
-        return _cluster(self.name, views, mixed, n_labels)
+        return _cluster(self.name, views, mixed, n_labels, self.domain)
 
 
 @dataclass(frozen=True)
@@ -66,9 +69,10 @@ class Kinematic:
     """A_kin: the kinematic signature alone (jaw at start and end, one or two arms moving)."""
 
     name: str = "kin"
+    domain: Domain = field(default_factory=load_domain)
 
     def identify(self, views: Sequence[SegmentView], n_labels: int) -> Identification:
-        return _cluster(self.name, views, euclidean_distances(jaw_signature(views)), n_labels)
+        return _cluster(self.name, views, euclidean_distances(jaw_signature(views)), n_labels, self.domain)
 
 
 @dataclass(frozen=True)
@@ -101,12 +105,13 @@ class Oracle:
 
 def make_phi(name: str, labels: dict[int, str] | None = None, domain: Domain | None = None) -> Identifier:
     """The Φ called ``name`` (``sem``, ``kin`` or ``oracle``; the oracle needs ``labels``)."""
+    domain = domain or load_domain()
     if name == "sem":
-        return SemanticKinematic()
+        return SemanticKinematic(domain=domain)
     if name == "kin":
-        return Kinematic()
+        return Kinematic(domain=domain)
     if name == "oracle":
         if labels is None:
             raise BadInputError("the oracle Φ needs the ground-truth labels")
-        return Oracle(labels, domain or load_domain())
+        return Oracle(labels, domain)
     raise BadInputError(f"unknown Φ {name!r}: choose one of {', '.join(PHI_NAMES)}")

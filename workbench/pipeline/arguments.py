@@ -5,7 +5,7 @@ segment still needs its ground action to become an example. The agent comes from
 the remaining arguments from the change the segment made to the world: the domain's
 ``segments.lp`` derives ``ground(K, Action)`` from the segment's actors, its context and the next
 one (peg transfer's table is in that file). All segments are solved in one grounding
-(:mod:`.segments`).
+(:mod:`workbench.segments`).
 
 Only the agents Φ reads from the kinematics are actors (every agent when Φ names none): when the
 change names only another arm, Φ and the fluents disagree and the segment is better left out. A
@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from workbench.domain import Domain, load_domain
-from workbench.pipeline.segments import SegmentInput, segment_fits
+from workbench.segments import SegmentInput, segment_fits
 
 __all__ = ["attach_arguments", "actors", "fits_of"]
 

@@ -29,37 +29,31 @@ from workbench.pipeline.tuples import ActionContextTuple
 
 __all__ = ["EffectRule", "EffectRanking", "lift", "rank_effects", "fluent_signature"]
 
-_KEYWORDS = ("ring", "peg", "center", "none")
-
-
 def _split(atom: str) -> tuple[str, list[str]]:
     name, _, rest = atom.partition("(")
     return name, (rest[:-1].split(",") if rest else [])
 
 
-def _typed(args: Sequence[str], action: str | None = None) -> list[tuple[str, str] | None]:
-    """Type of each argument: ``arm``, ``ring``/``peg`` for the value after that keyword, else None."""
-    types: list[tuple[str, str] | None] = []
-    for k, arg in enumerate(args):
-        if arg in _KEYWORDS:
-            types.append(None)
-        elif arg in load_domain().agents:
-            types.append(("arm", arg))
-        elif k > 0 and args[k - 1] in ("ring", "peg"):
-            types.append((args[k - 1], arg))
-        elif k > 0 and args[k - 1] == "center" and action == "move":
-            types.append(("ring", arg))  # move(A,center,C): C is the colour of the ring carried
-        else:
-            types.append(("value", arg))
-    return types
+def _typed(name: str, args: Sequence[str]) -> list[tuple[str, str] | None]:
+    """Type of each argument: (its sort, its value) from the domain's pattern of the atom, ``None``
+    for a constant of the pattern (``ring`` in ``at(A,ring,C)``); ``value`` for an unknown atom."""
+    sorts = load_domain().argument_sorts(f"{name}({','.join(args)})" if args else name)
+    if sorts is None:
+        return [("value", arg) for arg in args]
+    return [None if sort is None else (sort, arg) for sort, arg in zip(sorts, args)]
+
+
+def _is_agent(typed: tuple[str, str]) -> bool:
+    return typed[0] == load_domain().agent
 
 
 def fluent_signature(atom: str) -> str:
-    """The fluent's shape with ``_`` for every non-keyword argument: ``at(_,ring,_)``."""
+    """The fluent's shape with ``_`` for every variable of its pattern: ``at(_,ring,_)``."""
+    pattern = load_domain().pattern_of(atom)
+    if pattern is not None:
+        return pattern.wildcard()
     name, args = _split(atom)
-    if not args:
-        return name
-    return f"{name}({','.join(a if a in _KEYWORDS else '_' for a in args)})"
+    return f"{name}({','.join('_' for _ in args)})" if args else name
 
 
 def _render(name: str, args: Sequence[str]) -> str:
@@ -71,7 +65,7 @@ def lift(direction: str, fluent: str, action: str, context: Sequence[str]) -> st
     a_name, a_args = _split(action)
     variables: dict[tuple[str, str], str] = {}
     lifted_action = []
-    for arg, typed in zip(a_args, _typed(a_args, a_name)):
+    for arg, typed in zip(a_args, _typed(a_name, a_args)):
         if typed is None:
             lifted_action.append(arg)
         else:
@@ -80,7 +74,7 @@ def lift(direction: str, fluent: str, action: str, context: Sequence[str]) -> st
     f_name, f_args = _split(fluent)
     fresh: list[tuple[str, str]] = []
     lifted_fluent = []
-    for arg, typed in zip(f_args, _typed(f_args)):
+    for arg, typed in zip(f_args, _typed(f_name, f_args)):
         if typed is None:
             lifted_fluent.append(arg)
             continue
@@ -105,25 +99,25 @@ def _bind(direction: str, fluent: str, fresh: list[tuple[str, str]], variables: 
     atoms: list[str] = []
     unbound = list(fresh)
     for typed in fresh:
-        if typed[0] == "arm":
-            others = [t for t in bound_before if t[0] == "arm" and t[1] != typed[1]]
+        if _is_agent(typed):
+            others = [t for t in bound_before if _is_agent(t) and t[1] != typed[1]]
             if others:
                 atoms.append(f"other({variables[others[0]]},{variables[typed]})")
                 unbound.remove(typed)
     f_name, f_args = _split(fluent)
-    f_types = [t for t in _typed(f_args) if t is not None]
+    f_types = [t for t in _typed(f_name, f_args) if t is not None]
     if not unbound:
         return atoms
     connected = any(t in bound_before or t not in unbound for t in f_types)
     if direction == "terminated" and fluent in context and connected:
         # The fluent held: it binds its own values, being about the action's arm/object (or the other arm).
-        atoms.append(_render(f_name, [variables[t] if t else a for a, t in zip(f_args, _typed(f_args))]))
+        atoms.append(_render(f_name, [variables[t] if t else a for a, t in zip(f_args, _typed(f_name, f_args))]))
         return atoms
     for typed in list(unbound):
         best = None
         for atom in sorted(context):
             name, args = _split(atom)
-            types = _typed(args)
+            types = _typed(name, args)
             if typed not in types:
                 continue
             if any(t is not None and t not in variables for t in types):

@@ -26,7 +26,8 @@ from workbench.learner.feasibility import learn_feasibility
 from workbench.pipeline.arguments import fits_of
 from workbench.pipeline.cdpi import RULE_LENGTH, bias_path, task_for
 from workbench.pipeline.effect_tasks import EffectTask, effect_tasks, learn_effects
-from workbench.pipeline.theory import Provenance, TaskReport, background_definitions, theory_text, utc_timestamp
+from workbench.pipeline.theory import (Provenance, TaskReport, background_definitions, portable_path, theory_text,
+                                       utc_timestamp)
 from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
 
 __all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "claim_run_dir", "DEFAULT_OUT",
@@ -140,7 +141,7 @@ def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False
     phi_accuracy = accuracy(identification.assignment, kinds, by_labels)
     tuples = build_tuples(views, identification, names, fits)
     kept = filter_noise(tuples)
-    motions = motion_kinds(kept)
+    motions = motion_kinds(kept, domain)
     groups = {kind: same_group(kind, kinds_order, motions) if others == "group" else None for kind in kinds_order}
     tasks = {kind: task_for(kind, kept, domain, baseline, bias_dir, groups[kind]) for kind in kinds_order}
     bias = {kind: str(bias_path(kind, bias_dir, domain)) for kind in kinds_order}
@@ -191,7 +192,8 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
         engine=engine, bias=tuple(prepared.bias[k] for k in prepared.domain.kind_names),
         examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
                   + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")),
-        created=utc_timestamp(), version=__version__)
+        created=utc_timestamp(), version=__version__,
+        domain=f"{prepared.domain.name} ({portable_path(prepared.domain.folder)})")
     return learn_and_write(run_dir, prepared.tasks, prepared.kept, provenance, started, engine, workers,
                            max_rule_length, on_task, on_start, segments=len(prepared.dataset),
                            motions=prepared.motions, others=others, domain=prepared.domain,

@@ -49,6 +49,7 @@ class Provenance:
     created: str
     version: str
     examples: str = ""
+    domain: str = ""  # the domain's name and folder, e.g. ``peg_transfer (asp/domain/peg_transfer)``
 
 
 def portable_path(path: str | Path) -> str:
@@ -114,6 +115,7 @@ def theory_text(provenance: Provenance, tasks: Sequence[TaskReport], effects: Se
     header = [
         "% Learned task knowledge: preconditions, constraints and effects (wb offline).",
         f"% created: {provenance.created} by asp-task-workbench {provenance.version}",
+        *([f"% domain: {provenance.domain}"] if provenance.domain else []),
         f"% data: {', '.join(portable_path(d) if _is_path(d) else d for d in provenance.data)}",
         f"% phi: {provenance.phi} (accuracy {provenance.phi_accuracy:.3f} after matching clusters to kinds)"
         + ("; baseline: no exclusions" if provenance.baseline else ""),

@@ -99,4 +99,4 @@ def run_truth_labelled(count: int = TRUTH_CONTEXTS, seed: int = TRUTH_SEED, out:
         examples="one complete example per context: feasible groundings included, the others excluded",
         created=utc_timestamp(), version=__version__)
     return learn_and_write(run_dir, tasks, tuples, provenance, started, "builtin", workers, max_rule_length,
-                           on_task, on_start, segments=count)
+                           on_task, on_start, segments=count, domain=domain)

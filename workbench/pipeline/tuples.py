@@ -11,9 +11,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import clingo
 import numpy as np
 
 from workbench.data.model import SegmentView
+from workbench.domain import Domain, load_domain
 from workbench.identification.base import Identification
 
 __all__ = ["ActionContextTuple", "build_tuples", "filter_noise", "label_means", "motion_kinds", "same_group"]
@@ -69,15 +71,20 @@ def filter_noise(tuples: Sequence[ActionContextTuple], tolerance: float = 1e-9) 
     return [t for t in tuples if t.rho >= means[t.label] - tolerance]
 
 
-def _moves_an_arm(t: ActionContextTuple) -> bool:
+def _moves_an_arm(t: ActionContextTuple, motion: frozenset[str]) -> bool:
     if t.next_context is None:
         return False
-    initiated = set(t.next_context) - set(t.context)
-    return any(atom.startswith(f"at({arm},") for atom in initiated for arm in t.arms)
+    arms = set(t.arms)
+    for atom in set(t.next_context) - set(t.context):
+        symbol = clingo.parse_term(atom)
+        if symbol.name in motion and symbol.arguments and str(symbol.arguments[0]) in arms:
+            return True
+    return False
 
 
-def motion_kinds(tuples: Sequence[ActionContextTuple]) -> set[str]:
-    """The labels whose tuples mostly bring an acting arm somewhere: an ``at(A,…)`` fluent initiated.
+def motion_kinds(tuples: Sequence[ActionContextTuple], domain: Domain | None = None) -> set[str]:
+    """The labels whose tuples mostly bring an acting arm somewhere: a motion fluent (``domain.toml
+    [identification] motion_fluents``, for peg transfer ``at(A,…)``) of an acting agent initiated.
 
     Peg transfer's actions fall in two groups, motions (to a ring, a peg, the centre) and
     manipulations (grasp, release, extract). The paper's reference tasks take the "another label"
@@ -85,11 +92,13 @@ def motion_kinds(tuples: Sequence[ActionContextTuple]) -> set[str]:
     script splits short and long actions by the true indices). Here the group is read off the
     data: what the segments of a label do to where the arms are, from Φ's arms and the contexts.
     """
+    domain = domain or load_domain()
+    motion = frozenset(str(f) for f in domain.settings.get("identification", {}).get("motion_fluents", ()))
     grouped: dict[str, list[ActionContextTuple]] = {}
     for t in tuples:
         grouped.setdefault(t.kind, []).append(t)
     return {kind for kind, members in grouped.items()
-            if 2 * sum(1 for t in members if _moves_an_arm(t)) >= len(members)}
+            if 2 * sum(1 for t in members if _moves_an_arm(t, motion)) >= len(members)}
 
 
 def same_group(kind: str, kinds: Sequence[str], motions: set[str]) -> list[str]:

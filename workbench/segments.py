@@ -22,10 +22,11 @@ from workbench.domain import Domain
 from workbench.errors import BadInputError
 from workbench.solving import Solver, parse_program
 
-__all__ = ["SEGMENTS_FILE", "SegmentInput", "segment_fits", "segment_program"]
+__all__ = ["SEGMENTS_FILE", "SegmentInput", "segment_fits", "segment_program", "per_segment"]
 
 SEGMENTS_FILE = "segments.lp"
 _SEGMENT = "SEGMENT__"
+_INPUTS = frozenset({"segment", "actor", "before", "after", "last"})
 
 #: One segment as segments.lp sees it: the arms the kinematics names, the fluents at its start, and
 #: those at the next segment's start (``None`` for the last segment of an execution).
@@ -65,11 +66,11 @@ def segment_program(path: Path, statics: frozenset[str]) -> tuple[ast.AST, ...]:
     return tuple(statements)
 
 
-def segment_fits(segments: Sequence[SegmentInput], domain: Domain) -> list[dict[str, tuple[str, ...]]]:
-    """Per segment, the kinds it fits and each kind's ground actions (sorted), from ``segments.lp``."""
-    path = domain.folder / SEGMENTS_FILE
+def per_segment(path: Path, segments: Sequence[SegmentInput], domain: Domain, what: str) -> list[list[clingo.Symbol]]:
+    """Solve the one-segment program ``path`` for every segment at once (see the module docstring);
+    per segment, the atoms it derives with the segment argument removed."""
     if not path.is_file():
-        raise BadInputError.missing_file(path, "segment description")
+        raise BadInputError.missing_file(path, what)
     if not segments:
         return []
     statics = frozenset(name for name, _ in domain.static_signatures)
@@ -87,13 +88,28 @@ def segment_fits(segments: Sequence[SegmentInput], domain: Domain) -> list[dict[
             facts.extend(f"after({number},{f})." for f in after)
     solver.add("\n".join(facts), origin="<segments>")
     solver.ground()
-    found: list[dict[str, set[str]]] = [{} for _ in segments]
+    found: list[list[clingo.Symbol]] = [[] for _ in segments]
 
     def on_model(model: clingo.Model) -> None:
         for symbol in model.symbols(atoms=True):
-            if symbol.match("ground", 3) and symbol.arguments[0].type == clingo.SymbolType.Number:
-                kind = str(symbol.arguments[1])
-                found[symbol.arguments[0].number].setdefault(kind, set()).add(str(symbol.arguments[2]))
+            if symbol.type != clingo.SymbolType.Function or not symbol.arguments or symbol.name in _INPUTS \
+                    or symbol.name in statics:
+                continue
+            first = symbol.arguments[0]
+            if first.type == clingo.SymbolType.Number and 0 <= first.number < len(found):
+                found[first.number].append(clingo.Function(symbol.name, symbol.arguments[1:]))
 
     solver.solve(on_model=on_model)
-    return [{kind: tuple(sorted(actions)) for kind, actions in fits.items()} for fits in found]
+    return found
+
+
+def segment_fits(segments: Sequence[SegmentInput], domain: Domain) -> list[dict[str, tuple[str, ...]]]:
+    """Per segment, the kinds it fits and each kind's ground actions (sorted), from ``segments.lp``."""
+    result = []
+    for atoms in per_segment(domain.folder / SEGMENTS_FILE, segments, domain, "segment description"):
+        fits: dict[str, set[str]] = {}
+        for symbol in atoms:
+            if symbol.match("ground", 2):
+                fits.setdefault(str(symbol.arguments[0]), set()).add(str(symbol.arguments[1]))
+        result.append({kind: tuple(sorted(actions)) for kind, actions in fits.items()})
+    return result
