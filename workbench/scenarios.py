@@ -51,15 +51,15 @@ def _load(path: Path, domain: Domain) -> Scenario:
 
 
 @lru_cache(maxsize=4)
-def _all(domain_name: str) -> tuple[Scenario, ...]:
-    domain = load_domain(domain_name)
+def _all(folder: Path) -> tuple[Scenario, ...]:
+    domain = load_domain(folder)
     scenarios = [_load(p, domain) for p in sorted(domain.scenario_folder.glob("*.lp"))]
     return tuple(sorted(scenarios, key=lambda s: (s.number is None, s.number or 0, s.name)))
 
 
 def list_scenarios(domain: Domain | None = None) -> list[Scenario]:
     """Every shipped scenario: the numbered refinement scenarios first, then the recorded ones."""
-    return list(_all((domain or load_domain()).name))
+    return list(_all((domain or load_domain()).folder))
 
 
 def load_scenario(name_or_number: str, domain: Domain | None = None) -> Scenario:

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from workbench.domain import Domain
 from workbench.rules import canonical_rule
 from workbench.theory import Theory, load_theory
 
@@ -49,16 +50,17 @@ def _by_head(theory: Theory) -> dict[str, set[str]]:
     return grouped
 
 
-def diff_theories(first: Path, second: Path, contexts: int = 500, seed: int = 0) -> TheoryDiff:
+def diff_theories(first: Path, second: Path, contexts: int = 500, seed: int = 0,
+                  domain: Domain | None = None) -> TheoryDiff:
     """Compare ``first`` and ``second``; behaviour on ``contexts`` random legal contexts (``seed``)."""
     from workbench.evaluation import batch_feasible, random_contexts
 
-    a, b = load_theory([first]), load_theory([second])
+    a, b = load_theory([first], domain), load_theory([second], domain)
     ga, gb = _by_head(a), _by_head(b)
     heads = {h: {"removed": sorted(ga.get(h, set()) - gb.get(h, set())),
                  "added": sorted(gb.get(h, set()) - ga.get(h, set())),
                  "kept": sorted(ga.get(h, set()) & gb.get(h, set()))} for h in sorted(set(ga) | set(gb))}
-    states = random_contexts(contexts, seed)
+    states = random_contexts(contexts, seed, a.domain)
     fa, fb = batch_feasible(a, states), batch_feasible(b, states)
     differing = sum(1 for x, y in zip(fa, fb) if x != y)
     return TheoryDiff(first, second, heads, contexts, differing)

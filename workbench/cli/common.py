@@ -11,7 +11,7 @@ import functools
 import json
 import sys
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Annotated, Any, Optional, TypeVar
 
 import typer
 
@@ -20,7 +20,22 @@ from workbench.errors import WorkbenchError
 if TYPE_CHECKING:
     from rich.console import Console
 
-__all__ = ["cli_errors", "emit_json", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS"]
+    from workbench.domain import Domain
+
+__all__ = ["cli_errors", "emit_json", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
+           "domain_of"]
+
+#: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
+DomainOption = Annotated[Optional[str], typer.Option(
+    "--domain", metavar="NAME|DIR", help="The task domain: a shipped one by name (asp/domain/NAME) or a domain "
+    "folder; default: the shipped default domain (workbench.domain.DEFAULT_DOMAIN).")]
+
+
+def domain_of(value: str | None) -> "Domain":
+    """The domain a ``--domain`` value names (the default domain when none is given)."""
+    from workbench.domain import DEFAULT_DOMAIN, load_domain
+
+    return load_domain(value or DEFAULT_DOMAIN)
 
 #: ``context_settings`` of a command with a space-separated list option (see :func:`spaced_list`).
 LIST_SETTINGS = {"allow_extra_args": True}

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stdout
+from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stdout
 
 if TYPE_CHECKING:
     from rich.table import Table
@@ -67,6 +67,7 @@ def eval_command(
     csv_path: Annotated[Optional[Path], typer.Option("--csv", dir_okay=False, help="Also write the table as CSV.")] = None,
     both_empty: Annotated[str, typer.Option("--both-empty", help="A context where neither side has an action of a head: "
                                             "'skip' it, or count it as 'agree' (F1 = 1).")] = "skip",
+    domain_name: DomainOption = None,
 ) -> None:
     """Compare a theory's feasible actions and effects with the ground truth: micro-averaged F1 (the
     headline), the paper's Table 2 protocol, and per-context medians (docs/evaluation.md)."""
@@ -78,7 +79,8 @@ def eval_command(
 
     if csv_path is not None and csv_path.exists():
         raise BadInputError("refusing to overwrite an existing file", None, str(csv_path))
-    result = evaluate(load_theory([theory]), ground_truth(), contexts, seed, both_empty)
+    domain = domain_of(domain_name)
+    result = evaluate(load_theory([theory], domain), ground_truth(domain), contexts, seed, both_empty)
     if csv_path is not None:
         buffer = io.StringIO()
         writer = csv.writer(buffer)
@@ -121,6 +123,7 @@ def diff_command(
     seed: Annotated[int, typer.Option("--seed", help="Seed of the random contexts.")] = 0,
     exit_code: Annotated[bool, typer.Option("--exit-code", help=(
         "Exit 1 when the theories differ (a rule added or removed), as git diff --exit-code."))] = False,
+    domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Rules added, removed and kept (up to renaming and body order), and how often behaviour differs.
@@ -129,7 +132,7 @@ def diff_command(
     """
     from workbench.theory_diff import diff_theories
 
-    diff = diff_theories(first, second, contexts, seed)
+    diff = diff_theories(first, second, contexts, seed, domain_of(domain_name))
     groups, differing, payload = diff.heads, diff.differing_contexts, diff.to_json()
     if json_:
         emit_json(payload)

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stderr, stdout
 
 if TYPE_CHECKING:
     from workbench.learner import LearningResult
@@ -74,6 +74,7 @@ def offline_command(
     naming: Annotated[Naming, typer.Option("--naming", help="Name Φ's clusters by the kinds their segments fit "
                                            "(description: the domain's segments.lp, no labels) or by the true labels.")]
     = Naming.description,
+    domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Learn preconditions, constraints and effects from recordings (Algorithm 1) into a new versioned theory."""
@@ -90,6 +91,7 @@ def offline_command(
     from workbench.pipeline.cdpi import RULE_LENGTH
 
     max_rule_length = RULE_LENGTH if max_rule_length is None else max_rule_length
+    domain = domain_of(domain_name)
     dirs = _data_dirs(data) if truth_contexts is None else []
     source = phi.value if truth_contexts is None else f"{truth_contexts} truth-labelled contexts"
     console = stderr()
@@ -110,16 +112,17 @@ def offline_command(
             sim_bar = progress.add_task(f"recording {sim_executions} simulated executions", total=sim_executions)
             target = claim_run_dir(out or DEFAULT_OUT, f"sim{sim_executions}-s{seed}-recordings", False)
             target.rmdir()  # record_dataset writes the folder atomically
-            record_random_executions(target, sim_executions, seed,
+            record_random_executions(target, sim_executions, seed, domain=domain,
                                      progress=lambda name: progress.update(sim_bar, advance=1))
             dirs = dirs + [target / "traces"]
         if truth_contexts is None:
             result = run_offline(dirs, phi.value, baseline, out or DEFAULT_OUT, workers=workers,
                                  max_rule_length=max_rule_length, others=others.value, on_task=on_task,
-                                 on_start=on_start, naming=naming.value)
+                                 on_start=on_start, naming=naming.value, domain=domain)
         else:
             result = run_truth_labelled(truth_contexts, out=out or DEFAULT_OUT, workers=workers,
-                                        max_rule_length=max_rule_length, on_task=on_task, on_start=on_start)
+                                        max_rule_length=max_rule_length, on_task=on_task, on_start=on_start,
+                                        domain=domain)
     if json_output:
         emit_json(result.to_json())
         return
@@ -192,6 +195,7 @@ def rules_command(
     tasks: Annotated[Optional[Path], typer.Option("--tasks", exists=True, file_okay=False,
                                                   help="Folder of the run's .las tasks: count covered examples.")]
     = None,
+    domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Rules of a theory grouped by head, with length, provenance and (with --tasks) coverage."""
@@ -200,7 +204,7 @@ def rules_command(
     from workbench.learner import read_task
     from workbench.pipeline.inspection import coverage, read_theory
 
-    header, rules = read_theory(theory)
+    header, rules = read_theory(theory, domain_of(domain_name))
     if tasks is not None:
         counted = []
         by_group: dict[str, list[str]] = {}
@@ -250,6 +254,7 @@ def bench_offline_command(
     data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s).")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="Processes learning actions in parallel.")] = 2,
     contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random contexts of the evaluation.")] = 1000,
+    domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Seconds of `wb offline` and of `wb eval` on its theory, for sem, kin, oracle and the baseline."""
@@ -260,13 +265,14 @@ def bench_offline_command(
 
     dirs = _data_dirs(data)
     rows = []
-    truth = ground_truth()
+    domain = domain_of(domain_name)
+    truth = ground_truth(domain)
     with tempfile.TemporaryDirectory(prefix="wb-bench-offline-") as scratch:
         for phi, baseline in (("sem", False), ("kin", False), ("oracle", False), ("sem", True)):
             started = time.perf_counter()
-            result = run_offline(dirs, phi, baseline, scratch, workers=workers)
+            result = run_offline(dirs, phi, baseline, scratch, workers=workers, domain=domain)
             learned = time.perf_counter()
-            evaluate(load_theory([result.theory]), truth, contexts)
+            evaluate(load_theory([result.theory], domain), truth, contexts)
             done = time.perf_counter()
             rows.append({"phi": phi, "baseline": baseline, "learn_seconds": round(learned - started, 3),
                          "eval_seconds": round(done - learned, 3), "seconds": round(done - started, 3),

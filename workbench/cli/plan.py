@@ -7,7 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stdout
+from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stdout
 
 __all__ = ["plan_command"]
 
@@ -19,6 +19,7 @@ def plan_command(
     state: Annotated[Optional[Path], typer.Option("--state", help="Initial state as fluent facts (.lp); overrides the scenario's.")] = None,
     max_steps: Annotated[int, typer.Option("--max-steps", min=0, help="Longest plan searched (at most 200).")] = 60,
     list_: Annotated[bool, typer.Option("--list", help="List the scenarios and exit.")] = False,
+    domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Plan from an initial state to the goal and print a shortest plan."""
@@ -27,8 +28,9 @@ def plan_command(
     from workbench.scenarios import list_scenarios, load_scenario
     from workbench.states import read_state
 
+    domain = domain_of(domain_name)
     if list_:
-        scenarios = list_scenarios()
+        scenarios = list_scenarios(domain)
         if json_:
             emit_json([{"name": s.name, "number": s.number, "title": s.title, "file": str(s.path)} for s in scenarios])
             return
@@ -43,9 +45,9 @@ def plan_command(
         return
     if state is None and scenario is None:
         raise BadInputError("give --scenario NAME_OR_NUMBER or --state FILE.lp (wb plan --list names the scenarios)")
-    chosen = load_scenario(scenario) if scenario is not None else None
-    initial = read_state(state) if state is not None else chosen.state  # type: ignore[union-attr]
-    result = plan(initial, theory or None, max_steps=max_steps)
+    chosen = load_scenario(scenario, domain) if scenario is not None else None
+    initial = read_state(state, domain) if state is not None else chosen.state  # type: ignore[union-attr]
+    result = plan(initial, theory or None, max_steps=max_steps, domain=domain)
     if json_:
         emit_json({
             "scenario": chosen.name if chosen else None,

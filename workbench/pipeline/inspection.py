@@ -23,6 +23,8 @@ from workbench.textio import read_text
 if TYPE_CHECKING:
     import clingo
 
+    from workbench.domain import Domain
+
 __all__ = ["ExampleRow", "example_rows", "task_files", "TheoryRule", "read_theory", "rule_length",
            "covers", "coverage", "Coverage", "matches", "rule_examples"]
 
@@ -126,7 +128,7 @@ def _split_top(text: str) -> list[str]:
     return parts
 
 
-def read_theory(path: str | Path) -> tuple[dict[str, str], list[TheoryRule]]:
+def read_theory(path: str | Path, domain: "Domain | None" = None) -> tuple[dict[str, str], list[TheoryRule]]:
     """The header fields and the rules of a theory file, parsed and classified by clingo.
 
     A rule's provenance is the ``%`` comment on the line where it ends (as ``wb offline`` writes
@@ -136,7 +138,7 @@ def read_theory(path: str | Path) -> tuple[dict[str, str], list[TheoryRule]]:
     from workbench.theory import load_theory
 
     path = Path(path)
-    theory = load_theory([path])  # missing files, syntax errors and bad roles name file and line
+    theory = load_theory([path], domain)  # missing files, syntax errors and bad roles name file and line
     check_theory(theory)  # what plan, eval and diff reject (unsafe variables, unknown predicates)
     text = read_text(path, "theory file")
     lines = text.splitlines()

@@ -83,10 +83,11 @@ def truth_tuples(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]]
 def run_truth_labelled(count: int = TRUTH_CONTEXTS, seed: int = TRUTH_SEED, out: str | Path = DEFAULT_OUT,
                        workers: int = 2, max_rule_length: int = RULE_LENGTH, bias_dir: str | Path | None = None,
                        on_task: Callable[[str, LearningResult], None] | None = None,
-                       on_start: Callable[[list[str]], None] | None = None) -> OfflineResult:
+                       on_start: Callable[[list[str]], None] | None = None,
+                       domain: Domain | None = None) -> OfflineResult:
     """Learn a theory from ``count`` ground-truth-labelled random contexts into ``out/NNN-truth``."""
     started = time.perf_counter()
-    domain = load_domain()
+    domain = domain or load_domain()
     contexts = training_contexts(count, seed, domain)
     feasible = batch_feasible(ground_truth(domain), contexts)
     tasks = truth_tasks(contexts, feasible, domain, bias_dir)
