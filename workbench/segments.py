@@ -33,7 +33,7 @@ _INPUTS = frozenset({"segment", "actor", "before", "after", "last"})
 SegmentInput = tuple[Sequence[str], Sequence[str], "Sequence[str] | None"]
 
 
-class _PerSegment(ast.Transformer):  # type: ignore[misc]
+class _PerSegment(ast.Transformer):
     """Adds the segment variable to every non-static atom."""
 
     def __init__(self, statics: frozenset[str]) -> None:

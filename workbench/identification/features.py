@@ -10,6 +10,7 @@ one by psm2 are as close as two grasps by psm1: the action kind does not depend 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -29,7 +30,7 @@ BLOCK = SIGNALS * (DEGREE + 1)
 FEATURES_FILE = "features.lp"
 
 
-def _settings(domain: Domain) -> dict[str, object]:
+def _settings(domain: Domain) -> dict[str, Any]:
     settings = dict(domain.settings.get("identification", {}))
     if not settings.get("features"):
         raise BadInputError(f"{domain.folder / 'domain.toml'}: [identification] features is missing "
@@ -41,7 +42,7 @@ def semantic_matrix(views: Sequence[SegmentView], domain: Domain | None = None) 
     """Array (segments × agents × 3·features): each feature at the start, then whether it became
     true, then whether it became false (no change for the last segment of an execution)."""
     domain = domain or load_domain()
-    names = [str(n) for n in _settings(domain)["features"]]  # type: ignore[union-attr]
+    names = [str(n) for n in _settings(domain)["features"]]
     derived = per_segment(domain.folder / FEATURES_FILE, [((), v.context, v.next_context) for v in views],
                           domain, "semantic features")
     width = len(names)
@@ -65,10 +66,10 @@ def semantic_weights(domain: Domain | None = None) -> np.ndarray:
     ``state_weight`` for each feature at the start, ``change_weights`` for its changes."""
     settings = _settings(domain or load_domain())
     names = settings["features"]
-    changes = [float(w) for w in settings.get("change_weights", [1.0] * len(names))]  # type: ignore[arg-type]
-    if len(changes) != len(names):  # type: ignore[arg-type]
+    changes = [float(w) for w in settings.get("change_weights", [1.0] * len(names))]
+    if len(changes) != len(names):
         raise BadInputError("[identification] change_weights must give one weight per feature")
-    state = float(settings.get("state_weight", 1.0))  # type: ignore[arg-type]
+    state = float(settings.get("state_weight", 1.0))
     return np.array([state] * len(changes) + changes * 2)
 
 
