@@ -67,6 +67,18 @@ def head_of(atom: str | clingo.Symbol, domain: Domain | None = None) -> str:
     return (domain or load_domain()).head_of(atom)
 
 
+def _size_externals(control: clingo.Control) -> list[tuple[int, clingo.Symbol]]:
+    """The generator's ``#external name(1..N)`` (e.g. peg transfer's ``rings/1``): one value is made
+    true per draw, chosen uniformly, so the contexts spread over the sizes it declares."""
+    found = sorted((atom.symbol.arguments[0].number, atom.symbol) for atom in control.symbolic_atoms
+                   if atom.is_external and len(atom.symbol.arguments) == 1
+                   and atom.symbol.arguments[0].type == clingo.SymbolType.Number)
+    if len({symbol.name for _, symbol in found}) > 1:
+        raise BadInputError("the legal-state generator declares more than one size external "
+                            f"({', '.join(sorted({s.name for _, s in found}))}): keep one")
+    return found
+
+
 #: Which contexts may be drawn for which purpose: a context's hash puts it in exactly one of the two
 #: halves of the state space, so training contexts never equal evaluation contexts, whatever the seeds.
 PURPOSES = ("evaluation", "training")
@@ -80,7 +92,7 @@ def context_purpose(context: Iterable[str]) -> str:
 
 def random_contexts(count: int, seed: int = 0, domain: Domain | None = None,
                     purpose: str = "evaluation", extra: Sequence[Path] = ()) -> list[tuple[str, ...]]:
-    """``count`` legal states, each with 1–4 rings (chosen at random), reproducible from ``seed``;
+    """``count`` legal states, each of a size chosen at random (:func:`_size_externals`), reproducible from ``seed``;
     ``extra`` programs may restrict them further (e.g. to initial states).
 
     ``purpose`` names the stream: each purpose draws from its own random generator and keeps only the
@@ -98,13 +110,15 @@ def random_contexts(count: int, seed: int = 0, domain: Domain | None = None,
         solver.load(path)
     solver.ground()
     control = solver.control
+    sizes = _size_externals(control)
     contexts: list[tuple[str, ...]] = []
     for _ in range(100 * count):
         if len(contexts) == count:
             break
-        rings = rng.randint(1, 4)
-        for n in range(1, 5):
-            control.assign_external(clingo.Function("rings", [clingo.Number(n)]), n == rings)
+        if sizes:
+            chosen = rng.randint(min(n for n, _ in sizes), max(n for n, _ in sizes))
+            for n, external in sizes:
+                control.assign_external(external, n == chosen)
         configuration = control.configuration.solver
         assert isinstance(configuration, clingo.Configuration)
         configuration.seed = str(rng.randrange(1 << 30))
