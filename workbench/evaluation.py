@@ -1,7 +1,7 @@
 """Evaluation of a learned theory against the ground truth (the paper's section 4.1, Table 2).
 
-Random, physically legal contexts come from a state-validity program (``asp/evaluation/
-valid_state.lp``) solved with random seeds.  In each context the feasible ground actions one step
+Random, physically legal contexts come from the domain's state-validity program (``valid_state.lp``
+of the domain folder) solved with random seeds.  In each context the feasible ground actions one step
 ahead under the ground truth and under the learned theory are compared per head
 (``move(A,ring,C)``, ...): precision, recall and F1, summarised by median and IQR over contexts.
 Effects are compared the same way over random (context, feasible action) pairs: the fluents an
@@ -17,7 +17,7 @@ Two metrics are computed from the same comparisons (docs/evaluation.md):
   no true and no predicted atom anywhere has no score ("–") and is left out of the means.
 - ``paper``: the paper's protocol as we read it (Table 2): per-context scores where a context with
   both sides empty counts as agreement (F1 = 1), median and IQR per head, and the mean of the medians
-  over the paper's eleven rows (six action heads, five effect fluents, :data:`PAPER_FLUENTS`).
+  over the paper's eleven rows (six action heads, five effect fluents: ``Domain.paper_fluents``).
 - per-context scores (``per_head``, ``effects``), summarised by median and IQR.  Counting convention
   ``both_empty``: a context where both sides are empty for a head is left out (``"skip"``) or counts
   as agreement (``"agree"``); when one side is empty, the undefined precision (nothing predicted) or
@@ -59,31 +59,24 @@ __all__ = [
     "effect_pairs",
     "evaluate_with_truth_constraints",
     "head_of",
-    "ACTION_HEADS",
-    "FLUENT_HEADS",
-    "PAPER_FLUENTS",
 ]
 
-ACTION_HEADS = ("move(A,ring,C)", "move(A,peg,C)", "move(A,center,C)", "grasp(A,ring,C)",
-                "release(A)", "extract(A,ring,C)")
-FLUENT_HEADS = ("at(A,ring,C)", "at(A,peg,C)", "at(A,center)", "placed(ring,C1,peg,C2)",
-                "closed_gripper(A)", "reachable(A,ring,C)", "reachable(A,peg,C)")
-#: The effect fluents of the paper's Table 2 (its eleven rows are these and the six action heads).
-PAPER_FLUENTS = ("closed_gripper(A)", "at(A,center)", "at(A,ring,C)", "at(A,peg,C)", "placed(ring,C1,peg,C2)")
-_PLACEHOLDER = {"ring": "ring", "peg": "peg", "center": "center"}
+
+def head_of(atom: str | clingo.Symbol, domain: Domain | None = None) -> str:
+    """The evaluation head of a ground action or fluent (:meth:`Domain.head_of`)."""
+    return (domain or load_domain()).head_of(atom)
 
 
-def head_of(atom: str | clingo.Symbol) -> str:
-    """The schema of a ground action or fluent, e.g. ``move(psm1,peg,red)`` → ``move(A,peg,C)``."""
-    symbol = clingo.parse_term(atom) if isinstance(atom, str) else atom
-    args = [str(a) for a in symbol.arguments]
-    if symbol.name == "placed":
-        return "placed(ring,C1,peg,C2)"
-    if len(args) == 1:
-        return f"{symbol.name}(A)"
-    if len(args) == 2:
-        return f"{symbol.name}(A,{args[1]})"
-    return f"{symbol.name}(A,{_PLACEHOLDER.get(args[1], args[1])},C)"
+def _size_externals(control: clingo.Control) -> list[tuple[int, clingo.Symbol]]:
+    """The generator's ``#external name(1..N)`` (e.g. peg transfer's ``rings/1``): one value is made
+    true per draw, chosen uniformly, so the contexts spread over the sizes it declares."""
+    found = sorted((atom.symbol.arguments[0].number, atom.symbol) for atom in control.symbolic_atoms
+                   if atom.is_external and len(atom.symbol.arguments) == 1
+                   and atom.symbol.arguments[0].type == clingo.SymbolType.Number)
+    if len({symbol.name for _, symbol in found}) > 1:
+        raise BadInputError("the legal-state generator declares more than one size external "
+                            f"({', '.join(sorted({s.name for _, s in found}))}): keep one")
+    return found
 
 
 #: Which contexts may be drawn for which purpose: a context's hash puts it in exactly one of the two
@@ -99,7 +92,7 @@ def context_purpose(context: Iterable[str]) -> str:
 
 def random_contexts(count: int, seed: int = 0, domain: Domain | None = None,
                     purpose: str = "evaluation", extra: Sequence[Path] = ()) -> list[tuple[str, ...]]:
-    """``count`` legal states, each with 1–4 rings (chosen at random), reproducible from ``seed``;
+    """``count`` legal states, each of a size chosen at random (:func:`_size_externals`), reproducible from ``seed``;
     ``extra`` programs may restrict them further (e.g. to initial states).
 
     ``purpose`` names the stream: each purpose draws from its own random generator and keeps only the
@@ -112,18 +105,20 @@ def random_contexts(count: int, seed: int = 0, domain: Domain | None = None,
     rng = random.Random(seed if purpose == "evaluation" else f"{purpose}/{seed}")
     solver = Solver(["1", "--rand-freq=1", "--sign-def=rnd", f"--seed={seed}"])
     solver.load(domain.signature_file)
-    solver.load(asp_path("evaluation", "valid_state.lp"))
+    solver.load(domain.valid_state_file)
     for path in extra:
         solver.load(path)
     solver.ground()
     control = solver.control
+    sizes = _size_externals(control)
     contexts: list[tuple[str, ...]] = []
     for _ in range(100 * count):
         if len(contexts) == count:
             break
-        rings = rng.randint(1, 4)
-        for n in range(1, 5):
-            control.assign_external(clingo.Function("rings", [clingo.Number(n)]), n == rings)
+        if sizes:
+            chosen = rng.randint(min(n for n, _ in sizes), max(n for n, _ in sizes))
+            for n, external in sizes:
+                control.assign_external(external, n == chosen)
         configuration = control.configuration.solver
         assert isinstance(configuration, clingo.Configuration)
         configuration.seed = str(rng.randrange(1 << 30))
@@ -312,10 +307,11 @@ class Evaluation:
                 "micro": self.micro, "paper": self.paper}
 
 
-def _by_head(atoms: Iterable[str], heads: Sequence[str], strip_sign: bool = False) -> dict[str, set[str]]:
+def _by_head(atoms: Iterable[str], heads: Sequence[str], domain: Domain,
+             strip_sign: bool = False) -> dict[str, set[str]]:
     grouped: dict[str, set[str]] = {h: set() for h in heads}
     for atom in atoms:
-        head = head_of(atom[1:] if strip_sign else atom)
+        head = domain.head_of(atom[1:] if strip_sign else atom)
         grouped.setdefault(head, set()).add(atom)
     return grouped
 
@@ -373,29 +369,31 @@ def evaluate_on(learned: Theory, truth: Theory, states: Sequence[tuple[str, ...]
 
 
 def _compare(learned: Theory, truth: TruthOn, both_empty: str) -> Evaluation:
+    domain = truth.theory.domain
+    action_heads, fluent_heads, paper_fluents = domain.action_heads, domain.fluent_heads, domain.paper_fluents
     learned_feasible = batch_feasible(learned, truth.states)
-    per_head = {h: Scores(both_empty) for h in ACTION_HEADS}
-    per_arm = {h: Scores(both_empty) for h in ACTION_HEADS}
-    micro_heads = {h: Counts() for h in ACTION_HEADS}
-    paper_heads = {h: Scores("agree") for h in ACTION_HEADS}
+    per_head = {h: Scores(both_empty) for h in action_heads}
+    per_arm = {h: Scores(both_empty) for h in action_heads}
+    micro_heads = {h: Counts() for h in action_heads}
+    paper_heads = {h: Scores("agree") for h in action_heads}
     for t, p in zip(truth.feasible, learned_feasible):
-        t_by, p_by = _by_head(t, ACTION_HEADS), _by_head(p, ACTION_HEADS)
-        for head in ACTION_HEADS:
+        t_by, p_by = _by_head(t, action_heads, domain), _by_head(p, action_heads, domain)
+        for head in action_heads:
             per_head[head].add(t_by[head], p_by[head])
             per_arm[head].add({_arm(a) for a in t_by[head]}, {_arm(a) for a in p_by[head]})
             micro_heads[head].add(t_by[head], p_by[head])
             paper_heads[head].add(t_by[head], p_by[head])
-    effects = {h: Scores(both_empty) for h in FLUENT_HEADS}
-    micro_effects = {h: Counts() for h in FLUENT_HEADS}
-    paper_effects = {h: Scores("agree") for h in PAPER_FLUENTS}
+    effects = {h: Scores(both_empty) for h in fluent_heads}
+    micro_effects = {h: Counts() for h in fluent_heads}
+    paper_effects = {h: Scores("agree") for h in paper_fluents}
     if truth.pairs:
         pair_states = [s for s, _ in truth.pairs]
         pair_actions = [a for _, a in truth.pairs]
         learned_changes = batch_changes(learned, pair_states, pair_actions) if learned.by_role("effect") \
             else [set() for _ in truth.pairs]
         for t, p in zip(truth.changes, learned_changes):
-            t_by, p_by = _by_head(t, FLUENT_HEADS, True), _by_head(p, FLUENT_HEADS, True)
-            for head in FLUENT_HEADS:
+            t_by, p_by = _by_head(t, fluent_heads, domain, True), _by_head(p, fluent_heads, domain, True)
+            for head in fluent_heads:
                 effects[head].add(t_by[head], p_by[head])
                 micro_effects[head].add(t_by[head], p_by[head])
                 if head in paper_effects:

@@ -59,8 +59,8 @@ def _load(path: Path, domain: Domain) -> Scenario:
 
 
 @lru_cache(maxsize=4)
-def _all(domain_name: str) -> tuple[Scenario, ...]:
-    domain = load_domain(domain_name)
+def _all(folder: Path) -> tuple[Scenario, ...]:
+    domain = load_domain(folder)
     scenarios = [_load(p, domain) for p in sorted(domain.scenario_folder.glob("*.lp"))]
     return tuple(sorted(scenarios, key=lambda s: (s.number is None, s.number or 0, s.name)))
 
@@ -68,19 +68,19 @@ def _all(domain_name: str) -> tuple[Scenario, ...]:
 def list_scenarios(domain: Domain | None = None) -> list[Scenario]:
     """Every shipped scenario but the held-out ones: the numbered refinement scenarios first, then
     the recorded ones."""
-    return [s for s in _all((domain or load_domain()).name) if not s.name.startswith(HELDOUT_PREFIX)]
+    return [s for s in _all((domain or load_domain()).folder) if not s.name.startswith(HELDOUT_PREFIX)]
 
 
 def heldout_scenarios(domain: Domain | None = None) -> list[Scenario]:
     """The held-out scenarios (``heldout*.lp``), by number."""
-    return [s for s in _all((domain or load_domain()).name) if s.name.startswith(HELDOUT_PREFIX)]
+    return [s for s in _all((domain or load_domain()).folder) if s.name.startswith(HELDOUT_PREFIX)]
 
 
 def load_scenario(name_or_number: str, domain: Domain | None = None) -> Scenario:
     """A scenario by name (``full``) or number (``2``)."""
     key = str(name_or_number).strip()
-    for scenario in _all((domain or load_domain()).name):
+    for scenario in _all((domain or load_domain()).folder):
         if key == scenario.name or (scenario.number is not None and key == str(scenario.number)):
             return scenario
-    names = ", ".join(s.name + (f" ({s.number})" if s.number is not None else "") for s in _all((domain or load_domain()).name))
+    names = ", ".join(s.name + (f" ({s.number})" if s.number is not None else "") for s in _all((domain or load_domain()).folder))
     raise BadInputError(f"unknown scenario {key!r}; known: {names}")

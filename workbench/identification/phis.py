@@ -9,21 +9,22 @@ one Φ that reads ground-truth labels — it is constructed with them explicitly
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from workbench.data.model import ACTION_KINDS, SegmentView, action_kind
+from workbench.data.model import SegmentView
+from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.identification.base import Identification, Identifier
 from workbench.identification.cluster import complete_linkage, label_distances
 from workbench.identification.features import (
-    SEMANTIC_WEIGHTS,
     acting_arms,
     euclidean_distances,
     hamming_distances,
     jaw_signature,
     semantic_matrix,
+    semantic_weights,
 )
 
 __all__ = ["SemanticKinematic", "Kinematic", "Oracle", "PHI_NAMES", "make_phi"]
@@ -37,10 +38,11 @@ def _normalised(distances: np.ndarray) -> np.ndarray:
     return distances / float(np.median(positive)) if positive.size else distances
 
 
-def _cluster(phi: str, views: Sequence[SegmentView], distances: np.ndarray, n_labels: int) -> Identification:
+def _cluster(phi: str, views: Sequence[SegmentView], distances: np.ndarray, n_labels: int,
+             domain: Domain) -> Identification:
     assignment = complete_linkage(distances, n_labels)
     d = label_distances(distances, assignment, n_labels)
-    return Identification(phi, tuple(v.index for v in views), d, acting_arms(views))
+    return Identification(phi, tuple(v.index for v in views), d, acting_arms(views, domain.agents))
 
 
 @dataclass(frozen=True)
@@ -52,12 +54,14 @@ class SemanticKinematic:
 
     semantic_weight: float = 0.7
     name: str = "sem"
+    domain: Domain = field(default_factory=load_domain)
 
     def identify(self, views: Sequence[SegmentView], n_labels: int) -> Identification:
-        semantic = _normalised(hamming_distances(semantic_matrix(views), SEMANTIC_WEIGHTS))
+        encodings = semantic_matrix(views, self.domain)
+        semantic = _normalised(hamming_distances(encodings, semantic_weights(self.domain)))
         kinematic = _normalised(euclidean_distances(jaw_signature(views)))
         mixed = self.semantic_weight * semantic + (1.0 - self.semantic_weight) * kinematic
-        return _cluster(self.name, views, mixed, n_labels)
+        return _cluster(self.name, views, mixed, n_labels, self.domain)
 
 
 @dataclass(frozen=True)
@@ -65,9 +69,10 @@ class Kinematic:
     """A_kin: the kinematic signature alone (jaw at start and end, one or two arms moving)."""
 
     name: str = "kin"
+    domain: Domain = field(default_factory=load_domain)
 
     def identify(self, views: Sequence[SegmentView], n_labels: int) -> Identification:
-        return _cluster(self.name, views, euclidean_distances(jaw_signature(views)), n_labels)
+        return _cluster(self.name, views, euclidean_distances(jaw_signature(views)), n_labels, self.domain)
 
 
 @dataclass(frozen=True)
@@ -75,21 +80,22 @@ class Oracle:
     """The ground truth as Φ: ρ = 1 for the true kind, an upper bound on any real Φ.
 
     Built with a ``{segment index: ground action}`` map, the only route labels take into Φ.
-    Labels are numbered in the order of :data:`ACTION_KINDS`.
+    Labels are numbered in the order of the domain's kinds.
     """
 
     labels: dict[int, str]
+    domain: Domain = field(default_factory=load_domain)
     name: str = "oracle"
 
     def identify(self, views: Sequence[SegmentView], n_labels: int) -> Identification:
-        kinds = list(ACTION_KINDS)[:n_labels]
+        kinds = list(self.domain.kind_names)[:n_labels]
         d = np.ones((len(views), n_labels))
         arms: list[tuple[str, ...]] = []
         for row, view in enumerate(views):
             label = self.labels.get(view.index)
             if label is None:
                 raise BadInputError(f"the oracle has no label for segment {view.index}")
-            kind = action_kind(label)
+            kind = self.domain.kind_of(label)
             if kind not in kinds:
                 raise BadInputError(f"segment {view.index}: unknown action kind {kind!r} for the oracle")
             d[row, kinds.index(kind)] = 0.0
@@ -97,14 +103,15 @@ class Oracle:
         return Identification(self.name, tuple(v.index for v in views), d, tuple(arms))
 
 
-def make_phi(name: str, labels: dict[int, str] | None = None) -> Identifier:
+def make_phi(name: str, labels: dict[int, str] | None = None, domain: Domain | None = None) -> Identifier:
     """The Φ called ``name`` (``sem``, ``kin`` or ``oracle``; the oracle needs ``labels``)."""
+    domain = domain or load_domain()
     if name == "sem":
-        return SemanticKinematic()
+        return SemanticKinematic(domain=domain)
     if name == "kin":
-        return Kinematic()
+        return Kinematic(domain=domain)
     if name == "oracle":
         if labels is None:
             raise BadInputError("the oracle Φ needs the ground-truth labels")
-        return Oracle(labels)
+        return Oracle(labels, domain)
     raise BadInputError(f"unknown Φ {name!r}: choose one of {', '.join(PHI_NAMES)}")

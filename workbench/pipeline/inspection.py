@@ -13,7 +13,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from workbench.data.model import action_kind
 from workbench.errors import BadInputError, Position
 from workbench.learner import Example, LearningTask, read_task
 from workbench.pipeline.theory import parse_header
@@ -23,6 +22,8 @@ from workbench.textio import read_text
 
 if TYPE_CHECKING:
     import clingo
+
+    from workbench.domain import Domain
 
 __all__ = ["ExampleRow", "example_rows", "task_files", "TheoryRule", "read_theory", "rule_length",
            "covers", "coverage", "Coverage", "matches", "rule_examples"]
@@ -127,7 +128,7 @@ def _split_top(text: str) -> list[str]:
     return parts
 
 
-def read_theory(path: str | Path) -> tuple[dict[str, str], list[TheoryRule]]:
+def read_theory(path: str | Path, domain: "Domain | None" = None) -> tuple[dict[str, str], list[TheoryRule]]:
     """The header fields and the rules of a theory file, parsed and classified by clingo.
 
     A rule's provenance is the ``%`` comment on the line where it ends (as ``wb offline`` writes
@@ -137,7 +138,7 @@ def read_theory(path: str | Path) -> tuple[dict[str, str], list[TheoryRule]]:
     from workbench.theory import load_theory
 
     path = Path(path)
-    theory = load_theory([path])  # missing files, syntax errors and bad roles name file and line
+    theory = load_theory([path], domain)  # missing files, syntax errors and bad roles name file and line
     check_theory(theory)  # what plan, eval and diff reject (unsafe variables, unknown predicates)
     text = read_text(path, "theory file")
     lines = text.splitlines()
@@ -153,7 +154,8 @@ def read_theory(path: str | Path) -> tuple[dict[str, str], list[TheoryRule]]:
         elif rule.role == "constraint":
             group, provenance = "constraint", note
         else:
-            group = action_kind(str(statement.head).replace(" ", ""))
+            head = str(statement.head).replace(" ", "")
+            group = theory.domain.kind_of(head) if rule.role == "precondition" else head.partition("(")[0]
             provenance = note or header.get(f"task {group}", "")
         rules.append(TheoryRule(with_commas(rule.text), group, rule.role, length, rule.position.line or end_line, provenance))
     return header, rules

@@ -1,7 +1,7 @@
 """Relearning after a forbidden action: the two labels' preconditions and the changed effects.
 
 Preconditions: the label's task is its OFFLINE task (``<kind>.las`` in the starting theory's run
-folder; without one, the bias ``asp/bias/peg_transfer/<kind>.las``) plus every online example of
+folder; without one, the domain's bias ``bias/<kind>.las``) plus every online example of
 that label so far; the built-in learner's optimal hypothesis replaces the label's rules. The
 offline task is the same at every call of a session, so each (label, task file) gets one
 :class:`~workbench.learner.IncrementalLearner` (the task read, its space generated and its coverage
@@ -28,7 +28,7 @@ from pathlib import Path
 from workbench.errors import BadInputError, Position
 from workbench.learner import Example, IncrementalLearner, LearningResult, LearningTask, learn, read_task
 from workbench.pipeline.cdpi import bias_path, read_bias
-from workbench.pipeline.arguments import HEADS
+from workbench.domain import load_domain
 from workbench.pipeline.effects import fluent_signature, lift
 from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
@@ -77,7 +77,7 @@ class Knowledge:
     @classmethod
     def from_file(cls, path: Path) -> "Knowledge":
         theory = load_theory([path])
-        knowledge = cls({kind: [] for kind in HEADS})
+        knowledge = cls({kind: [] for kind in load_domain().kind_names})
         for rule in theory.rules:
             text = _commas(rule.text)
             if rule.role == "precondition":
@@ -95,7 +95,7 @@ class Knowledge:
         if self.definitions:
             lines.append("% definitions")
             lines.extend(self.definitions)
-        for kind in HEADS:
+        for kind in load_domain().kind_names:
             lines.append(f"% precondition of {kind}")
             lines.extend(self.preconditions.get(kind, []))
         if self.constraints:
