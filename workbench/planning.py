@@ -26,9 +26,9 @@ from clingo import ast
 from clingo.backend import Observer
 
 from workbench.domain import Domain, load_domain, state_program
-from workbench.errors import BadInputError, NoResultError
+from workbench.errors import BadInputError, NoResultError, WorkbenchError
 from workbench.resources import asp_path
-from workbench.solving import Solver
+from workbench.solving import Solver, parse_program
 from workbench.theory import Theory, compile_goal, load_theory
 
 __all__ = [
@@ -253,32 +253,62 @@ class _Output(Observer):
         self.atoms.append(str(symbol))
 
 
-# The transition semantics the BFS implements (next = initiated U (state - terminated)): exactly
-# these rules of transition.lp and the domain's inertia file.  Other rules there disable the BFS.
-_EVENT_CALCULUS = frozenset({
-    "holds(F,0) :- init(F).",
-    "initiated(F,t) :- occurs(A,t); init_by(A,F,t).",
-    "terminated(F,t) :- occurs(A,t); term_by(A,F,t).",
-    "holds(F,t) :- initiated(F,t).",
-    "holds(F,t) :- holds(F,(t-1)); not terminated(F,t).",
-})
-
-
 def _event_calculus(domain: Domain) -> bool:
-    """Whether the transition rules are exactly the event calculus that :func:`_explore` implements."""
-    rules: set[str] = set()
+    """Whether transition.lp and the domain's inertia file give the transition :func:`_explore`
+    implements (next = initiated U (state - terminated), effects of the occurring action only).
 
-    def collect(statement: ast.AST) -> None:
-        if statement.ast_type == ast.ASTType.Rule:
-            rules.add(str(statement))
-        elif statement.ast_type == ast.ASTType.Program and statement.name not in ("base", "step"):
-            rules.add(str(statement))  # an unknown part: not the planner's semantics
-
+    The files are read, not copied: their rules must mention no constant (so every fluent and
+    action behaves alike) and only the parts ``base`` and ``step``; then, ground with the cases of
+    asp/planning/event_calculus_probe.lp for steps 1 and 2, they must give exactly one answer set
+    whose ``holds/2`` atoms are the probe's ``expected/2`` atoms.  Otherwise the bound is not used.
+    """
+    files = [domain.inertia_file, asp_path("planning", "transition.lp")]
     try:
-        ast.parse_files([str(domain.inertia_file), str(asp_path("planning", "transition.lp"))], collect)
-    except RuntimeError:
+        for path in files:
+            parameters: set[str] = set()
+            for statement in parse_program(path):
+                if statement.ast_type == ast.ASTType.Program:
+                    if statement.name not in ("base", "step"):
+                        return False  # a part the planner does not ground
+                    parameters = {p.name for p in statement.parameters}
+                elif statement.ast_type == ast.ASTType.Rule and not _generic(statement, parameters):
+                    return False
+        solver = Solver(["0"])
+        solver.load_all([*files, asp_path("planning", "event_calculus_probe.lp")])
+        solver.ground([("base", []), ("step", [clingo.Number(1)]), ("step", [clingo.Number(2)])])
+        models: list[tuple[set[clingo.Symbol], set[clingo.Symbol]]] = []
+
+        def on_model(model: clingo.Model) -> None:
+            atoms = model.symbols(atoms=True)
+            models.append(({s for s in atoms if s.match("holds", 2)},
+                           {clingo.Function("holds", s.arguments) for s in atoms if s.match("expected", 2)}))
+
+        solver.solve(on_model=on_model)
+    except WorkbenchError:
         return False
-    return rules == _EVENT_CALCULUS
+    return len(models) == 1 and models[0][0] == models[0][1]
+
+
+def _generic(rule: ast.AST, parameters: set[str]) -> bool:
+    """Whether a rule's terms are only variables, numbers, tuples and its part's parameters."""
+
+    def walk(node: Any) -> bool:
+        if not isinstance(node, ast.AST):
+            if isinstance(node, Sequence) and not isinstance(node, str):  # an ASTSequence of children
+                return all(walk(child) for child in node)
+            return True  # a plain value: a sign, an operator, a name
+        if node.ast_type == ast.ASTType.SymbolicAtom:
+            symbol = node.symbol
+            return walk(symbol.arguments) if symbol.ast_type == ast.ASTType.Function else walk(symbol)
+        if node.ast_type == ast.ASTType.Function:
+            return node.name == "" and walk(node.arguments)  # a tuple, not a constructor
+        if node.ast_type == ast.ASTType.SymbolicTerm:
+            symbol = node.symbol
+            return symbol.type == clingo.SymbolType.Number or (
+                symbol.type == clingo.SymbolType.Function and not symbol.arguments and symbol.name in parameters)
+        return all(walk(getattr(node, key)) for key in node.child_keys)
+
+    return walk(rule)
 
 
 def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: int,
