@@ -17,6 +17,7 @@ import typer
 
 from workbench.cli.common import cli_errors, emit_json, stderr, stdout
 from workbench.errors import BadInputError
+from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH
 
 if TYPE_CHECKING:
     from workbench.learner.task import LearningResult
@@ -68,7 +69,7 @@ def learn_command(
     ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", help="The ILASP binary (default: ILASP on PATH).")]
     = None,
     max_rule_length: Annotated[int, typer.Option("--max-rule-length", min=1,
-                                                 help="Longest rule of a mode-declared space (head included).")] = 5,
+                                                 help="Longest rule of a mode-declared space (head included).")] = DEFAULT_MAX_RULE_LENGTH,
     time_limit: Annotated[Optional[float], typer.Option("--time-limit", min=0.0,
                                             help="Seconds before giving up (every stage; exit 1).")]
     = None,
@@ -120,7 +121,7 @@ def space_command(
     bias: Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, metavar="BIAS.las",
                                          help="A task or bias file with mode declarations.")],
     max_rule_length: Annotated[int, typer.Option("--max-rule-length", min=1,
-                                                 help="Longest rule (head included); the paper used 6.")] = 5,
+                                                 help="Longest rule (head included); the paper used 6.")] = DEFAULT_MAX_RULE_LENGTH,
 ) -> None:
     """Print the hypothesis space of BIAS.las's mode declarations as `N ~ rule.` lines, then its size."""
     import sys

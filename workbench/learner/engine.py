@@ -12,7 +12,7 @@ from workbench.learner.instances import compute_instances
 from workbench.learner.instances import UnsupportedTaskError
 from workbench.learner.search import SearchOutcome, search
 from workbench.learner.syntax import Rule, SyntaxProblem, parse_rule, render_rule
-from workbench.learner.task import LearningResult, LearningTask, check_ranges
+from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, LearningResult, LearningTask, check_ranges
 
 __all__ = ["learn", "build_result", "Progress", "ENGINES", "DECOMPOSABLE", "GENERAL"]
 
@@ -27,7 +27,7 @@ _WHY_DECOMPOSABLE = ("no learned predicate occurs in a body of the background, a
                      "(splitting set), the search runs over coverage signatures")
 
 
-def learn(task: LearningTask, *, max_rule_length: int = 5, engine: str = "builtin",
+def learn(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH, engine: str = "builtin",
           ilasp_bin: str | Path | None = None, time_limit: float | None = None,
           progress: Progress | None = None) -> LearningResult:
     """An optimal hypothesis for ``task`` (or ``status="unsatisfiable"``).

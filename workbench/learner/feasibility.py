@@ -36,7 +36,7 @@ from workbench.learner.coverage import (
     PreparedSpace, _Atoms, _core_rows, _filter, learned_predicates, parse_space, prepare_space)
 from workbench.learner.instances import Instance, UnsupportedTaskError, compute_instances, matches
 from workbench.learner.syntax import Rule, Term, render_literal, render_term
-from workbench.learner.task import LearningResult, LearningTask
+from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, LearningResult, LearningTask
 from workbench.resources import asp_path
 from workbench.solving import Solver
 
@@ -322,7 +322,7 @@ def render_candidate(rule: Rule, kind: str) -> str:
     return f":- {head}, {body}." if body else f":- {head}."
 
 
-def learn_feasibility(task: LearningTask, *, max_rule_length: int = 5, constraint_length: int | None = None,
+def learn_feasibility(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH, constraint_length: int | None = None,
                       time_limit: float | None = None) -> LearningResult:
     """An optimal set of preconditions and constraints for ``task`` under the planner's semantics.
 

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from workbench.errors import BadInputError
 from workbench.learner.syntax import SyntaxProblem, parse_rule, render_rule
-from workbench.learner.task import LearningResult, LearningTask
+from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, LearningResult, LearningTask
 from workbench.learner.writer import write_task
 
 __all__ = ["IlaspOutput", "IlaspError", "parse_ilasp_output", "find_ilasp", "run_ilasp"]
@@ -119,7 +119,7 @@ def _rule_lengths(task: LearningTask) -> dict[str, int]:
     return lengths
 
 
-def run_ilasp(task: LearningTask, *, max_rule_length: int = 5, ilasp_bin: str | Path | None = None,
+def run_ilasp(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH, ilasp_bin: str | Path | None = None,
               time_limit: float | None = None) -> LearningResult:
     """Run ILASP 4 on ``task`` and report its answer as a :class:`LearningResult`."""
     binary = find_ilasp(ilasp_bin)

@@ -39,7 +39,7 @@ from workbench.learner.engine import Progress, build_result, learn
 from workbench.learner.instances import Instance, UnsupportedTaskError, compute_instances
 from workbench.learner.search import search
 from workbench.learner.syntax import Rule
-from workbench.learner.task import Example, LearningResult, LearningTask
+from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, Example, LearningResult, LearningTask
 
 __all__ = ["IncrementalLearner"]
 
@@ -68,7 +68,7 @@ class _State:
 class IncrementalLearner:
     """``learn()`` on ``task`` plus appended examples, reusing everything the base task determines."""
 
-    def __init__(self, task: LearningTask, *, max_rule_length: int = 5) -> None:
+    def __init__(self, task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH) -> None:
         self.task = task
         self.max_rule_length = max_rule_length
         self._spaced: LearningTask | None = None  # the task with its (generated) explicit space

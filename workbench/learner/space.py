@@ -18,7 +18,7 @@ from functools import lru_cache
 
 from workbench.errors import BadInputError, Position
 from workbench.learner.syntax import Comparison, SyntaxProblem, Term, parse_atom, parse_literal, render_term
-from workbench.learner.task import LearningTask, ModeDecl, SpaceRule
+from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, LearningTask, ModeDecl, SpaceRule
 
 __all__ = ["generate_space", "space_rules", "DEFAULT_MAXV"]
 
@@ -151,7 +151,7 @@ def _canonical(head_size: int, body: list[tuple[tuple[int, bool, int], tuple[int
     return best or ()
 
 
-def space_rules(task: LearningTask, max_rule_length: int = 5) -> list[SpaceRule]:
+def space_rules(task: LearningTask, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH) -> list[SpaceRule]:
     """The space of ``task``'s mode declarations as ``SpaceRule`` lines (length, text)."""
     modes = task.modes
     if max_rule_length < 1:
@@ -258,7 +258,7 @@ def _named(head_size: int, body: list[tuple[tuple[int, bool, int], tuple[int, ..
     return out
 
 
-def generate_space(task: LearningTask, max_rule_length: int = 5) -> LearningTask:
+def generate_space(task: LearningTask, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH) -> LearningTask:
     """``task`` with its explicit space replaced by the one its mode declarations define."""
     if task.modes.bias and not task.modes.heads:
         raise BadInputError("not supported: a #bias program without head declarations (a space defined by the "

@@ -23,10 +23,14 @@ __all__ = [
     "LearningTask",
     "LearningResult",
     "DEFAULT_MAX_PENALTY",
+    "DEFAULT_MAX_RULE_LENGTH",
 ]
 
 #: ILASP's default bound on the hypothesis length (``#max_penalty``).
 DEFAULT_MAX_PENALTY = 15
+#: The learner's default longest rule of a mode-declared space, head included (the paper used 6;
+#: the offline pipeline passes its own, workbench.pipeline.cdpi.RULE_LENGTH).
+DEFAULT_MAX_RULE_LENGTH = 5
 #: clingo's weights and their sums are 32-bit signed integers.
 CLINGO_MAX_WEIGHT = 2**31 - 1
 
