@@ -17,8 +17,10 @@ from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from workbench.rules import with_commas
+
 __all__ = ["TaskReport", "Provenance", "portable_path", "theory_text", "write_theory", "next_versioned", "content_hash",
-           "parse_header", "background_definitions", "utc_timestamp"]
+           "parse_header", "background_definitions", "utc_timestamp", "theory_file"]
 
 
 @dataclass(frozen=True)
@@ -77,11 +79,6 @@ def portable_path(path: str | Path) -> str:
     return Path(os.path.relpath(resolved, Path.cwd())).as_posix()
 
 
-def _body_commas(rule: str) -> str:
-    """Rules as the domain writes them: body literals separated by ``, `` (ILASP prints ``; ``)."""
-    return rule.replace("; ", ", ")
-
-
 def utc_timestamp() -> str:
     """The provenance header's creation time."""
     from datetime import datetime, timezone
@@ -93,40 +90,50 @@ def content_hash(rules_text: str) -> str:
     return hashlib.sha256(rules_text.encode("utf-8")).hexdigest()
 
 
+def theory_file(header: Sequence[str], sections: Sequence[tuple[str, Sequence[str]]]) -> str:
+    """A theory file, as both ``wb offline`` and ``wb refine`` write it: the ``header`` lines as ``%``
+    comments, then the sha256 of the rules below, a blank line, and each (comment, rules) section."""
+    lines: list[str] = []
+    for comment, rules in sections:
+        lines.append(f"% {comment}")
+        lines.extend(rules)
+    body = "\n".join(lines) + "\n"
+    top = [f"% {line}" for line in header] + [f"% sha256 of the rules below: {content_hash(body)}"]
+    return "\n".join(top) + "\n\n" + body
+
+
 def theory_text(provenance: Provenance, tasks: Sequence[TaskReport], effects: Sequence[tuple[str, str]],
                 definitions: Sequence[str] = ()) -> str:
-    """The whole file: header, the bias's definitions, one block of preconditions per action, the effects.
+    """The offline theory: provenance header, the bias's definitions, one block of preconditions per
+    action, the effects.
 
-    ``effects`` are (rule, note) pairs; the note (label and score) goes in a comment above it.
+    ``effects`` are (rule, note) pairs; the note (label and score) goes in a comment after it.
     ``definitions`` are the background rules of the biases, which learned rules may use.
     """
-    lines: list[str] = []
+    sections: list[tuple[str, Sequence[str]]] = []
     if definitions:
-        lines.append("% definitions (background of the bias: concepts over one state)")
-        lines.extend(_body_commas(d) for d in definitions)
+        sections.append(("definitions (background of the bias: concepts over one state)",
+                         [with_commas(d) for d in definitions]))
     for task in tasks:
-        lines.append(f"% precondition of {task.kind}: {task.status}, cost {task.cost}")
-        lines.extend(_body_commas(r) for r in task.hypothesis)
-    lines.append("% effects (learned per action and fluent, workbench/pipeline/effect_tasks.py)")
-    for rule, note in effects:
-        lines.append(f"{rule}  % {note}")
-    body = "\n".join(lines) + "\n"
+        sections.append((f"precondition of {task.kind}: {task.status}, cost {task.cost}",
+                         [with_commas(r) for r in task.hypothesis]))
+    sections.append(("effects (learned per action and fluent, workbench/pipeline/effect_tasks.py)",
+                     [f"{rule}  % {note}" for rule, note in effects]))
     header = [
-        "% Learned task knowledge: preconditions, constraints and effects (wb offline).",
-        f"% created: {provenance.created} by asp-task-workbench {provenance.version}",
-        f"% data: {', '.join(portable_path(d) if _is_path(d) else d for d in provenance.data)}",
-        f"% phi: {provenance.phi} (accuracy {provenance.phi_accuracy:.3f} after matching clusters to kinds)"
+        "Learned task knowledge: preconditions, constraints and effects (wb offline).",
+        f"created: {provenance.created} by asp-task-workbench {provenance.version}",
+        f"data: {', '.join(portable_path(d) if _is_path(d) else d for d in provenance.data)}",
+        f"phi: {provenance.phi} (accuracy {provenance.phi_accuracy:.3f} after matching clusters to kinds)"
         + ("; baseline: no exclusions" if provenance.baseline else ""),
-        f"% engine: {provenance.engine}",
-        f"% bias: {', '.join(portable_path(b) for b in provenance.bias)}",
+        f"engine: {provenance.engine}",
+        f"bias: {', '.join(portable_path(b) for b in provenance.bias)}",
     ]
     if provenance.examples:
-        header.append(f"% examples: {provenance.examples}")
+        header.append(f"examples: {provenance.examples}")
     for task in tasks:
-        header.append(f"% task {task.kind}: {task.status}, cost {task.cost} (length {task.length}, penalty "
+        header.append(f"task {task.kind}: {task.status}, cost {task.cost} (length {task.length}, penalty "
                       f"{task.penalty}), {task.seconds:.2f} s, {task.examples} examples, {portable_path(task.task_path)}")
-    header.append(f"% sha256 of the rules below: {content_hash(body)}")
-    return "\n".join(header) + "\n\n" + body
+    return theory_file(header, sections)
 
 
 def _is_path(entry: str) -> bool:
