@@ -36,7 +36,8 @@ def test_definitions_are_kept_apart_written_first_and_carried(tmp_path: Path) ->
     assert knowledge.effects == ["initiated(at(A,ring,C)) :- move(A,ring,C)."]
     text = knowledge.text(["header"])
     lines = text.splitlines()
-    assert lines[2:4] == ["% definitions", "occupied(P) :- placed(ring,C,peg,P)."]
+    assert lines[1].startswith("% sha256 of the rules below: ")
+    assert lines[3:5] == ["% definitions", "occupied(P) :- placed(ring,C,peg,P)."]
     assert lines.index("% definitions") < lines.index("% precondition of release")
     again = tmp_path / "again.lp"
     again.write_text(text, encoding="utf-8")

@@ -29,19 +29,17 @@ from workbench.learner import Example, IncrementalLearner, LearningResult, Learn
 from workbench.pipeline.cdpi import bias_path, read_bias
 from workbench.pipeline.arguments import HEADS
 from workbench.pipeline.effects import fluent_signature, lift
+from workbench.pipeline.theory import theory_file
 from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
+from workbench.rules import with_commas
 from workbench.theory import DEFINITION, load_theory
 
-__all__ = ["Knowledge", "RelearnOutcome", "Learners", "precondition_task", "relearn_label", "update_effects",
+__all__ = ["Knowledge", "Learners", "precondition_task", "relearn_label", "update_effects",
            "MAX_RULE_LENGTH"]
 
 #: Literals per rule, as offline (``wb offline --max-rule-length`` default).
 MAX_RULE_LENGTH = 5
-
-
-def _commas(rule: str) -> str:
-    return rule.replace("; ", ", ")
 
 
 @dataclass
@@ -59,7 +57,7 @@ class Knowledge:
         theory = load_theory([path])
         knowledge = cls({kind: [] for kind in HEADS})
         for rule in theory.rules:
-            text = _commas(rule.text)
+            text = with_commas(rule.text)
             if rule.role == "precondition":
                 knowledge.preconditions.setdefault(label_of(text.split(" :- ", 1)[0].rstrip(".")), []).append(text)
             elif rule.role == "constraint":
@@ -71,19 +69,13 @@ class Knowledge:
         return knowledge
 
     def text(self, header: Sequence[str]) -> str:
-        lines = [f"% {line}" for line in header] + [""]
-        if self.definitions:
-            lines.append("% definitions")
-            lines.extend(self.definitions)
-        for kind in HEADS:
-            lines.append(f"% precondition of {kind}")
-            lines.extend(self.preconditions.get(kind, []))
+        """The theory file, written as the offline theory is (:func:`theory_file`)."""
+        sections: list[tuple[str, Sequence[str]]] = [("definitions", self.definitions)] if self.definitions else []
+        sections.extend((f"precondition of {kind}", self.preconditions.get(kind, [])) for kind in HEADS)
         if self.constraints:
-            lines.append("% constraints")
-            lines.extend(self.constraints)
-        lines.append("% effects")
-        lines.extend(self.effects)
-        return "\n".join(lines) + "\n"
+            sections.append(("constraints", self.constraints))
+        sections.append(("effects", self.effects))
+        return theory_file(header, sections)
 
     def as_dict(self) -> dict[str, object]:
         return {"preconditions": self.preconditions, "constraints": self.constraints, "effects": self.effects,
@@ -97,14 +89,6 @@ class Knowledge:
             raise BadInputError("bad knowledge record in the session log")
         return cls({str(k): list(v) for k, v in pre.items()}, list(payload.get("constraints", [])),  # type: ignore[call-overload]
                    list(payload.get("effects", [])), list(payload.get("definitions", [])))  # type: ignore[call-overload]
-
-
-@dataclass(frozen=True)
-class RelearnOutcome:
-    kind: str
-    result: LearningResult
-    task_text: str
-    examples: int
 
 
 #: One incremental learner per (label, offline task file), kept for a session (see :func:`relearn_label`).
