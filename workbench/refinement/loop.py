@@ -37,6 +37,7 @@ from workbench.pipeline.theory import background_definitions
 from workbench.refinement.relearning import Knowledge, Learners, relearn_label, update_effects
 from workbench.refinement.safety import ForbiddenPairs
 from workbench.refinement.session import Session
+from workbench.rules import with_commas
 from workbench.scenarios import load_scenario
 from workbench.states import check_state
 from workbench.textio import read_text
@@ -154,10 +155,10 @@ class RefinementLoop:
             task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners)
             task_path = self.session.new_file(kind, ".las", write_task(task), under="tasks")
             if result.status == "optimal":
-                self.knowledge.preconditions[kind] = [r.replace("; ", ", ") for r in result.hypothesis]
+                self.knowledge.preconditions[kind] = [with_commas(r) for r in result.hypothesis]
                 # the concepts the task's rules may use (a bias's definitions) go into the theory too
                 for definition in background_definitions([task.background], self.domain.static_signatures):
-                    text = definition.replace("; ", ", ")
+                    text = with_commas(definition)
                     if text not in self.knowledge.definitions:
                         self.knowledge.definitions.append(text)
             calls.append({"kind": kind, "status": result.status, "seconds": result.seconds, "cost": result.cost,
