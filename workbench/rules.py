@@ -1,19 +1,27 @@
 """Rules compared as ASP: equal up to variable renaming and body order.
 
-clingo parses each rule; the canonical form renames variables in order of first appearance, over
-every order of the body, and keeps the smallest text.  Bodies are short (≤ 6 literals), so trying
-every order is cheap and exact.
+clingo parses each rule; the canonical form sorts the body by each literal's shape (its variables
+anonymous), renames variables in order of first appearance over every order of the literals that
+share a shape, and keeps the smallest text.  Exact: rules equal up to renaming and body order have
+the same shapes, hence the same orders to try.  The search runs on the learner's parsed terms
+(workbench.learner.syntax) when they can express the rule, else on clingo's AST (slower).  The
+hypothesis-space generator keeps its own integer key (learner/space.py), in its inner loop.
 """
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable
-from pathlib import Path
+from collections.abc import Callable, Iterable, Sequence
+from typing import TypeVar
 
 from clingo import ast
 
-__all__ = ["canonical_rule", "canonical_rules", "rules_of_file", "with_commas"]
+from workbench.learner.syntax import (Atom, BodyLiteral, Comparison, Rule, SyntaxProblem, Term, parse_rule,
+                                      render_literal, render_rule)
+
+__all__ = ["canonical_rule", "with_commas"]
+
+T = TypeVar("T")
 
 
 class _Renamer(ast.Transformer):
@@ -27,51 +35,79 @@ class _Renamer(ast.Transformer):
         return ast.Variable(variable.location, name)
 
 
+class _Anonymiser(ast.Transformer):
+    def visit_Variable(self, variable: ast.AST) -> ast.AST:  # noqa: N802 - clingo's visitor naming
+        return ast.Variable(variable.location, "_")
+
+
+def _least(groups: list[list[T]], text: Callable[[Sequence[T]], str]) -> str:
+    """The least ``text`` of the body orders that keep the groups in order and permute each group."""
+    return min(text([literal for group in arrangement for literal in group])
+               for arrangement in itertools.product(*(itertools.permutations(g) for g in groups)))
+
+
+def _grouped(literals: Iterable[T], shape: Callable[[T], str]) -> list[list[T]]:
+    shaped = sorted(((shape(literal), literal) for literal in literals), key=lambda pair: pair[0])
+    return [[literal for _, literal in group] for _, group in itertools.groupby(shaped, key=lambda pair: pair[0])]
+
+
 def _canonical(statement: ast.AST) -> str:
-    best: str | None = None
-    body = list(statement.body)
-    orders = itertools.permutations(body) if len(body) <= 6 else [tuple(sorted(body, key=str))]
-    for order in orders:
+    """The canonical text of a rule on clingo's AST (any rule clingo parses)."""
+    anonymise = _Anonymiser()
+
+    def text(order: Sequence[ast.AST]) -> str:
         renamer = _Renamer()
         head = renamer(statement.head)
-        literals = [renamer(literal) for literal in order]
-        text = str(ast.Rule(statement.location, head, literals))
-        if best is None or text < best:
-            best = text
-    return best or str(statement)
+        return str(ast.Rule(statement.location, head, [renamer(literal) for literal in order]))
+
+    return _least(_grouped(statement.body, lambda literal: str(anonymise(literal))), text)
+
+
+def _rename(term: Term, names: dict[str, str] | None) -> Term:
+    """``term`` with variables renamed by first occurrence into ``names`` (None: all become ``_``)."""
+    if term[0] == "v":
+        if term[1] == "_" or names is None:
+            return ("v", "_")
+        return ("v", names.setdefault(term[1], f"V{len(names) + 1}"))
+    if term[0] == "f":
+        return ("f", term[1], tuple(_rename(argument, names) for argument in term[2]))
+    return term
+
+
+def _renamed(literal: BodyLiteral, names: dict[str, str] | None) -> BodyLiteral:
+    if isinstance(literal, Atom):
+        return Atom(literal.negated, _rename(literal.term, names))
+    return Comparison(literal.op, _rename(literal.left, names), _rename(literal.right, names))
+
+
+def _canonical_fast(rule: Rule) -> str:
+    """The same text as :func:`_canonical`, on the learner's parsed terms (no clingo AST walk: ~50x
+    faster, for the rules the learner's syntax reads: atoms, negation, comparisons)."""
+    prefix = "#false " if rule.kind == "constraint" else ""
+
+    def text(order: Sequence[BodyLiteral]) -> str:
+        names: dict[str, str] = {}
+        head = None if rule.head is None else _rename(rule.head, names)
+        return prefix + render_rule(Rule(rule.kind, head, tuple(_renamed(l, names) for l in order)), "; ")
+
+    return _least(_grouped(rule.body, lambda literal: render_literal(_renamed(literal, None))), text)
 
 
 def canonical_rule(text: str) -> str:
-    """The canonical text of one rule (``a(X) :- b(X,Y), not c(Y).``)."""
-    found: list[str] = []
-
-    def visit(statement: ast.AST) -> None:
-        if statement.ast_type == ast.ASTType.Rule:
-            found.append(_canonical(statement))
-
-    ast.parse_string(text if text.rstrip().endswith(".") else text + ".", visit)
+    """The canonical text of one rule (``a(X) :- b(X,Y), not c(Y).``): equal for rules equal up to
+    variable renaming and body order.  clingo parses it; the learner's syntax, when it reads the
+    rule, makes the search fast."""
+    found: list[ast.AST] = []
+    ast.parse_string(text if text.rstrip().endswith(".") else text + ".",
+                     lambda s: found.append(s) if s.ast_type == ast.ASTType.Rule else None)
     if len(found) != 1:
         raise ValueError(f"expected one rule, got {len(found)}: {text!r}")
-    return found[0]
-
-
-def canonical_rules(texts: Iterable[str]) -> set[str]:
-    return {canonical_rule(t) for t in texts}
-
-
-def rules_of_file(path: str | Path) -> list[str]:
-    """The rules of an .lp file as text, in file order (directives and comments left out)."""
-    rules: list[str] = []
-
-    def visit(statement: ast.AST) -> None:
-        if statement.ast_type == ast.ASTType.Rule:
-            rules.append(str(statement))
-
-    from workbench.solving import parse_program
-
-    for statement in parse_program(path):
-        visit(statement)
-    return rules
+    printed = str(found[0])
+    try:
+        rule = parse_rule(printed[len("#false "):] if printed.startswith("#false :-") else printed)
+    except SyntaxProblem:
+        return _canonical(found[0])
+    return _canonical_fast(rule)
 
 
 def with_commas(rule: str) -> str:

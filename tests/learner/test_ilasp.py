@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from tests.learner.helpers import canonical_rule
 from workbench.learner import learn, read_task
 from workbench.learner.ilasp import IlaspError, parse_ilasp_output
+from workbench.rules import canonical_rule
 
 LOGS = {
     "grasp": ("action0(V1) :- not closed_gripper(V1); at(V1,ring,V2).", 3, [[2], [85]], 10.667),

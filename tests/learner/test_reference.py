@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from tests.learner.helpers import canonical_rule
 from workbench.learner import learn, read_task
+from workbench.rules import canonical_rule
 
 EXPECTED = {
     "grasp": (["action0(V1) :- not closed_gripper(V1); at(V1,ring,V2)."], 3, []),

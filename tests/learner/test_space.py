@@ -5,10 +5,10 @@ from __future__ import annotations
 from collections import Counter
 from pathlib import Path
 
-from tests.learner.helpers import canonical_rule
 from workbench.learner import parse_task, read_task
 from workbench.learner.space import space_rules
 from workbench.learner.syntax import Atom, parse_rule
+from workbench.rules import canonical_rule
 
 DATA = Path(__file__).parent / "data"
 
@@ -22,7 +22,9 @@ def test_reference_language_gives_the_reference_space_plus_ten(shared_data: Path
     assert len(mine) == len(ours)  # no two rules equal up to renaming and body order
     assert theirs <= mine
     # the ten extra rules are those whose body has only reachable/3 atoms
-    assert all(all(lit.startswith(("reachable", "not reachable")) for lit in body) for _, _, body in mine - theirs)
+    extra = [parse_rule(text) for text in mine - theirs]
+    assert len(extra) == 10
+    assert all(all(isinstance(lit, Atom) and lit.term[1] == "reachable" for lit in rule.body) for rule in extra)
     assert Counter(r.length for r in ours) == Counter({5: 8870, 4: 1195, 3: 99, 2: 6})
 
 
