@@ -112,13 +112,14 @@ def load_domain(name: str = DEFAULT_DOMAIN) -> Domain:
     return Domain(name, folder, frozenset(fluents), frozenset(actions), frozenset(statics))
 
 
-def state_program(state: Iterable[str], predicate: str = "init") -> str:
-    """Facts ``init(F).`` for a state given as atom text (each atom parsed by clingo)."""
+def state_program(state: Iterable[str], predicate: str | None = "init") -> str:
+    """A state given as atom text (each atom parsed by clingo) as facts ``init(F).``, or ``F.`` with
+    ``predicate=None``: the one writer of states and contexts as ASP facts."""
     lines = []
     for text in state:
         try:
             symbol = clingo.parse_term(text)
         except RuntimeError as error:
             raise BadInputError(f"not an atom: {text!r} ({error})") from None
-        lines.append(f"{predicate}({symbol}).")
-    return "\n".join(lines)
+        lines.append(f"{predicate}({symbol})." if predicate else f"{symbol}.")
+    return " ".join(lines)

@@ -24,7 +24,7 @@ from collections.abc import Collection, Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from workbench.domain import Domain, load_domain
+from workbench.domain import Domain, load_domain, state_program
 from workbench.errors import BadInputError
 from workbench.learner import Example, LearningTask, parse_task
 from workbench.pipeline.arguments import Constants, head_groundings, head_pattern
@@ -50,7 +50,7 @@ def penalty_of(rho: float) -> int:
 
 def context_program(context: Sequence[str]) -> str:
     """The context as ASP facts, one after the other as in the reference tasks."""
-    return " ".join(f"{atom}." for atom in context)
+    return state_program(context, predicate=None)
 
 
 def examples_for(kind: str, tuples: Sequence[ActionContextTuple], constants: Constants,

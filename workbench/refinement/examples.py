@@ -21,7 +21,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from workbench.data.model import action_kind
-from workbench.domain import Domain, load_domain
+from workbench.domain import Domain, load_domain, state_program
 from workbench.errors import BadInputError
 from workbench.learner import Example
 from workbench.pipeline.arguments import HEADS, Constants, head_groundings
@@ -60,7 +60,7 @@ def domain_groundings(kind: str, domain: Domain | None = None) -> list[str]:
 
 def context_text(state: Iterable[str], extra: Iterable[str] = ()) -> str:
     """A context program: the fluents (and any extra atoms) as facts, sorted."""
-    return " ".join(f"{atom}." for atom in sorted(set(state) | set(extra)))
+    return state_program(sorted(set(state) | set(extra)), predicate=None)
 
 
 def approved_example(example_id: str, state: Sequence[str], action: str) -> Example:

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 
 import clingo
 
-from workbench.domain import Domain, load_domain
+from workbench.domain import Domain, load_domain, state_program
 from workbench.solving import Solver
 
 __all__ = ["rules_allowing"]
@@ -17,7 +17,7 @@ def rules_allowing(rules: Sequence[str], state: Sequence[str], action: str,
     """The precondition rules (one-state text) whose body holds in ``state`` for ``action``."""
     domain = domain or load_domain()
     target = clingo.parse_term(action)
-    facts = " ".join(f"{atom}." for atom in state)
+    facts = state_program(state, predicate=None)
     allowing = []
     for rule in rules:
         solver = Solver(["1"])
