@@ -86,6 +86,7 @@ def _base_solver(domain: Domain, theory: Theory, state: Iterable[str], encodings
     solver.load(domain.signature_file)
     solver.load(domain.inertia_file)
     solver.load(asp_path("planning", "transition.lp"))
+    solver.load(asp_path("planning", "forbidden.lp"))  # a refinement session's forbidden pairs, if given
     for encoding in encodings:
         solver.load(asp_path("planning", encoding))
     solver.add(state_program(state), origin="<state>")

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import clingo
 import pytest
 
 from workbench.errors import NoResultError
@@ -14,7 +15,10 @@ from workbench.refinement import loop as loop_module
 from workbench.refinement.experts import OracleExpert, ScriptedExpert
 from workbench.refinement.loop import SafetyError
 from workbench.refinement.safety import ForbiddenPairs
+from workbench.resources import asp_path
 from workbench.scenarios import load_scenario
+from workbench.solving import Solver
+from workbench.theory import load_theory
 
 PERMISSIVE = "move(V1,ring,V2) :- reachable(V1,ring,V2)."
 
@@ -24,6 +28,35 @@ def _permissive_theory(tmp_path: Path) -> Path:
     path = tmp_path / "permissive.lp"
     path.write_text(PERMISSIVE + "\ninitiated(at(V1,ring,V2)) :- move(V1,ring,V2).\n", encoding="utf-8")
     return path
+
+
+def _blocked(pairs: ForbiddenPairs, state: tuple[str, ...], folder: Path) -> list[list[str]]:
+    """Answer sets of asp/planning/forbidden.lp with the pairs' file, one step from ``state``: the
+    blocked/2 atoms."""
+    path = folder / "forbidden.lp"
+    path.write_text(pairs.program(), encoding="utf-8")
+    theory = load_theory([path])
+    solver = Solver(["0"])
+    solver.load(asp_path("planning", "forbidden.lp"))
+    solver.add(" ".join(f"holds({f},0)." for f in state))
+    solver.add_statements(theory.timed_statements())
+    solver.ground([("base", []), ("step", [clingo.Number(1)])])
+    models: list[list[str]] = []
+    solver.solve(on_model=lambda m: models.append(sorted(str(s) for s in m.symbols(atoms=True)
+                                                         if s.match("blocked", 2))))
+    return sorted(models)
+
+
+def test_the_generic_rule_blocks_exactly_the_action_in_exactly_the_context(tmp_path: Path) -> None:
+    state = load_scenario("1").state
+    pairs = ForbiddenPairs()
+    pairs.add(state, "move(psm1,ring,red)")
+    pairs.add(tuple(sorted(set(state) | {"closed_gripper(psm2)"})), "release(psm2)")
+    assert _blocked(pairs, state, tmp_path) == [["blocked(move(psm1,ring,red),1)"]]
+    assert _blocked(pairs, tuple(sorted(set(state) | {"closed_gripper(psm2)"})), tmp_path) == [
+        ["blocked(release(psm2),1)"]]
+    assert _blocked(pairs, state[1:], tmp_path) == [[]]  # one fluent of the context missing
+    assert _blocked(pairs, tuple(sorted(set(state) | {"closed_gripper(psm1)"})), tmp_path) == [[]]  # one more
 
 
 def test_constraints_block_the_pair_in_exactly_its_context(tmp_path: Path) -> None:

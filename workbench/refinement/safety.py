@@ -1,32 +1,26 @@
 """Safety: a forbidden (context, action) pair is never executed nor proposed again in that context.
 
-The pairs are kept by the session and given to the planner as hard constraints, one ground
-constraint per pair over the FULL context — every fluent true in it positively, every other fluent
-of the domain negatively — so the constraint fires in exactly that state, whatever the relearned
-preconditions say::
+The pairs are kept by the session and given to the planner as facts, one ``forbidden_pair(N, A)``
+and the FULL context as ``forbidden_context(N, F)`` (every fluent true in it)::
 
-    :- move(psm1,peg,white1), at(psm1,ring,red), ..., not at(psm1,center), ...
+    forbidden_pair(1,move(psm1,peg,white1)).
+    forbidden_context(1,at(psm1,ring,red)). forbidden_context(1,closed_gripper(psm1)). ...
 
-The file is an ordinary one-state theory (constraints with exactly one action), loaded beside the
-learned theory. The loop also checks every action against the pairs before it is executed.
+One generic rule, ``asp/planning/forbidden.lp`` (loaded by the planner with every theory), blocks A
+in exactly the state that equals the context, whatever the relearned preconditions say.  The file
+is an ordinary one-state theory (its facts are definitions), loaded beside the learned theory.  The
+loop also checks every action against the pairs before it is executed.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
 
+import clingo
+
 from workbench.domain import Domain, load_domain
 
-__all__ = ["ForbiddenPairs", "constraint_text"]
-
-
-def constraint_text(state: Iterable[str], action: str, domain: Domain | None = None) -> str:
-    """The ground constraint forbidding ``action`` in exactly the context ``state``."""
-    domain = domain or load_domain()
-    true = set(state)
-    fluents = sorted(str(f) for f in domain.fluents)
-    body = [action] + [f for f in fluents if f in true] + [f"not {f}" for f in fluents if f not in true]
-    return ":- " + ", ".join(body) + "."
+__all__ = ["ForbiddenPairs"]
 
 
 class ForbiddenPairs:
@@ -51,8 +45,14 @@ class ForbiddenPairs:
         return len(self._pairs)
 
     def program(self, domain: Domain | None = None) -> str:
-        """The constraints as a theory file's text."""
-        lines = ["% Forbidden (context, action) pairs of a refinement session: hard constraints."]
-        for state, action in self._pairs:
-            lines.append(constraint_text(state, action, domain))
+        """The pairs as a theory file's text: for each, the action and the context's fluents of the
+        domain, as facts for asp/planning/forbidden.lp."""
+        domain = domain or load_domain()
+        lines = ["% Forbidden (context, action) pairs of a refinement session: facts for the hard",
+                 "% constraint of asp/planning/forbidden.lp."]
+        for number, (state, action) in enumerate(self._pairs, 1):
+            key = clingo.Number(number)
+            lines.append(f"{clingo.Function('forbidden_pair', [key, clingo.parse_term(action)])}.")
+            fluents = sorted(s for s in (clingo.parse_term(a) for a in state) if domain.is_fluent(s))
+            lines.append(" ".join(f"{clingo.Function('forbidden_context', [key, f])}." for f in fluents))
         return "\n".join(lines) + "\n"
