@@ -11,7 +11,7 @@ from pathlib import Path
 
 from workbench.errors import BadInputError
 
-__all__ = ["asp_root", "asp_path", "asp_files"]
+__all__ = ["asp_root", "asp_path"]
 
 
 def asp_root() -> Path:
@@ -25,9 +25,3 @@ def asp_path(*parts: str) -> Path:
     if not path.exists():
         raise BadInputError(f"shipped resource {'/'.join(parts)} is missing from the installation")
     return path
-
-
-def asp_files(*parts: str, pattern: str = "*.lp") -> list[Path]:
-    """The resources in a shipped folder matching ``pattern``, sorted by name for determinism."""
-    folder = asp_path(*parts)
-    return sorted(p for p in folder.glob(pattern) if p.is_file())

@@ -14,7 +14,7 @@ import numpy as np
 
 from workbench.data.model import ARMS, SegmentView
 
-__all__ = ["arm_encoding", "semantic_matrix", "hamming_distances", "kinematic_matrix",
+__all__ = ["arm_encoding", "semantic_matrix", "hamming_distances",
            "euclidean_distances", "block_signature", "acting_arms", "is_two_arm", "is_empty",
            "jaw_signature", "SEMANTIC_WEIGHTS"]
 
@@ -113,14 +113,6 @@ def acting_arms(views: Sequence[SegmentView]) -> tuple[tuple[str, ...], ...]:
         signature = block_signature(view.coeffs[:BLOCK])[:SIGNALS - 1]
         result.append((min(ARMS, key=lambda arm: float(np.linalg.norm(signature - centres[arm]))),))
     return tuple(result)
-
-
-def kinematic_matrix(views: Sequence[SegmentView], blocks: int = 2) -> np.ndarray:
-    """The coefficients (first ``blocks`` arm blocks), z-scored per column so no signal dominates."""
-    data = np.array([v.coeffs[: BLOCK * blocks] for v in views], dtype=float)
-    mean = data.mean(axis=0)
-    std = data.std(axis=0)
-    return (data - mean) / np.where(std > 1e-12, std, 1.0)
 
 
 def euclidean_distances(features: np.ndarray) -> np.ndarray:

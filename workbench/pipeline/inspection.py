@@ -24,7 +24,7 @@ from workbench.textio import read_text
 if TYPE_CHECKING:
     import clingo
 
-__all__ = ["ExampleRow", "example_rows", "task_files", "TheoryRule", "read_theory", "rule_length",
+__all__ = ["ExampleRow", "example_rows", "task_files", "TheoryRule", "read_theory",
            "covers", "coverage", "Coverage", "matches", "rule_examples"]
 
 
@@ -90,24 +90,6 @@ class TheoryRule:
     covers: int | None = None
     violates: int | None = None
     examples: int | None = None
-
-
-def rule_length(rule: str) -> int:
-    """Literals in the rule, head included (ILASP's length), counted on clingo's parse."""
-    from clingo import ast
-
-    lengths: list[int] = []
-
-    def visit(statement: ast.AST) -> None:
-        if statement.ast_type == ast.ASTType.Rule:
-            headless = statement.head.ast_type == ast.ASTType.Literal and \
-                statement.head.atom.ast_type == ast.ASTType.BooleanConstant
-            lengths.append(len(statement.body) + (0 if headless else 1))
-
-    ast.parse_string(rule, visit)
-    if len(lengths) != 1:
-        raise BadInputError(f"expected one rule, got {len(lengths)}", None, rule)
-    return lengths[0]
 
 
 def _split_top(text: str) -> list[str]:
