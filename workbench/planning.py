@@ -328,16 +328,14 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         return _Exploration(0, None)
     try:
         initial = frozenset(str(clingo.parse_term(f)) for f in state)
-        control = clingo.Control(["--warn=none"])
-        control.load(str(domain.signature_file))
-        control.load(str(asp_path("planning", "explore.lp")))
-        with ast.ProgramBuilder(control) as builder:
-            for statement in _layer_program(domain, theory):
-                builder.add(statement)
-        control.ground([("base", [])])
+        solver = Solver(["--warn=none"])
+        solver.load(domain.signature_file)
+        solver.load(asp_path("planning", "explore.lp"))
+        solver.add_statements(_layer_program(domain, theory))
+        solver.ground([("base", [])])
         output = _Output()
-        control.register_observer(output)
-    except RuntimeError:
+        solver.control.register_observer(output)
+    except (RuntimeError, WorkbenchError):
         return _Exploration(0, None)
     parent: dict[frozenset[str], tuple[frozenset[str], str] | None] = {initial: None}
     layer = [initial]
@@ -351,9 +349,9 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         output.atoms.clear()
         name = f"layer_{depth}"
         try:
-            control.add(name, [], "\n".join(facts))
-            control.ground([(name, []), ("explore", [clingo.Number(depth)])])
-        except RuntimeError:
+            solver.add("\n".join(facts), name, origin="<explore>")
+            solver.ground([(name, []), ("explore", [clingo.Number(depth)])])
+        except WorkbenchError:
             return _Exploration(depth, None)
         if output.undetermined:
             return _Exploration(depth, None)
