@@ -1,7 +1,10 @@
-"""clorm typed predicates for every atom of the peg-transfer signature.
+"""clorm typed predicates for every fluent and action of the peg-transfer signature.
 
-They mirror ``asp/domain/peg_transfer/signature.lp`` (a test keeps the two in step) and give Python
-code typed access to states and plans: ``FactBase`` queries instead of string matching.
+They mirror ``asp/domain/peg_transfer/signature.lp``: tests/domain/test_signature.py checks that
+every fluent and action unifies with exactly one of them and that each is used.  The pipeline does
+not read atoms through them: it reads clingo symbols by signature (``Symbol.match``), and the
+domain's own fluents and actions come from :func:`workbench.domain.load_domain`.
+:func:`state_facts` gives a state as a typed ``FactBase`` for code that wants field access.
 """
 
 from __future__ import annotations
