@@ -1,10 +1,10 @@
 """clorm typed predicates for every fluent and action of the peg-transfer signature.
 
 They mirror ``asp/domain/peg_transfer/signature.lp``: tests/domain/test_signature.py checks that
-every fluent and action unifies with exactly one of them and that each is used.  The pipeline does
-not read atoms through them: it reads clingo symbols by signature (``Symbol.match``), and the
-domain's own fluents and actions come from :func:`workbench.domain.load_domain`.
-:func:`state_facts` gives a state as a typed ``FactBase`` for code that wants field access.
+every fluent and action unifies with exactly one of them and that each is used.  No pipeline code
+uses them: states, plans and examples are handled as atom text and clingo symbols, and the domain's
+fluents and actions come from :func:`workbench.domain.load_domain`.  :func:`state_facts` gives a
+state as a typed ``FactBase``.
 """
 
 from __future__ import annotations
