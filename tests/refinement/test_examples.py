@@ -55,7 +55,7 @@ def test_forbidden_action_gives_neg_then_alternative_then_relearns(truth_file, r
     task = (folder / "tasks" / "move_ring-001.las").read_text()
     assert "#neg(on1, {move(psm1,ring,red)}, {}" in task and "#pos(on2@100, {move(psm2,ring,green)}" in task
     assert (folder / "theory-002.lp").is_file() and result.final_theory == folder / "theory-002.lp"
-    assert "move(psm1,ring,red), " in (folder / "forbidden-001.lp").read_text()
+    assert "forbidden_pair(1,move(psm1,ring,red))." in (folder / "forbidden-001.lp").read_text()
     log = [json.loads(line) for line in (folder / "log.jsonl").read_text().splitlines()]
     assert [(e["type"], e.get("question"), e.get("answer")) for e in log[:2]] == [
         ("answer", "review", False), ("answer", "alternative", "move(psm2,ring,green)")]
