@@ -25,7 +25,7 @@ from workbench.errors import BadInputError, Position
 from workbench.evaluation import (ACTION_HEADS, FLUENT_HEADS, PAPER_FLUENTS, Evaluation, TruthOn, evaluate,
                                   evaluate_with_truth_constraints, truth_on_random)
 from workbench.pipeline.theory import portable_path
-from workbench.pipeline.truth_labelled import TRUTH_CONTEXTS, TRUTH_SEED
+from workbench.experiments.truth_labelled import TRUTH_CONTEXTS, TRUTH_SEED
 from workbench.planning import ground_truth
 from workbench.reference import PAPER_THEORIES, Published, paper_theory, published
 from workbench.theory import load_theory
@@ -146,7 +146,7 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
     complete examples.  ``max_rule_length`` defaults to the offline pipeline's own default.
     """
     from workbench.pipeline.offline import OfflineResult, run_offline
-    from workbench.pipeline.truth_labelled import run_truth_labelled
+    from workbench.experiments.truth_labelled import run_truth_labelled
 
     if max_rule_length is None:
         max_rule_length = int(inspect.signature(run_offline).parameters["max_rule_length"].default)

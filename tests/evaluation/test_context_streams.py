@@ -25,7 +25,7 @@ def test_training_and_evaluation_streams_are_disjoint_for_equal_and_different_se
 def test_truth_labelled_training_contexts_never_meet_the_evaluation_with_the_same_seed(seed: int) -> None:
     # wb report offline --seed N evaluates on random_contexts(1000, N); the truth-labelled row learns
     # from training_contexts(150, TRUTH_SEED = 1): before the fix, --seed 1 scored it on its own data.
-    from workbench.pipeline.truth_labelled import TRUTH_SEED, training_contexts
+    from workbench.experiments.truth_labelled import TRUTH_SEED, training_contexts
 
     training = training_contexts(150, TRUTH_SEED)
     assert len(training) == 150

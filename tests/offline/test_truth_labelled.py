@@ -9,7 +9,7 @@ from workbench.domain import load_domain
 from workbench.evaluation import batch_feasible, random_contexts
 from workbench.learner import learn, parse_task
 from workbench.pipeline.arguments import head_groundings
-from workbench.pipeline.truth_labelled import domain_constants, truth_tasks, truth_tuples
+from workbench.experiments.truth_labelled import domain_constants, truth_tasks, truth_tuples
 from workbench.planning import ground_truth, successor
 from workbench.theory import DEFINITION, load_theory
 

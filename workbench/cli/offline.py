@@ -73,7 +73,7 @@ def offline_command(
 
     from workbench.errors import BadInputError
     from workbench.pipeline.offline import DEFAULT_OUT, run_offline
-    from workbench.pipeline.truth_labelled import run_truth_labelled
+    from workbench.experiments.truth_labelled import run_truth_labelled
 
     if truth_contexts is not None and (data or baseline or phi != Phi.sem or others != Others.group
                                       or sim_executions):

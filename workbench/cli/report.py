@@ -38,7 +38,7 @@ def offline_report_command(
                                              help="Teleoperation-like noise of the simulated executions.")] = 0.5,
     truth_contexts: Annotated[Optional[int], typer.Option(
         "--truth-contexts", min=0, help="Also learn from this many random contexts labelled by the ground truth "
-        "(0: skip; default: workbench.pipeline.truth_labelled.TRUTH_CONTEXTS).")] = None,
+        "(0: skip; default: workbench.experiments.truth_labelled.TRUTH_CONTEXTS).")] = None,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
@@ -53,7 +53,7 @@ def offline_report_command(
     from workbench.reporting import (MARKER, check_sections, offline_report, offline_sections, record_simulated,
                                      render_offline, write_offline_figures)
 
-    from workbench.pipeline.truth_labelled import TRUTH_CONTEXTS
+    from workbench.experiments.truth_labelled import TRUTH_CONTEXTS
 
     explicit_truth = truth_contexts is not None
     truth_contexts = TRUTH_CONTEXTS if truth_contexts is None else truth_contexts
