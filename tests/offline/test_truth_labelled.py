@@ -7,7 +7,7 @@ from pathlib import Path
 from workbench.domain import load_domain
 from workbench.evaluation import batch_feasible, random_contexts
 from workbench.learner import learn, parse_task
-from workbench.pipeline.truth_labelled import truth_tasks, truth_tuples
+from workbench.experiments.truth_labelled import truth_tasks, truth_tuples
 from workbench.planning import ground_truth, successor
 from workbench.theory import DEFINITION, load_theory
 

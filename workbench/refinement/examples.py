@@ -20,7 +20,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from workbench.domain import Domain, load_domain
+from workbench.domain import Domain, load_domain, state_program
 from workbench.errors import BadInputError
 from workbench.learner import Example
 
@@ -43,7 +43,7 @@ def label_of(action: str, domain: Domain | None = None) -> str:
 
 def context_text(state: Iterable[str], extra: Iterable[str] = ()) -> str:
     """A context program: the fluents (and any extra atoms) as facts, sorted."""
-    return " ".join(f"{atom}." for atom in sorted(set(state) | set(extra)))
+    return state_program(sorted(set(state) | set(extra)), predicate=None)
 
 
 def approved_example(example_id: str, state: Sequence[str], action: str) -> Example:

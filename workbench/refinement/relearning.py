@@ -30,12 +30,14 @@ from workbench.learner import Example, IncrementalLearner, LearningResult, Learn
 from workbench.pipeline.cdpi import bias_path, read_bias
 from workbench.domain import load_domain
 from workbench.pipeline.effects import fluent_signature, lift
+from workbench.pipeline.theory import theory_file
 from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
+from workbench.rules import with_commas
 from workbench.textio import read_text
 from workbench.theory import DEFINITION, load_theory
 
-__all__ = ["Knowledge", "RelearnOutcome", "Learners", "precondition_task", "relearn_label", "update_effects",
+__all__ = ["Knowledge", "Learners", "precondition_task", "relearn_label", "update_effects",
            "MAX_RULE_LENGTH", "run_rule_length"]
 
 #: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
@@ -60,10 +62,6 @@ def run_rule_length(offline_run: Path | None) -> int:
     return value
 
 
-def _commas(rule: str) -> str:
-    return rule.replace("; ", ", ")
-
-
 @dataclass
 class Knowledge:
     """A theory as the loop edits it: precondition rules per label, other constraints, effects, and
@@ -79,7 +77,7 @@ class Knowledge:
         theory = load_theory([path])
         knowledge = cls({kind: [] for kind in load_domain().kind_names})
         for rule in theory.rules:
-            text = _commas(rule.text)
+            text = with_commas(rule.text)
             if rule.role == "precondition":
                 knowledge.preconditions.setdefault(label_of(text.split(" :- ", 1)[0].rstrip(".")), []).append(text)
             elif rule.role == "constraint":
@@ -91,19 +89,13 @@ class Knowledge:
         return knowledge
 
     def text(self, header: Sequence[str]) -> str:
-        lines = [f"% {line}" for line in header] + [""]
-        if self.definitions:
-            lines.append("% definitions")
-            lines.extend(self.definitions)
-        for kind in load_domain().kind_names:
-            lines.append(f"% precondition of {kind}")
-            lines.extend(self.preconditions.get(kind, []))
+        """The theory file, written as the offline theory is (:func:`theory_file`)."""
+        sections: list[tuple[str, Sequence[str]]] = [("definitions", self.definitions)] if self.definitions else []
+        sections.extend((f"precondition of {kind}", self.preconditions.get(kind, [])) for kind in load_domain().kind_names)
         if self.constraints:
-            lines.append("% constraints")
-            lines.extend(self.constraints)
-        lines.append("% effects")
-        lines.extend(self.effects)
-        return "\n".join(lines) + "\n"
+            sections.append(("constraints", self.constraints))
+        sections.append(("effects", self.effects))
+        return theory_file(header, sections)
 
     def as_dict(self) -> dict[str, object]:
         return {"preconditions": self.preconditions, "constraints": self.constraints, "effects": self.effects,
@@ -117,14 +109,6 @@ class Knowledge:
             raise BadInputError("bad knowledge record in the session log")
         return cls({str(k): list(v) for k, v in pre.items()}, list(payload.get("constraints", [])),  # type: ignore[call-overload]
                    list(payload.get("effects", [])), list(payload.get("definitions", [])))  # type: ignore[call-overload]
-
-
-@dataclass(frozen=True)
-class RelearnOutcome:
-    kind: str
-    result: LearningResult
-    task_text: str
-    examples: int
 
 
 #: One incremental learner per (label, offline task file), kept for a session (see :func:`relearn_label`).
