@@ -48,8 +48,8 @@ def _register() -> None:
     One module per group (``workbench/cli/<group>.py``) defines its commands (and its sub-app,
     e.g. ``sim_app``); this function mounts them, so there is no import cycle and one style.
     """
-    from workbench.cli import (bench, common, data, evaluate, learn, offline, plan, refine, reliability, report,
-                               session, sim, studio)
+    from workbench.cli import (bench, common, data, domain, evaluate, learn, offline, plan, refine, reliability,
+                               report, session, sim, studio)
 
     lists = common.LIST_SETTINGS  # commands with a space-separated list option
     offline.register(app, bench.bench_app)
@@ -68,6 +68,7 @@ def _register() -> None:
     app.add_typer(report.report_app, name="report")
     app.add_typer(sim.sim_app, name="sim")
     app.add_typer(session.session_app, name="session")
+    app.add_typer(domain.domain_app, name="domain")
 
 
 _register()

@@ -1,0 +1,3 @@
+% Head of the precondition task of move_spot (blocks); the body language is body.las,
+% the concepts it may use are definitions.lp (both read with this file by wb offline).
+#modeh(move(var(arm),spot,var(spot))).

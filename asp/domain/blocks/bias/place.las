@@ -1,0 +1,3 @@
+% Head of the precondition task of place (blocks); the body language is body.las,
+% the concepts it may use are definitions.lp (both read with this file by wb offline).
+#modeh(place(var(arm),block,var(block))).

@@ -1,0 +1,2 @@
+% Head of the precondition task of press.
+#modeh(press(var(hand),switch,var(switch))).
