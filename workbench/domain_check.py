@@ -683,8 +683,8 @@ def check_domain(name_or_dir: str | Path) -> DomainReport:
     read = _read_toml(toml_path, out) if toml_path.is_file() else None
     data, text = read if read is not None else ({}, "")
     table = data.get("domain")
-    name = table.get("name") if isinstance(table, dict) else None
-    report = DomainReport(folder, name if isinstance(name, str) and name else folder.name)
+    declared = table.get("name") if isinstance(table, dict) else None
+    report = DomainReport(folder, declared if isinstance(declared, str) and declared else folder.name)
     if not (folder / "signature.lp").is_file():
         report.problems = out.problems
         return report
