@@ -425,8 +425,8 @@ def legal_state_problem(state: Iterable[str], domain: Domain, valid_state: Path)
             f"legal state differs by {' '.join(changes)}")
 
 
-def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector) -> dict[str, Plan]:
-    """Check each scenario; the plans found, by scenario name."""
+def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector, planning: bool) -> dict[str, Plan]:
+    """Check each scenario (planning from it only when the ground truth is sound); the plans found."""
     from workbench.planning import plan
     from workbench.states import read_state
 
@@ -444,6 +444,8 @@ def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector) -> dict
             named = re.search(r"[-+]?(\S+\(.*?\))", problem.split("differs by")[-1])
             line = lines.get(named.group(1), 1) if named else 1
             out.add(path, line, problem)
+            continue
+        if not planning:
             continue
         try:
             plans[path.stem] = plan(state, domain=domain, max_steps=CHECK_MAX_STEPS)
@@ -702,11 +704,10 @@ def check_domain(name_or_dir: str | Path) -> DomainReport:
     report.checked["bias_kinds"] = _check_bias(domain, kinds, files.bias, out)
     if files.valid_state.is_file():
         report.checked["generated_states"] = _check_generator(domain, files, out)
-        if theory_ok:
-            plans = _check_scenarios(domain, files.valid_state, out)
-            report.checked["scenarios"] = len(list(domain.scenario_folder.glob("*.lp")))
-            report.checked["planned_scenarios"] = len(plans)
-            _check_segments(domain, kinds, plans, out)
+        plans = _check_scenarios(domain, files.valid_state, out, planning=theory_ok)
+        report.checked["scenarios"] = len(list(domain.scenario_folder.glob("*.lp")))
+        report.checked["planned_scenarios"] = len(plans)
+        _check_segments(domain, kinds, plans, out)
     report.problems = out.problems
     return report
 
