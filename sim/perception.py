@@ -19,7 +19,8 @@ import numpy as np
 from sim.camera import Frame, back_project
 from sim.geometry import BOARD_RGB, PEG_RGB, PEGS, RING_COLORS, RING_RGB, TOOL_RGB, TUBE_RADIUS
 
-__all__ = ["Percept", "perceive", "classify", "CLASSES", "MIN_RING_PIXELS", "MIN_PEG_PIXELS"]
+__all__ = ["Percept", "perceive", "classify", "shaded_classes", "lookup_table", "CLASSES", "MIN_RING_PIXELS",
+           "MIN_PEG_PIXELS"]
 
 CLASSES: tuple[str, ...] = (
     *(f"ring:{c}" for c in RING_COLORS),
@@ -27,7 +28,8 @@ CLASSES: tuple[str, ...] = (
     "board",
     "tool",
 )
-_ALBEDO = np.array([*(RING_RGB[c] for c in RING_COLORS), *PEG_RGB.values(), BOARD_RGB, TOOL_RGB])
+_PALETTE: tuple[tuple[float, float, float], ...] = (*(RING_RGB[c] for c in RING_COLORS), *PEG_RGB.values(),
+                                                     BOARD_RGB, TOOL_RGB)
 SHADE = (0.45, 1.1)  # ambient 0.6 + diffuse 0.4 gives 0.6..1.0; leave a margin
 TOLERANCE = 0.06  # colour residual after the best shading factor (rgb in 0..1)
 MIN_RING_PIXELS = 25
@@ -44,9 +46,10 @@ class Percept:
     unseen: frozenset[str] = frozenset()
 
 
-def _classify_colors(pixels: np.ndarray) -> np.ndarray:
-    """Class index per colour (N, 3) in 0..1: the albedo of which it is the best shaded copy."""
-    albedo = _ALBEDO.astype(np.float32)
+def shaded_classes(pixels: np.ndarray, albedo: np.ndarray) -> np.ndarray:
+    """Class index per colour (N, 3) in 0..1: the row of ``albedo`` (K, 3) of which it is the best
+    shaded copy, -1 for none (any scene's palette: the peg-transfer one here, a domain scene's own)."""
+    albedo = albedo.astype(np.float32)
     norms = np.sum(albedo * albedo, axis=1)
     shade = pixels @ albedo.T / norms  # (N, K) best factor per class
     residual = np.sqrt(np.maximum(np.sum(pixels * pixels, axis=1)[:, None] - shade**2 * norms[None, :], 0.0))
@@ -55,18 +58,19 @@ def _classify_colors(pixels: np.ndarray) -> np.ndarray:
     return np.where(residual[np.arange(len(best)), best] < TOLERANCE, best, -1).astype(np.int8)
 
 
-@functools.lru_cache(maxsize=1)
-def _lookup_table() -> np.ndarray:
+@functools.lru_cache(maxsize=4)
+def lookup_table(albedo: tuple[tuple[float, float, float], ...]) -> np.ndarray:
     """The classification of every colour quantised to 6 bits per channel, computed once (~0.1 s)."""
     levels = (np.arange(64, dtype=np.float32) * 4 + 1.5) / 255.0
     grid = np.stack(np.meshgrid(levels, levels, levels, indexing="ij"), axis=-1).reshape(-1, 3)
-    return _classify_colors(grid).reshape(64, 64, 64)
+    return shaded_classes(grid, np.array(albedo)).reshape(64, 64, 64)
 
 
-def classify(rgb: np.ndarray) -> np.ndarray:
-    """Per-pixel class index into :data:`CLASSES` (-1 for unrecognised colours), shape (H, W)."""
+def classify(rgb: np.ndarray, albedo: tuple[tuple[float, float, float], ...] | None = None) -> np.ndarray:
+    """Per-pixel class index into :data:`CLASSES` (or into ``albedo``'s rows), -1 for unrecognised
+    colours, shape (H, W)."""
     q = rgb >> 2
-    return _lookup_table()[q[..., 0], q[..., 1], q[..., 2]]
+    return lookup_table(_PALETTE if albedo is None else albedo)[q[..., 0], q[..., 1], q[..., 2]]
 
 
 def _circle_centre(xy: np.ndarray) -> np.ndarray:

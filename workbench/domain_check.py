@@ -300,6 +300,22 @@ def _matches(kind: _Kind, action: clingo.Symbol) -> bool:
     return True
 
 
+def _check_extras(path: Path, data: dict[str, Any], text: str, agent: str, domain: Domain, out: _Collector) -> None:
+    """The optional tables: [recordings] agents of the agent sort, [sim] a scene file that exists."""
+    recordings = data.get("recordings")
+    if recordings is not None:
+        agents = recordings.get("agents") if isinstance(recordings, dict) else None
+        members = {str(s.arguments[0]) for s in domain.statics if s.match(agent, 1)}
+        if not isinstance(agents, list) or not agents or not all(isinstance(a, str) and a in members for a in agents):
+            out.add(path, _line_of(text, r"^\s*\[recordings\]"), f"[recordings] agents must list agents of the sort "
+                                                                  f"{agent!r} ({', '.join(sorted(members))})")
+    sim = data.get("sim")
+    if sim is not None:
+        scene = sim.get("scene") if isinstance(sim, dict) else None
+        if not isinstance(scene, str) or not (domain.folder / scene).is_file():
+            out.add(path, _line_of(text, r"^\s*\[sim\]"), "[sim] scene must name the scene file of the domain folder")
+
+
 def _check_kinds(path: Path, text: str, kinds: Sequence[_Kind], domain: Domain, out: _Collector) -> None:
     for kind in kinds:
         instances = _instances(kind, domain)
@@ -696,8 +712,9 @@ def check_domain(name_or_dir: str | Path) -> DomainReport:
         return report
     kinds: list[_Kind] = []
     if read is not None:
-        _agent, kinds = _read_kinds(toml_path, data, text, out)
+        agent, kinds = _read_kinds(toml_path, data, text, out)
         _check_kinds(toml_path, text, kinds, domain, out)
+        _check_extras(toml_path, data, text, agent, domain, out)
     _check_theory(domain, out)
     theory_ok = not out.problems
     report.checked["kinds"] = len(kinds)
