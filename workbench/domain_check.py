@@ -27,6 +27,7 @@ from clingo import ast
 
 from workbench.domain import Domain
 from workbench.planning import Plan
+from workbench.theory import Theory
 from workbench.errors import BadInputError, NoResultError, Position, WorkbenchError
 from workbench.resources import asp_path, asp_root
 from workbench.solving import Solver, parse_program
@@ -355,6 +356,7 @@ def _check_theory(domain: Domain, out: _Collector) -> None:
             theory = load_theory(files, domain)
             theory.timed_statements()  # an unknown predicate is an error here, at its file and line
             check_theory(theory)
+            _unused_definitions(theory, out)
 
         out.guard(files[0], load)
     statements = out.guard(domain.goal_file, lambda: parse_program(domain.goal_file))
@@ -381,6 +383,30 @@ def _check_theory(domain: Domain, out: _Collector) -> None:
             for literal in statement.body:
                 _atoms(literal, visit)
     out.guard(domain.goal_file, lambda: compile_goal(domain))
+
+
+def _unused_definitions(theory: Theory, out: _Collector) -> None:
+    """A ground-truth rule whose head is no action, effect or fluent is read as a new concept; one
+    that no rule uses is almost always a misspelt action (``mvoe(A,block,B) :- ...``)."""
+    from workbench.theory import DEFINITION
+
+    used: set[tuple[str, int]] = set()
+
+    def note(atom: ast.AST) -> None:
+        term = atom.symbol
+        if term.ast_type == ast.ASTType.Function:
+            used.add((term.name, len(term.arguments)))
+        elif term.ast_type == ast.ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:
+            used.add((term.symbol.name, len(term.symbol.arguments)))
+
+    for rule in theory.rules:
+        for literal in rule.statement.body:
+            _atoms(literal, note)
+    for rule in theory.rules:
+        name, _, arity = rule.head.rpartition("/")
+        if rule.role == DEFINITION and (name, int(arity)) not in used:
+            out.add(rule.position.path or "", rule.position.line,
+                    f"{rule.head} is neither an action, initiated/terminated of a fluent, nor a concept any rule uses")
 
 
 def _atoms(node: ast.AST, visit: Callable[[ast.AST], None]) -> None:

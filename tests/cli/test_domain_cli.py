@@ -90,6 +90,16 @@ def test_a_ground_truth_using_an_unknown_predicate(tmp_path: Path) -> None:
         "message": "gripping/1 is neither a fluent, an action nor a static predicate of the blocks domain"}]
 
 
+def test_a_misspelt_action_in_the_ground_truth_is_located(tmp_path: Path) -> None:
+    folder = copy(SKELETON, tmp_path)
+    preconditions = folder / "preconditions.lp"
+    preconditions.write_text(preconditions.read_text().replace("press(A, switch, S) :-", "pres(A, switch, S) :-"))
+    code, output = check(folder)
+    assert code == 2
+    assert problems(output)[0] == f"{preconditions}:{line_of(preconditions, 'pres(A')}: pres/3 is neither an action, " \
+        "initiated/terminated of a fluent, nor a concept any rule uses"
+
+
 def test_domain_toml_problems_are_located(tmp_path: Path) -> None:
     folder = copy(SKELETON, tmp_path)
     toml = folder / "domain.toml"
