@@ -27,7 +27,7 @@ from workbench.resources import asp_path, asp_root
 from workbench.solving import Solver, parse_program
 from workbench.textio import read_text
 
-__all__ = [
+__all__ = ["read_signature", 
     "Domain",
     "Kind",
     "load_domain",
@@ -353,8 +353,10 @@ def _fluent_patterns(signature: Path) -> tuple[Pattern, ...]:
 
 
 @lru_cache(maxsize=8)
-def _load(folder: Path) -> Domain:
-    """Ground the domain's signature and read back its fluents, actions and static atoms."""
+def read_signature(folder: Path, name: str | None = None) -> Domain:
+    """The domain of ``folder`` as its signature alone (fluents, actions and static atoms read back
+    from clingo), without ``domain.toml``: what ``wb domain check`` can read of a folder whose
+    description may be broken."""
     solver = Solver(["1"])
     solver.load(folder / "signature.lp")
     solver.ground()
@@ -369,6 +371,13 @@ def _load(folder: Path) -> Domain:
             actions.add(symbol.arguments[0])
         else:
             statics.add(symbol)
+    return Domain(name or folder.name, folder, frozenset(fluents), frozenset(actions), frozenset(statics))
+
+
+def _load(folder: Path) -> Domain:
+    """The signature (:func:`read_signature`) and ``domain.toml``'s kinds, agents and settings."""
+    signature = read_signature(folder)
+    fluents, actions, statics = signature.fluents, signature.actions, signature.statics
     toml_path = folder / DOMAIN_FILE
     config, text = _read_toml(toml_path)
     head = _require(config, "domain", dict, toml_path, text, "domain")
@@ -385,7 +394,7 @@ def _load(folder: Path) -> Domain:
     if unknown:
         raise BadInputError(f"[recordings] agents {', '.join(unknown)} are not of the sort {agent}",
                             Position(str(toml_path), _toml_line(text, "recordings", "agents")))
-    domain = Domain(name, folder, frozenset(fluents), frozenset(actions), frozenset(statics), kinds, agent,
+    domain = Domain(name, folder, fluents, actions, statics, kinds, agent,
                     agents, str(head.get("title", "")), _fluent_patterns(folder / "signature.lp"), config)
     order = domain.settings.get("evaluation", {}).get("actions")
     if order is not None and sorted(order) != sorted(domain.kind_names):

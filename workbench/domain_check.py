@@ -13,7 +13,6 @@ heads are the kinds'; the generator yields several distinct states of fluents on
 
 from __future__ import annotations
 
-import random
 import re
 import shutil
 import tomllib
@@ -25,7 +24,8 @@ from typing import Any
 import clingo
 from clingo import ast
 
-from workbench.domain import Domain
+from workbench.domain import Domain, domain_folder, read_signature
+from workbench.evaluation import random_contexts
 from workbench.planning import Plan
 from workbench.theory import Theory
 from workbench.errors import BadInputError, NoResultError, Position, WorkbenchError
@@ -36,11 +36,8 @@ from workbench.textio import read_text
 __all__ = [
     "Problem",
     "DomainReport",
-    "DomainFiles",
     "check_domain",
-    "resolve_domain",
     "load_folder",
-    "domain_files",
     "legal_state_problem",
     "generate_states",
     "segment_groundings",
@@ -50,7 +47,7 @@ __all__ = [
 ]
 
 #: Files every domain folder has (relative to it); the bias folder and the legal-state generator
-#: are found by :func:`domain_files`.
+#: are the :class:`~workbench.domain.Domain`'s paths in the folder.
 REQUIRED_FILES = ("domain.toml", "signature.lp", "inertia.lp", "preconditions.lp", "constraints.lp",
                   "effects.lp", "goal.lp")
 #: States drawn from the legal-state generator (distinct ones are expected among them).
@@ -93,60 +90,10 @@ class DomainReport:
                 "problems": [p.as_dict() for p in self.problems]}
 
 
-@dataclass(frozen=True)
-class DomainFiles:
-    """Where a domain's bias folder, legal-state generator and initial-state restriction are."""
-
-    bias: Path
-    valid_state: Path
-    initial_state: Path
-
-
-def domain_files(folder: Path) -> DomainFiles:
-    """The bias folder and the two legal-state files of the domain in ``folder``.
-
-    They live in the domain folder.  Legacy fallback, for the shipped peg_transfer domain only and
-    only while its files have not moved there: ``asp/bias/peg_transfer/`` and ``asp/evaluation/``.
-    """
-    files = DomainFiles(folder / "bias", folder / "valid_state.lp", folder / "initial_state.lp")
-    shipped = asp_root() / "domain" / "peg_transfer"
-    if folder.resolve() != shipped.resolve():
-        return files
-    return DomainFiles(
-        files.bias if files.bias.is_dir() else asp_root() / "bias" / "peg_transfer",
-        files.valid_state if files.valid_state.is_file() else asp_root() / "evaluation" / "valid_state.lp",
-        files.initial_state if files.initial_state.is_file() else asp_root() / "evaluation" / "initial_state.lp")
-
-
-def resolve_domain(name_or_dir: str | Path) -> Path:
-    """A domain folder: ``name_or_dir`` itself if it is a folder, else the shipped domain of that name."""
-    path = Path(name_or_dir)
-    if path.is_dir():
-        return path
-    shipped = asp_root() / "domain"
-    if re.fullmatch(r"\w+", str(name_or_dir)) and (shipped / str(name_or_dir)).is_dir():
-        return shipped / str(name_or_dir)
-    names = ", ".join(sorted(p.name for p in shipped.iterdir() if p.is_dir() and not p.name.startswith("_")))
-    raise BadInputError(f"no domain {str(name_or_dir)!r}: not a folder and not a shipped domain ({names})")
-
-
 def load_folder(folder: Path, name: str | None = None) -> Domain:
-    """The domain of a folder (its signature read back from clingo), wherever the folder is."""
-    solver = Solver(["1"])
-    solver.load(folder / "signature.lp")
-    solver.ground()
-    fluents: set[clingo.Symbol] = set()
-    actions: set[clingo.Symbol] = set()
-    statics: set[clingo.Symbol] = set()
-    for atom in solver.control.symbolic_atoms:
-        symbol = atom.symbol
-        if symbol.match("fluent", 1):
-            fluents.add(symbol.arguments[0])
-        elif symbol.match("action", 1):
-            actions.add(symbol.arguments[0])
-        else:
-            statics.add(symbol)
-    return Domain(name or folder.name, folder, frozenset(fluents), frozenset(actions), frozenset(statics))
+    """The signature-only domain of ``folder`` (:func:`workbench.domain.read_signature`); its
+    bias folder and legal-state files are the :class:`Domain`'s paths."""
+    return read_signature(folder, name)
 
 
 # --- located problems ---------------------------------------------------------------------------
@@ -501,56 +448,36 @@ def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector, plannin
 # --- the legal-state generator ------------------------------------------------------------------------
 
 
-def generate_states(domain: Domain, valid_state: Path, count: int, seed: int = 0,
+def generate_states(domain: Domain, count: int, seed: int = 0,
                     extra: Sequence[Path] = ()) -> list[tuple[str, ...]]:
-    """``count`` draws from the legal-state generator with random seeds (shown atoms, sorted)."""
-    rng = random.Random(seed)
-    solver = Solver(["1", "--rand-freq=1", "--sign-def=rnd", f"--seed={seed}"])
-    solver.load(domain.signature_file)
-    solver.load(valid_state)
-    for path in extra:
-        solver.load(path)
-    solver.ground()
-    states: list[tuple[str, ...]] = []
-    for _ in range(count):
-        configuration = solver.control.configuration.solver
-        assert isinstance(configuration, clingo.Configuration)
-        configuration.seed = str(rng.randrange(1 << 30))
-        found: list[tuple[str, ...]] = []
-
-        def on_model(model: clingo.Model) -> None:
-            found.append(tuple(sorted(str(s) for s in model.symbols(shown=True))))
-
-        solver.solve(on_model=on_model)
-        if not found:
-            break
-        states.append(found[0])
-    return states
+    """``count`` draws from the domain's legal-state generator, of either purpose
+    (:func:`workbench.evaluation.random_contexts` with ``purpose=None``)."""
+    return random_contexts(count, seed, domain, purpose=None, extra=extra)
 
 
-def _check_generator(domain: Domain, files: DomainFiles, out: _Collector) -> int:
-    states = out.guard(files.valid_state, lambda: generate_states(domain, files.valid_state, GENERATED_STATES))
-    if states is None:
-        return 0
-    if not states:
-        out.add(files.valid_state, 1, "the legal-state generator has no answer set")
+def _check_generator(domain: Domain, out: _Collector) -> int:
+    valid_state, initial_state = domain.valid_state_file, domain.initial_state_file
+    states = out.guard(valid_state, lambda: generate_states(domain, GENERATED_STATES))
+    if states is None:  # no answer set (a located problem already) or a broken program
         return 0
     for state in states:
         strays = [a for a in state if clingo.parse_term(a) not in domain.fluents]
         if strays:
-            out.add(files.valid_state, 1, f"the generator shows {strays[0]}, which is no fluent of signature.lp")
+            out.add(valid_state, 1, f"the generator shows {strays[0]}, which is no fluent of signature.lp")
             return len(states)
-        problem = legal_state_problem(state, domain, files.valid_state)
+        problem = legal_state_problem(state, domain, valid_state)
         if problem is not None:
-            out.add(files.valid_state, 1, f"a generated state fails the legality check: {problem}")
+            out.add(valid_state, 1, f"a generated state fails the legality check: {problem}")
             return len(states)
     if len(set(states)) < 2:
-        out.add(files.valid_state, 1, f"the generator yields one state only in {len(states)} random draws")
-    if files.initial_state.is_file():
-        initial = out.guard(files.initial_state, lambda: generate_states(domain, files.valid_state, 1,
-                                                                        extra=[files.initial_state]))
-        if initial == []:
-            out.add(files.initial_state, 1, "no legal state satisfies the initial-state restriction")
+        out.add(valid_state, 1, f"the generator yields one state only in {len(states)} random draws")
+    if initial_state.is_file():
+        try:
+            generate_states(domain, 1, extra=[initial_state])
+        except NoResultError:
+            out.add(initial_state, 1, "no legal state satisfies the initial-state restriction")
+        except WorkbenchError as error:
+            out.error(error, initial_state)
     return len(set(states))
 
 
@@ -713,15 +640,15 @@ def segment_groundings(path: Path, domain: Domain, actor: str, before: Iterable[
 
 def check_domain(name_or_dir: str | Path) -> DomainReport:
     """Check a domain folder (or a shipped domain by name): every problem found, located."""
-    folder = resolve_domain(name_or_dir)
-    files = domain_files(folder)
+    folder = domain_folder(name_or_dir)
+    files = Domain(folder.name, folder, frozenset(), frozenset(), frozenset())  # the folder's layout
     out = _Collector()
     for name in REQUIRED_FILES:
         if not (folder / name).is_file():
             out.add(folder / name, 1, "missing file of the domain folder format")
-    if not files.valid_state.is_file():
-        out.add(files.valid_state, 1, "missing file: the legal-state generator")
-    for path in sorted(folder.rglob("*.lp")) + [p for p in (files.valid_state, files.initial_state) if p.is_file()]:
+    if not files.valid_state_file.is_file():
+        out.add(files.valid_state_file, 1, "missing file: the legal-state generator")
+    for path in sorted(folder.rglob("*.lp")) + [p for p in (files.valid_state_file, files.initial_state_file) if p.is_file()]:
         out.guard(path, lambda: parse_program(path))
     toml_path = folder / "domain.toml"
     read = _read_toml(toml_path, out) if toml_path.is_file() else None
@@ -744,10 +671,10 @@ def check_domain(name_or_dir: str | Path) -> DomainReport:
     _check_theory(domain, out)
     theory_ok = not out.problems
     report.checked["kinds"] = len(kinds)
-    report.checked["bias_kinds"] = _check_bias(domain, kinds, files.bias, out)
-    if files.valid_state.is_file():
-        report.checked["generated_states"] = _check_generator(domain, files, out)
-        plans = _check_scenarios(domain, files.valid_state, out, planning=theory_ok)
+    report.checked["bias_kinds"] = _check_bias(domain, kinds, files.bias_folder, out)
+    if files.valid_state_file.is_file():
+        report.checked["generated_states"] = _check_generator(domain, out)
+        plans = _check_scenarios(domain, files.valid_state_file, out, planning=theory_ok)
         report.checked["scenarios"] = len(list(domain.scenario_folder.glob("*.lp")))
         report.checked["planned_scenarios"] = len(plans)
         _check_segments(domain, kinds, plans, out)

@@ -37,7 +37,7 @@ import clingo
 import numpy as np
 
 from workbench.domain import Domain, load_domain
-from workbench.errors import BadInputError, NoResultError
+from workbench.errors import BadInputError, NoResultError, Position
 from workbench.resources import asp_path
 from workbench.solving import Solver
 from workbench.theory import Theory, load_theory
@@ -91,18 +91,19 @@ def context_purpose(context: Iterable[str]) -> str:
 
 
 def random_contexts(count: int, seed: int = 0, domain: Domain | None = None,
-                    purpose: str = "evaluation", extra: Sequence[Path] = ()) -> list[tuple[str, ...]]:
+                    purpose: str | None = "evaluation", extra: Sequence[Path] = ()) -> list[tuple[str, ...]]:
     """``count`` legal states, each of a size chosen at random (:func:`_size_externals`), reproducible from ``seed``;
     ``extra`` programs may restrict them further (e.g. to initial states).
 
     ``purpose`` names the stream: each purpose draws from its own random generator and keeps only the
-    contexts reserved for it (:func:`context_purpose`), so the two streams are disjoint by construction."""
+    contexts reserved for it (:func:`context_purpose`), so the two streams are disjoint by construction;
+    ``None`` keeps every draw (``wb domain check`` samples the generator itself)."""
     if count < 1:
         raise BadInputError(f"the number of contexts must be positive, got {count}")
-    if purpose not in PURPOSES:
+    if purpose is not None and purpose not in PURPOSES:
         raise BadInputError(f"unknown purpose of random contexts {purpose!r} ({' or '.join(PURPOSES)})")
     domain = domain or load_domain()
-    rng = random.Random(seed if purpose == "evaluation" else f"{purpose}/{seed}")
+    rng = random.Random(seed if purpose in ("evaluation", None) else f"{purpose}/{seed}")
     solver = Solver(["1", "--rand-freq=1", "--sign-def=rnd", f"--seed={seed}"])
     solver.load(domain.signature_file)
     solver.load(domain.valid_state_file)
@@ -128,7 +129,10 @@ def random_contexts(count: int, seed: int = 0, domain: Domain | None = None,
             found.append(tuple(sorted(str(s) for s in model.symbols(shown=True))))
 
         solver.solve(on_model=on_model)
-        if context_purpose(found[0]) == purpose:
+        if not found:
+            raise NoResultError("the legal-state generator has no answer set",
+                                Position(str(domain.valid_state_file)))
+        if purpose is None or context_purpose(found[0]) == purpose:
             contexts.append(found[0])
     if len(contexts) < count:
         raise NoResultError(f"drew only {len(contexts)} of {count} {purpose} contexts in {100 * count} attempts")

@@ -46,7 +46,8 @@ def test_both_shipped_domains_pass() -> None:
         payload = json.loads(output)
         assert code == 0, payload["problems"]
         assert payload["ok"] is True and payload["problems"] == []
-        assert payload["checked"]["scenarios"] == payload["checked"]["planned_scenarios"] == 6
+        shipped = len(list((REPO / "asp" / "domain" / name / "scenarios").glob("*.lp")))
+        assert payload["checked"]["scenarios"] == payload["checked"]["planned_scenarios"] == shipped >= 6
         assert payload["checked"]["kinds"] == payload["checked"]["bias_kinds"] == {"blocks": 7, "peg_transfer": 6}[name]
         assert payload["checked"]["generated_states"] >= 2
 
@@ -117,7 +118,7 @@ def test_domain_toml_problems_are_located(tmp_path: Path) -> None:
 def test_unknown_domain_is_bad_input() -> None:
     code, output = check("no_such_domain", "--json")
     assert code == 2
-    assert "no domain 'no_such_domain'" in json.loads(output)["error"]
+    assert "unknown domain 'no_such_domain'" in json.loads(output)["error"]
 
 
 def test_new_writes_a_skeleton_that_passes_and_is_never_overwritten(tmp_path: Path) -> None:

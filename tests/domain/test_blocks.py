@@ -165,14 +165,14 @@ def test_three_heldout_and_three_named_scenarios() -> None:
 
 
 def test_the_generator_yields_distinct_legal_states() -> None:
-    states = generate_states(blocks(), FOLDER / "valid_state.lp", 10, seed=1)
+    states = generate_states(blocks(), 10, seed=1)
     assert len(states) == 10 and len(set(states)) >= 5
     for state in states:
         assert legal_answer_sets(state) == [sorted(state)]
 
 
 def test_generated_initial_states_start_a_task_the_planner_finishes() -> None:
-    states = generate_states(blocks(), FOLDER / "valid_state.lp", 3, seed=2, extra=[FOLDER / "initial_state.lp"])
+    states = generate_states(blocks(), 3, seed=2, extra=[FOLDER / "initial_state.lp"])
     assert len(states) == 3
     for state in states:
         assert not any(f.startswith(("closed_gripper(", "at(")) for f in state)
