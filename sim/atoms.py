@@ -1,4 +1,4 @@
-"""Ground atoms as text, the recordings' vocabulary: parsing and the label format of fluents.txt."""
+"""Ground atoms as text, the recordings' vocabulary: parsing and writing ``name(a,b,c)``."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import re
 
 from workbench.errors import BadInputError
 
-__all__ = ["parse_atom", "atom", "recording_label"]
+__all__ = ["parse_atom", "atom"]
 
 _ATOM = re.compile(r"^\s*([a-z_][A-Za-z0-9_]*)\s*(?:\((.*)\))?\s*\.?\s*$")
 
@@ -22,11 +22,3 @@ def parse_atom(text: str) -> tuple[str, tuple[str, ...]]:
 
 def atom(name: str, *args: str) -> str:
     return f"{name}({','.join(args)})" if args else name
-
-
-def recording_label(action: str) -> str:
-    """The real recordings write a release with two padding arguments: release(psm1,none,none)."""
-    name, args = parse_atom(action)
-    if name == "release" and len(args) == 1:
-        return atom(name, args[0], "none", "none")
-    return atom(name, *args)

@@ -1,8 +1,8 @@
-"""The RGB-D camera above the board: pybullet's tiny renderer (headless, CPU) and back-projection.
+"""An RGB-D camera: pybullet's tiny renderer (headless, CPU) and back-projection.
 
-The camera looks straight down from 30 cm; a 320x240 image covers the 160x120 mm board at about
-0.55 mm per pixel. Back-projection maps a pixel and its depth-buffer value through the inverse of
-projection·view to world coordinates, the way an RGB-D sensor's point cloud is computed.
+Each domain's scene places its own camera (``DomainScene.camera``): eye, target, up vector and lens.
+Back-projection maps a pixel and its depth-buffer value through the inverse of projection·view to
+world coordinates, the way an RGB-D sensor's point cloud is computed.
 """
 
 from __future__ import annotations
@@ -32,15 +32,21 @@ class Frame:
 
 @dataclass(frozen=True)
 class Camera:
+    """Where the camera is (``eye``), what it looks at (``target``; default: straight down to z = 0)
+    and its lens (vertical field of view in degrees, near and far planes in metres)."""
+
+    eye: tuple[float, float, float]
+    fov: float
+    near: float
+    far: float
     width: int = 320
     height: int = 240
-    eye: tuple[float, float, float] = (0.0, 0.0, 0.30)
-    fov: float = 25.0
-    near: float = 0.15
-    far: float = 0.45
+    target: tuple[float, float, float] | None = None
+    up: tuple[float, float, float] = (0.0, 1.0, 0.0)
 
     def matrices(self) -> tuple[list[float], list[float]]:
-        view = p.computeViewMatrix(list(self.eye), [self.eye[0], self.eye[1], 0.0], [0.0, 1.0, 0.0])
+        target = self.target if self.target is not None else (self.eye[0], self.eye[1], 0.0)
+        view = p.computeViewMatrix(list(self.eye), list(target), list(self.up))
         projection = p.computeProjectionMatrixFOV(self.fov, self.width / self.height, self.near, self.far)
         return list(view), list(projection)
 

@@ -16,14 +16,18 @@ import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from sim.domain_scene import scene_of
 from sim.recording import Recorder, atomic_write_text, load_stream
 from sim.run import PHYSICS_HZ, RunResult, execute_plan
 from sim.segmentation import write_trace
 from workbench.errors import BadInputError, Position
+
+if TYPE_CHECKING:
+    from workbench.domain import Domain
 
 __all__ = ["Job", "record_execution", "record_dataset", "versions", "check_new_folder"]
 
@@ -53,12 +57,26 @@ def check_new_folder(path: Path) -> None:
         raise BadInputError("output exists and is not an empty folder; choose a new one", Position(str(path)))
 
 
+def _domain(domain: "Domain | str | Path | None") -> "Domain":
+    from workbench.domain import Domain, load_domain
+
+    return domain if isinstance(domain, Domain) else load_domain(domain) if domain is not None else load_domain()
+
+
 def record_execution(job: Job, noise: float, seed: int, root: Path, name: str,
-                     step_progress: Callable[[int, str], None] | None = None) -> tuple[RunResult, int]:
-    """Execute, record and cut one execution into ``root/streams/name.*`` and ``root/traces/name``."""
+                     step_progress: Callable[[int, str], None] | None = None,
+                     domain: "Domain | str | Path | None" = None) -> tuple[RunResult, int]:
+    """Execute, record and cut one execution into ``root/streams/name.*`` and ``root/traces/name``.
+
+    The kinematic blocks are the scene's agents, which must be the domain's ``[recordings] agents``."""
+    described = _domain(domain)
+    scene = scene_of(described)
     recorder = Recorder(PHYSICS_HZ)
     result = execute_plan(job.state, job.actions, noise=noise, seed=seed, recorder=recorder,
-                          predicted=job.predicted, progress=step_progress)
+                          predicted=job.predicted, progress=step_progress, domain=described)
+    if recorder.agents != described.agents:
+        raise BadInputError(f"the scene's agents ({', '.join(recorder.agents)}) are not the domain's recording "
+                            f"agents ({', '.join(described.agents)})", Position(str(described.folder / "domain.toml")))
     meta: dict[str, Any] = {
         "scenario": job.name,
         "execution": name,
@@ -72,7 +90,7 @@ def record_execution(job: Job, noise: float, seed: int, root: Path, name: str,
     }
     stream_path = root / "streams" / f"{name}.npz"
     recorder.save(stream_path, meta)
-    segments = write_trace(load_stream(stream_path), root / "traces" / name)
+    segments = write_trace(load_stream(stream_path), root / "traces" / name, scene)
     return result, segments
 
 
@@ -85,13 +103,16 @@ def record_dataset(
     progress: Callable[[str], None] | None = None,
     step_progress: Callable[[int, str], None] | None = None,
     results: list[RunResult] | None = None,
+    domain: "Domain | str | Path | None" = None,
 ) -> dict[str, Any]:
-    """``executions`` recordings of every job with seeds ``seed, seed+1, ...``; returns the manifest
-    (and appends each execution's :class:`~sim.run.RunResult` to ``results`` when given)."""
+    """``executions`` recordings of every job with seeds ``seed, seed+1, ...`` in the domain's scene
+    (default: the default domain); returns the manifest (and appends each execution's
+    :class:`~sim.run.RunResult` to ``results`` when given)."""
     if executions < 1:
         raise BadInputError(f"--executions must be at least 1, got {executions}")
     out = Path(out)
     check_new_folder(out)
+    described = _domain(domain)
     out.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
     try:
@@ -99,7 +120,7 @@ def record_dataset(
         for job in jobs:
             for k in range(executions):
                 name = f"{job.name}_{k + 1:03d}"
-                result, segments = record_execution(job, noise, seed + k, staging, name, step_progress)
+                result, segments = record_execution(job, noise, seed + k, staging, name, step_progress, described)
                 if results is not None:
                     results.append(result)
                 items.append({"name": name, "scenario": job.name, "seed": seed + k, "actions": len(job.actions),

@@ -1,7 +1,9 @@
 """A domain's own pybullet scene: the file ``domain.toml`` names under ``[sim] scene``, loaded by path.
 
 A domain folder is data a user may keep anywhere, so its scene is not an installed module: it is
-imported from its file (importlib), under a module name of its own per folder.
+imported from its file (importlib), under a module name of its own per folder. The scene may be one
+file (``scene = "scene.py"``) or a package folder (``scene = "scene"``, its ``__init__.py`` importing
+its siblings relatively). The module is a :class:`sim.interface.SceneFile`.
 """
 
 from __future__ import annotations
@@ -13,11 +15,19 @@ import tomllib
 import traceback
 from pathlib import Path
 from types import ModuleType
+from typing import TYPE_CHECKING, cast
 
 from workbench.errors import BadInputError, Position
 from workbench.textio import read_text
 
-__all__ = ["scene_file", "load_scene_module"]
+if TYPE_CHECKING:
+    from sim.interface import SceneFile
+    from workbench.domain import Domain
+
+__all__ = ["scene_file", "load_scene_module", "scene_of"]
+
+#: What a scene file must define (:class:`sim.interface.SceneFile`).
+REQUIRED = ("open_scene", "recorded_fluents", "recording_label")
 
 
 def scene_file(folder: Path) -> Path:
@@ -31,18 +41,23 @@ def scene_file(folder: Path) -> Path:
     if not isinstance(table, dict) or not isinstance(table.get("scene"), str):
         raise BadInputError("the domain has no pybullet scene ([sim] scene = \"scene.py\")", Position(str(description)))
     path = folder / table["scene"]
+    if path.is_dir() and (path / "__init__.py").is_file():
+        return path
     if not path.is_file():
         raise BadInputError.missing_file(path, "scene file")
     return path
 
 
 def load_scene_module(folder: Path) -> ModuleType:
-    """Import the domain's scene file (once per folder and process)."""
-    path = scene_file(folder).resolve()
-    name = "wb_scene_" + hashlib.sha256(str(path).encode("utf-8")).hexdigest()[:12]
+    """Import the domain's scene file or package (once per folder and process)."""
+    found = scene_file(folder).resolve()
+    name = "wb_scene_" + hashlib.sha256(str(found).encode("utf-8")).hexdigest()[:12]
     if name in sys.modules:
         return sys.modules[name]
-    spec = importlib.util.spec_from_file_location(name, path)
+    package = found.is_dir()
+    path = found / "__init__.py" if package else found
+    spec = importlib.util.spec_from_file_location(
+        name, path, submodule_search_locations=[str(found)] if package else None)
     if spec is None or spec.loader is None:
         raise BadInputError("cannot import the scene file", Position(str(path)))
     module = importlib.util.module_from_spec(spec)
@@ -50,9 +65,26 @@ def load_scene_module(folder: Path) -> ModuleType:
     try:
         spec.loader.exec_module(module)
     except Exception as error:  # a user's file: its failure is bad input, at its line
-        del sys.modules[name]
-        frames = [f for f in traceback.extract_tb(error.__traceback__) if Path(f.filename) == path]
-        line = frames[-1].lineno if frames else None
+        for loaded in [m for m in sys.modules if m == name or m.startswith(name + ".")]:
+            del sys.modules[loaded]
+        inside = [f for f in traceback.extract_tb(error.__traceback__)
+                  if Path(f.filename) == path or (package and Path(f.filename).parent == found)]
+        where = (Path(inside[-1].filename), inside[-1].lineno) if inside else (path, None)
         raise BadInputError(f"the scene file fails to import: {type(error).__name__}: {error}",
-                            Position(str(path), line)) from None
+                            Position(str(where[0]), where[1])) from None
+    missing = [attribute for attribute in REQUIRED if not callable(getattr(module, attribute, None))]
+    if missing:
+        del sys.modules[name]
+        raise BadInputError(f"the scene file defines no {', '.join(missing)} (see docs/sim.md: the scene interface)",
+                            Position(str(path)))
     return module
+
+
+def scene_of(domain: "Domain | str | Path | None" = None) -> "SceneFile":
+    """The scene file of a domain (a :class:`~workbench.domain.Domain`, a name or a folder; default:
+    the default domain)."""
+    from workbench.domain import Domain, domain_folder
+
+    folder = domain.folder if isinstance(domain, Domain) else domain_folder(domain) if domain is not None \
+        else domain_folder()
+    return cast("SceneFile", load_scene_module(folder))

@@ -1,5 +1,5 @@
-"""Labels on a rendered scene, for a person: the arms (psm1, psm2) at their tool tips and every peg
-by its name (colour names, white1–white4), projected through the camera's own matrices."""
+"""Labels on a rendered scene, for a person: the points a domain's scene names (``DomainScene.labels``:
+its agents at their tool tips, fixed objects by name), projected through the camera's own matrices."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ from collections.abc import Mapping
 import numpy as np
 
 from sim.camera import Frame
-from sim.geometry import PEG_HEIGHT, PEGS
+from sim.interface import LabelPoint
 
-__all__ = ["project", "label_frame", "label_points"]
+__all__ = ["project", "label_frame"]
 
 
 def project(frame: Frame, point: np.ndarray) -> tuple[float, float]:
@@ -21,15 +21,9 @@ def project(frame: Frame, point: np.ndarray) -> tuple[float, float]:
     return (ndc[0] + 1) / 2 * width, (1 - ndc[1]) / 2 * height
 
 
-def label_points(tips: Mapping[str, np.ndarray]) -> dict[str, tuple[np.ndarray, str]]:
-    """What to label: each peg's top, each arm's tip; the value is (world point, kind)."""
-    points = {name: (np.array([x, y, PEG_HEIGHT]), "peg") for name, (x, y) in PEGS.items()}
-    points.update({arm: (np.asarray(tip, dtype=float), "arm") for arm, tip in tips.items()})
-    return points
-
-
-def label_frame(frame: Frame, tips: Mapping[str, np.ndarray]) -> np.ndarray:
-    """A copy of the frame's image with the pegs and arms labelled (white text on a dark box)."""
+def label_frame(frame: Frame, points: Mapping[str, LabelPoint]) -> np.ndarray:
+    """A copy of the frame's image with the points labelled (white text on a dark box; agents in
+    yellow, circled at their tips)."""
     from PIL import Image, ImageDraw, ImageFont
 
     image = Image.fromarray(frame.rgb.copy())
@@ -39,9 +33,9 @@ def label_frame(frame: Frame, tips: Mapping[str, np.ndarray]) -> np.ndarray:
         font: ImageFont.ImageFont | ImageFont.FreeTypeFont = ImageFont.load_default(size=size)
     except TypeError:  # Pillow < 10.1 has one bitmap font
         font = ImageFont.load_default()
-    for name, (point, kind) in label_points(tips).items():
+    for name, (point, kind) in points.items():
         x, y = project(frame, point)
-        if kind == "arm":
+        if kind == "agent":
             radius = max(3, size // 3)
             draw.ellipse([x - radius, y - radius, x + radius, y + radius], outline=(255, 255, 0), width=2)
             anchor_y = y - radius - size - 2
@@ -49,6 +43,6 @@ def label_frame(frame: Frame, tips: Mapping[str, np.ndarray]) -> np.ndarray:
             anchor_y = y + size // 2
         box = draw.textbbox((x, anchor_y), name, font=font, anchor="mt")
         draw.rectangle([box[0] - 2, box[1] - 1, box[2] + 2, box[3] + 1], fill=(20, 20, 20))
-        draw.text((x, anchor_y), name, fill=(255, 255, 0) if kind == "arm" else (255, 255, 255), font=font,
+        draw.text((x, anchor_y), name, fill=(255, 255, 0) if kind == "agent" else (255, 255, 255), font=font,
                   anchor="mt")
     return np.asarray(image)

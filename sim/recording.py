@@ -1,8 +1,10 @@
-"""Video-kinematic streams: both arms' kinematics at 60 Hz and RGB-D keyframes, saved as .npz + JSON.
+"""Video-kinematic streams: every agent's kinematics at 60 Hz and RGB-D keyframes, saved as .npz + JSON.
 
 The stream holds what a dVRK recording holds (tool positions, orientation quaternions, jaw angles,
 timestamps, camera frames) plus, apart, what only evaluation may look at: the true action labels with
-their times (sidecar field ``labels``) and the true ring poses at each keyframe (``true_rings``).
+their times (sidecar field ``labels``) and the true object positions at each keyframe
+(``true_objects``, in the order of the sidecar's ``objects``). The sidecar also names the agents in
+block order (``arms``) and the atoms the scene carries unperceived (``carried``, e.g. a task).
 Files are written to a temporary name and moved into place, so a crash never leaves half a file.
 """
 
@@ -18,8 +20,7 @@ from typing import Any
 import numpy as np
 
 from sim.camera import Frame
-from sim.geometry import ARMS, RING_COLORS
-from sim.scene import Scene
+from sim.interface import DomainScene
 from workbench.errors import BadInputError
 
 __all__ = ["Recorder", "Stream", "load_stream", "atomic_write_bytes", "atomic_write_text", "RATE_HZ"]
@@ -45,8 +46,9 @@ def atomic_write_text(path: Path, text: str) -> None:
 
 @dataclass
 class Stream:
-    """A loaded recording: ``time`` (T,), ``position`` (T, 2, 3), ``orientation`` (T, 2, 4) as
-    x,y,z,w, ``jaw`` (T, 2) in the arm order psm1, psm2; keyframes with their times and matrices."""
+    """A loaded recording: ``time`` (T,), ``position`` (T, N, 3), ``orientation`` (T, N, 4) as
+    x,y,z,w, ``jaw`` (T, N) for the N agents in the order of ``meta["arms"]``; keyframes with their
+    times and matrices."""
 
     time: np.ndarray
     position: np.ndarray
@@ -57,8 +59,18 @@ class Stream:
     key_depth: np.ndarray
     view: np.ndarray
     projection: np.ndarray
-    true_rings: np.ndarray  # (K, 4, 3), NaN for rings not in the scene
+    true_objects: np.ndarray  # (K, objects, 3), NaN for objects not in the scene
     meta: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def agents(self) -> tuple[str, ...]:
+        """The agents of the kinematic blocks, in order."""
+        return tuple(self.meta.get("arms", ()))
+
+    @property
+    def carried(self) -> frozenset[str]:
+        """Atoms of the state the scene carried unperceived (a task)."""
+        return frozenset(self.meta.get("carried", ()))
 
     def keyframe(self, index: int) -> Frame:
         return Frame(self.key_rgb[index], self.key_depth[index], self.view, self.projection)
@@ -78,28 +90,35 @@ class Recorder:
         self.key_time: list[float] = []
         self.key_rgb: list[np.ndarray] = []
         self.key_depth: list[np.ndarray] = []
-        self.true_rings: list[np.ndarray] = []
+        self.true_objects: list[np.ndarray] = []
         self.view: np.ndarray | None = None
         self.projection: np.ndarray | None = None
+        self.agents: tuple[str, ...] = ()
+        self.objects: tuple[str, ...] = ()
+        self.carried: frozenset[str] = frozenset()
 
-    def sample(self, scene: Scene) -> None:
-        tools = [scene.tools[arm] for arm in ARMS]
+    def sample(self, scene: DomainScene) -> None:
+        self.agents = scene.agents
+        kinematics = scene.kinematics()
+        tools = [kinematics[agent] for agent in self.agents]
         self.time.append(scene.time)
         self.position.append(np.array([t.tip for t in tools]))
         self.orientation.append(np.array([t.orientation for t in tools]))
         self.jaw.append(np.array([t.jaw for t in tools]))
 
-    def on_step(self, scene: Scene) -> None:
+    def on_step(self, scene: DomainScene) -> None:
         self._count += 1
         if self._count % self.every == 0:
             self.sample(scene)
 
-    def keyframe(self, scene: Scene, frame: Frame) -> None:
+    def keyframe(self, scene: DomainScene, frame: Frame) -> None:
         self.key_time.append(scene.time)
         self.key_rgb.append(frame.rgb)
         self.key_depth.append(frame.depth.astype(np.float32))
-        rings = scene.ring_positions()
-        self.true_rings.append(np.array([rings.get(c, np.full(3, np.nan)) for c in RING_COLORS]))
+        self.objects = scene.objects
+        self.carried = self.carried | scene.carried()
+        positions = scene.object_positions()
+        self.true_objects.append(np.array([positions.get(name, np.full(3, np.nan)) for name in self.objects]))
         self.view, self.projection = frame.view, frame.projection
 
     def save(self, path: Path, meta: dict[str, Any]) -> tuple[Path, Path]:
@@ -120,11 +139,13 @@ class Recorder:
             key_depth=np.array(self.key_depth, dtype=np.float32),
             view=self.view,
             projection=self.projection,
-            true_rings=np.array(self.true_rings),
+            true_objects=np.array(self.true_objects),
         )
         sidecar = path.with_suffix(".json")
         atomic_write_bytes(path, buffer.getvalue())
-        atomic_write_text(sidecar, json.dumps({"rate_hz": self.rate_hz, "arms": list(ARMS), **meta}, indent=2) + "\n")
+        head = {"rate_hz": self.rate_hz, "arms": list(self.agents), "objects": list(self.objects),
+                "carried": sorted(self.carried)}
+        atomic_write_text(sidecar, json.dumps({**head, **meta}, indent=2) + "\n")
         return path, sidecar
 
 

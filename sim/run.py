@@ -1,9 +1,10 @@
 """Executing a plan in the simulator: scene from fluents, actions with perception after each one.
 
-This is what the CLI and the tests call. After every action (and before the first) the camera
-grounding (perceived rings and pegs, arms from kinematics) and the simulator-state grounding are
-both computed; their agreement and, when the theory's predicted states are given, the match with
-them are reported per step. With a :class:`~sim.recording.Recorder` the run is also recorded.
+This is what the CLI and the tests call, for any domain with a scene (:mod:`sim.domain_scene`).
+After every action (and before the first) the camera grounding (perceived objects, agents from
+kinematics) and the simulator-state grounding are both computed; their agreement and, when the
+theory's predicted states are given, the match with them are reported per step. With a
+:class:`~sim.recording.Recorder` the run is also recorded.
 """
 
 from __future__ import annotations
@@ -11,29 +12,30 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from sim.actions import ActionRecord, Executor
 from sim.camera import Camera, Frame
-from sim.grounding import ArmState, agreement, ground, ground_state
-from sim.perception import Percept, perceive
+from sim.domain_scene import scene_of
+from sim.interface import ActionRecord, DomainScene
 from sim.recording import Recorder
-from sim.scene import Scene
 
-__all__ = ["Observation", "StepReport", "RunResult", "observe", "execute_plan", "goal_reached", "PHYSICS_HZ"]
+if TYPE_CHECKING:
+    from workbench.domain import Domain
+
+__all__ = ["Observation", "StepReport", "RunResult", "observe", "execute_plan", "agreement", "PHYSICS_HZ"]
 
 PHYSICS_HZ = 240
 
 
 @dataclass(frozen=True)
 class Observation:
-    """One look at the scene: the frame, what perception made of it, and both groundings.
-    ``unseen`` lists the objects in the scene that the camera missed (``ring:red``, ``peg:white1``);
-    colours a scenario leaves out are not in the scene, so they are not "unseen"."""
+    """One look at the scene: the frame and both groundings. ``unseen`` lists the objects in the
+    scene that the camera missed (``kind:name``); objects a state leaves out are not "unseen"."""
 
     frame: Frame
-    percept: Percept
     camera: frozenset[str]
     state: frozenset[str]
     perception_ms: float
@@ -53,6 +55,16 @@ class StepReport:
         return self.predicted is None or self.camera == self.predicted
 
 
+def agreement(pairs: Iterable[tuple[Iterable[str], Iterable[str]]]) -> float:
+    """Fraction of atoms two groundings agree on over many steps: Σ|A ∩ B| / Σ|A ∪ B| (1.0 if empty)."""
+    common = union = 0
+    for a, b in pairs:
+        sa, sb = set(a), set(b)
+        common += len(sa & sb)
+        union += len(sa | sb)
+    return common / union if union else 1.0
+
+
 @dataclass
 class RunResult:
     steps: list[StepReport] = field(default_factory=list)
@@ -70,27 +82,13 @@ class RunResult:
         return [k for k, s in enumerate(self.steps) if not s.matches_prediction]
 
 
-def _arms(scene: Scene) -> dict[str, ArmState]:
-    return {arm: ArmState(tool.tip.copy(), tool.jaw) for arm, tool in scene.tools.items()}
-
-
-def observe(scene: Scene, camera: Camera) -> Observation:
-    """Render, perceive and ground the scene as it is now."""
+def observe(scene: DomainScene, camera: Camera | None = None) -> Observation:
+    """Render, perceive and ground the scene as it is now (with its own camera by default)."""
     begin = time.perf_counter()
-    frame = camera.capture(scene.client)
-    percept = perceive(frame)
-    arms = _arms(scene)
-    camera_atoms = ground(arms, percept.rings, percept.pegs)
+    frame = scene.capture(camera)
+    camera_atoms = scene.perceived_fluents(frame)
     elapsed = (time.perf_counter() - begin) * 1000
-    in_scene = {f"ring:{c}" for c in scene.rings} | {f"peg:{p}" for p in scene.pegs}
-    return Observation(frame, percept, camera_atoms, ground_state(arms, scene.ring_positions()), elapsed,
-                       percept.unseen & in_scene)
-
-
-def goal_reached(scene: Scene) -> bool:
-    """The domain's goal on the true state: every ring in the scene sits on the peg of its colour."""
-    atoms = ground_state(_arms(scene), scene.ring_positions())
-    return all(f"placed(ring,{color},peg,{color})" in atoms for color in scene.rings)
+    return Observation(frame, camera_atoms, scene.true_fluents(), elapsed, scene.unseen(frame))
 
 
 def execute_plan(
@@ -105,15 +103,16 @@ def execute_plan(
     camera: Camera | None = None,
     physics_hz: int = PHYSICS_HZ,
     progress: Callable[[int, str], None] | None = None,
+    domain: "Domain | str | Path | None" = None,
 ) -> RunResult:
-    """Build the scene from ``state``, run ``actions`` and report per step (see the module docstring)."""
+    """Build the domain's scene from ``state``, run ``actions`` and report per step (see the module
+    docstring); ``domain`` defaults to the default domain."""
     begin = time.perf_counter()
-    camera = camera or Camera()
     result = RunResult()
     predicted_sets = [frozenset(p) for p in predicted] if predicted is not None else None
-    with Scene(physics_hz) as scene:
+    with scene_of(domain).open_scene(physics_hz) as scene:
         scene.set_state(state)
-        executor = Executor(scene, noise, np.random.default_rng(seed), recorder.on_step if recorder else None)
+        executor = scene.executor(noise, np.random.default_rng(seed), recorder.on_step if recorder else None)
 
         def look(index: int, action: str | None) -> None:
             if not (perceive_every_step or recorder is not None or index == len(actions)):
@@ -132,6 +131,6 @@ def execute_plan(
             look(index, action)
             if progress is not None:
                 progress(index, action)
-        result.goal_reached = goal_reached(scene)
+        result.goal_reached = scene.goal_reached()
     result.seconds = time.perf_counter() - begin
     return result

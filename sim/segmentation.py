@@ -3,10 +3,12 @@
 Segments come from the kinematics alone, never from the plan's labels: a segment is a stretch in
 which a tool moves or a jaw opens or closes, bounded by rest (speed minima at zero), split further at
 jaw open/close events inside a motion and at deep minima of tool speed. Each segment gets the
-features of the real data (2 arm blocks x 8 signals x 6 coefficients of a degree-5 numpy.polyfit
-over normalised time, highest degree first; block 1 is the moving arm, or psm1 when both move) and
-the fluents perceived at its start from the last RGB-D keyframe before it and the arms' kinematics.
-The true labels are matched to segments by time overlap and only written for evaluation.
+features of the real data (2 agent blocks x 8 signals x 6 coefficients of a degree-5 numpy.polyfit
+over normalised time, highest degree first; block 1 is the moving agent, or the first agent when
+several move; a domain with one agent has an all-zero second block) and the fluents perceived at its
+start from the last RGB-D keyframe before it and the agents' kinematics (the domain's scene file,
+``SceneFile.recorded_fluents``), plus the atoms the scene carried unperceived. The true labels are
+matched to segments by time overlap and only written for evaluation.
 """
 
 from __future__ import annotations
@@ -17,11 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-from sim.atoms import recording_label
-from sim.geometry import ARMS
-from sim.grounding import ArmState, ground
-from sim.perception import perceive
+from sim.interface import Kinematics, SceneFile
 from sim.recording import Stream, atomic_write_bytes, atomic_write_text
+from workbench.errors import BadInputError
 
 __all__ = ["Segment", "segment_stream", "coefficients", "segment_fluents", "label_segments", "write_trace",
            "SPEED_REST", "JAW_REST"]
@@ -32,6 +32,7 @@ MIN_SAMPLES = 3
 DEEP_MINIMUM = 0.25  # a speed minimum below 25 % of the peaks on both sides splits a motion
 SIGNALS = 8
 DEGREE = 5
+BLOCKS = 2  # agent blocks per segment in the recordings' layout (2 x 8 x 6 = 96 coefficients)
 
 
 @dataclass(frozen=True)
@@ -77,6 +78,7 @@ def _split(first: int, last: int, speed: np.ndarray, jaw_active: np.ndarray) -> 
 
 def segment_stream(stream: Stream) -> list[Segment]:
     """The segments of a stream, in time order (see the module docstring)."""
+    agents = stream.agents
     tool, jaw = _speeds(stream)
     moving = tool > SPEED_REST
     jaw_moving = jaw > JAW_REST
@@ -96,39 +98,44 @@ def segment_stream(stream: Stream) -> list[Segment]:
         for s, e in _split(a, b, total, np.any(jaw_moving, axis=1)):
             path = np.linalg.norm(np.diff(stream.position[s : e + 1], axis=0), axis=2).sum(axis=0)
             turn = np.abs(np.diff(stream.jaw[s : e + 1], axis=0)).sum(axis=0)
-            arms = tuple(arm for k, arm in enumerate(ARMS) if path[k] > 0.002 or turn[k] > 0.1)
-            segments.append(Segment(s, e, arms or (ARMS[0],)))
+            arms = tuple(arm for k, arm in enumerate(agents) if path[k] > 0.002 or turn[k] > 0.1)
+            segments.append(Segment(s, e, arms or (agents[0],)))
     return segments
 
 
 def coefficients(stream: Stream, segment: Segment) -> np.ndarray:
     """The 96 features of a segment; all zeros when it is too short to fit a degree-5 polynomial."""
+    agents = stream.agents
+    if not 1 <= len(agents) <= BLOCKS:
+        raise BadInputError(f"the recordings' layout has {BLOCKS} agent blocks; this stream has {len(agents)} agents")
     s, e = segment.start, segment.end
-    out = np.zeros(2 * SIGNALS * (DEGREE + 1))
+    out = np.zeros(BLOCKS * SIGNALS * (DEGREE + 1))
     if e - s + 1 <= DEGREE:
         return out
     t = stream.time[s : e + 1]
     tau = (t - t[0]) / (t[-1] - t[0])
-    order = list(segment.arms) if len(segment.arms) == 1 else list(ARMS)
-    order += [arm for arm in ARMS if arm not in order]
+    order = list(segment.arms) if len(segment.arms) == 1 else list(agents)
+    order += [arm for arm in agents if arm not in order]
     blocks = []
     for arm in order:
-        k = ARMS.index(arm)
+        k = agents.index(arm)
         signals = np.column_stack([stream.position[s : e + 1, k], stream.orientation[s : e + 1, k],
                                    stream.jaw[s : e + 1, k]])
         blocks.append(np.polyfit(tau, signals, DEGREE).T.reshape(-1))
-    return np.concatenate(blocks)
+    out[: len(blocks) * SIGNALS * (DEGREE + 1)] = np.concatenate(blocks)
+    return out
 
 
-def segment_fluents(stream: Stream, segment: Segment) -> frozenset[str]:
-    """Fluents at the start of a segment: the camera's last keyframe before it, kinematics at it."""
+def segment_fluents(stream: Stream, segment: Segment, scene: SceneFile) -> frozenset[str]:
+    """Fluents at the start of a segment: the camera's last keyframe before it, kinematics at it,
+    and the atoms the scene carried unperceived."""
     t0 = stream.time[segment.start]
     candidates = np.nonzero(stream.key_time <= t0 + 1e-9)[0]
     key = int(candidates[-1]) if len(candidates) else 0
-    percept = perceive(stream.keyframe(key))
-    arms = {arm: ArmState(stream.position[segment.start, k], float(stream.jaw[segment.start, k]))
-            for k, arm in enumerate(ARMS)}
-    return ground(arms, percept.rings, percept.pegs)
+    kinematics = {arm: Kinematics(stream.position[segment.start, k], stream.orientation[segment.start, k],
+                                  float(stream.jaw[segment.start, k]))
+                  for k, arm in enumerate(stream.agents)}
+    return scene.recorded_fluents(stream.keyframe(key), kinematics) | stream.carried
 
 
 def label_segments(stream: Stream, segments: list[Segment]) -> list[str]:
@@ -146,7 +153,7 @@ def label_segments(stream: Stream, segments: list[Segment]) -> list[str]:
     return out
 
 
-def write_trace(stream: Stream, folder: Path) -> int:
+def write_trace(stream: Stream, folder: Path, scene: SceneFile) -> int:
     """Write ``fluents.txt`` and ``coeffs.npy`` (the real layout) and ``labels.txt``; return the
     number of segments. The folder must not exist yet (files are never overwritten)."""
     import io
@@ -155,15 +162,15 @@ def write_trace(stream: Stream, folder: Path) -> int:
     labels = label_segments(stream, segments)
     blocks = []
     for k, (seg, label) in enumerate(zip(segments, labels), start=1):
-        atoms = sorted(segment_fluents(stream, seg))
-        blocks.append("\n".join([f"TIMESTEP {k}", *atoms, recording_label(label)]))
+        atoms = sorted(segment_fluents(stream, seg, scene))
+        blocks.append("\n".join([f"TIMESTEP {k}", *atoms, scene.recording_label(label)]))
     features = np.array([coefficients(stream, seg) for seg in segments]).reshape(len(segments), -1)
     buffer = io.BytesIO()
     np.save(buffer, features.astype(np.float64))
     folder.mkdir(parents=True, exist_ok=False)
     atomic_write_text(folder / "fluents.txt", "\n".join(blocks) + "\n")
     atomic_write_bytes(folder / "coeffs.npy", buffer.getvalue())
-    atomic_write_text(folder / "labels.txt", "\n".join(recording_label(a) for a in labels) + "\n")
+    atomic_write_text(folder / "labels.txt", "\n".join(scene.recording_label(a) for a in labels) + "\n")
     atomic_write_text(folder / "segments.json", json.dumps(
         [{"start": float(stream.time[s.start]), "end": float(stream.time[s.end]), "arms": list(s.arms)}
          for s in segments], indent=1) + "\n")

@@ -8,13 +8,17 @@ fluents (camera grounding) after each one.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from sim.actions import Executor
 from sim.camera import Camera, Frame
-from sim.run import PHYSICS_HZ, goal_reached, observe
-from sim.scene import Scene
+from sim.domain_scene import scene_of
+from sim.run import PHYSICS_HZ, observe
+
+if TYPE_CHECKING:
+    from workbench.domain import Domain
 
 __all__ = ["Stepper"]
 
@@ -23,19 +27,20 @@ class Stepper:
     """An open scene laid out from ``state``; :meth:`execute` runs one action and returns the percept."""
 
     def __init__(self, state: Iterable[str], noise: float = 0.0, seed: int = 0,
-                 physics_hz: int = PHYSICS_HZ, camera: Camera | None = None) -> None:
-        self.camera = camera or Camera()
+                 physics_hz: int = PHYSICS_HZ, camera: Camera | None = None,
+                 domain: "Domain | str | Path | None" = None) -> None:
+        self.scene = scene_of(domain).open_scene(physics_hz)
+        self.camera = camera or self.scene.camera
         self.last_frame: Frame | None = None  # the image of the last look, kept for the session's PNGs
-        self.scene = Scene(physics_hz)
         try:
             self.scene.set_state(state)
-            self.executor = Executor(self.scene, noise, np.random.default_rng(seed))
+            self.executor = self.scene.executor(noise, np.random.default_rng(seed))
         except BaseException:
             self.scene.close()
             raise
 
     def perceive(self) -> tuple[str, ...]:
-        """The fluents the camera grounding (and the arms' kinematics) report now, sorted."""
+        """The fluents the camera grounding (and the agents' kinematics) report now, sorted."""
         seen = observe(self.scene, self.camera)
         self.last_frame = seen.frame
         return tuple(sorted(seen.camera))
@@ -45,7 +50,7 @@ class Stepper:
         return self.perceive()
 
     def goal_reached(self) -> bool:
-        return goal_reached(self.scene)
+        return self.scene.goal_reached()
 
     def close(self) -> None:
         self.scene.close()

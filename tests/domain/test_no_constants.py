@@ -1,6 +1,6 @@
 """No peg-transfer constant in the Python package: the domain lives in its folder (issue 12).
 
-Every string literal of workbench/ (docstrings excepted: they may use peg transfer as the example)
+Every string literal of workbench/ and sim/ (docstrings excepted: they may use peg transfer as the example)
 and every identifier is searched for the domain's constants and its action kinds' names, as whole
 words. Code that reads domain files names them through the Domain, never as literals.
 """
@@ -12,7 +12,7 @@ import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-PACKAGES = ("workbench",)
+PACKAGES = ("workbench", "sim")
 WORDS = ("psm1", "psm2", "white1", "ring", "peg", "release", "grasp", "move_ring", "move_peg", "extract", "move_center")
 PATTERN = re.compile(r"(?<![A-Za-z0-9_])(" + "|".join(WORDS) + r")(?![A-Za-z0-9_])")
 

@@ -57,7 +57,9 @@ def test_a_block_the_camera_cannot_see_yields_no_atom() -> None:
         assert scene.perceived_fluents(hidden) == frozenset()
 
 
-def test_a_domain_without_a_scene_is_bad_input() -> None:
+def test_a_domain_without_a_scene_is_bad_input(tmp_path: Path) -> None:
+    (tmp_path / "domain.toml").write_text('[domain]\nname = "mine"\n', encoding="utf-8")
     with pytest.raises(BadInputError, match="no pybullet scene"):
-        scene_file(FOLDER.parent / "peg_transfer")
+        scene_file(tmp_path)
     assert scene_file(FOLDER) == FOLDER / "scene.py"
+    assert scene_file(FOLDER.parent / "peg_transfer") == FOLDER.parent / "peg_transfer" / "scene"

@@ -9,10 +9,12 @@ import numpy as np
 import typer
 from typer.testing import CliRunner
 
-from sim.geometry import RING_COLORS
 from sim.images import read_png
-from sim.perception import CLASSES, classify
+from tests.sim.scenes import peg
 from workbench.cli.app import app as wb_app
+
+RING_COLORS = peg.geometry.RING_COLORS
+CLASSES, classify = peg.perception.CLASSES, peg.perception.classify
 
 runner = CliRunner()
 

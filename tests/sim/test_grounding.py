@@ -6,8 +6,11 @@ import math
 
 import numpy as np
 
-from sim.geometry import PEG_HEIGHT, PEGS, peg_tip
-from sim.grounding import RR, ArmState, agreement, ground, ground_state
+from sim.run import agreement
+from tests.sim.scenes import peg
+
+PEG_HEIGHT, PEGS, peg_tip = peg.geometry.PEG_HEIGHT, peg.geometry.PEGS, peg.geometry.peg_tip
+RR, ArmState, ground, ground_state = peg.grounding.RR, peg.grounding.ArmState, peg.grounding.ground, peg.grounding.ground_state
 
 FAR = {"psm1": ArmState(np.array([0.0, -0.05, 0.05]), 1.0), "psm2": ArmState(np.array([0.0, 0.05, 0.05]), 1.0)}
 PEG_TIPS = {p: peg_tip(p) for p in PEGS}

@@ -38,7 +38,7 @@ def test_noise_makes_executions_differ_but_is_seeded() -> None:
 
 
 def test_noise_outside_zero_to_one_is_bad_input() -> None:
-    from sim.actions import Executor
+    from tests.sim.scenes import peg
 
     with pytest.raises(BadInputError):
-        Executor(None, noise=1.5)  # type: ignore[arg-type]
+        peg.actions.Executor(None, noise=1.5)  # type: ignore[arg-type]

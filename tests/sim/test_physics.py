@@ -5,10 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sim.actions import Executor
-from sim.geometry import PEG_HEIGHT, PEGS, TUBE_RADIUS
-from sim.scene import Scene
+from tests.sim.scenes import peg
 from workbench.errors import BadInputError
+
+Executor, Scene = peg.actions.Executor, peg.Scene
+PEG_HEIGHT, PEGS, TUBE_RADIUS = peg.geometry.PEG_HEIGHT, peg.geometry.PEGS, peg.geometry.TUBE_RADIUS
 
 LOOSE_RED = ["reachable(psm1,ring,red)"]
 

@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sim.geometry import PEGS, TUBE_RADIUS
-from sim.scene import Scene
+from tests.sim.scenes import peg
 from workbench.errors import BadInputError
+
+PEGS, TUBE_RADIUS, Scene = peg.geometry.PEGS, peg.geometry.TUBE_RADIUS, peg.Scene
 
 
 def test_rings_settle_on_their_pegs(scenario_states: dict[str, tuple[str, ...]]) -> None:

@@ -2,25 +2,26 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
 import numpy as np
 from typer.testing import CliRunner
 
-from sim.camera import Camera
-from sim.geometry import PEG_HEIGHT, PEGS
 from sim.images import read_png
 from sim.labels import project
-from sim.scene import Scene
+from tests.sim.scenes import peg
 from workbench.cli.app import app
 from workbench.scenarios import load_scenario
+
+PEG_HEIGHT, PEGS, Scene = peg.geometry.PEG_HEIGHT, peg.geometry.PEGS, peg.Scene
 
 
 def test_projected_pegs_land_on_their_colour() -> None:
     with Scene() as scene:
         scene.set_state(load_scenario("1").state)
-        frame = Camera(width=480, height=360).capture(scene.client)
+        frame = dataclasses.replace(scene.camera, width=480, height=360).capture(scene.client)
     for peg in ("red", "green", "blue", "yellow"):
         x, y = project(frame, np.array([*PEGS[peg], PEG_HEIGHT]))
         r, g, b = (int(v) for v in frame.rgb[int(round(y)), int(round(x))])

@@ -1,5 +1,6 @@
-"""``wb sim show|run|record`` and ``wb bench sim``: the pybullet peg-transfer simulation.
+"""``wb sim show|run|record`` and ``wb bench sim``: the pybullet simulation of a domain's scene.
 
+``--domain NAME|DIR`` picks the domain (its ``[sim] scene``); the default domain by default.
 pybullet, Pillow and Rich are imported inside the commands so that ``wb --help`` stays instant.
 """
 
@@ -11,11 +12,13 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import LIST_SETTINGS, cli_errors, emit_json, spaced_list, stderr, stdout
+from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, domain_of, emit_json, spaced_list, stderr,
+                                  stdout)
 from workbench.errors import BadInputError, NoResultError, Position
 
 if TYPE_CHECKING:
     from sim.dataset import Job
+    from workbench.domain import Domain
 
 __all__ = ["sim_app"]
 
@@ -30,17 +33,17 @@ SeedOption = Annotated[int, typer.Option(help="Seed of the noise generator.")]
 JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of tables.")]
 
 
-def _job(name: str, with_plan: bool = True) -> "Job":
+def _job(name: str, domain: "Domain", with_plan: bool = True) -> "Job":
     """A scenario's initial state and its ground-truth plan with the theory's predicted states."""
     from sim.dataset import Job
     from workbench.scenarios import load_scenario
 
-    scenario = load_scenario(name)
+    scenario = load_scenario(name, domain)
     if not with_plan:
         return Job(scenario.name, tuple(scenario.state), ())
     from workbench.planning import plan
 
-    found = plan(scenario.state)
+    found = plan(scenario.state, domain=domain)
     return Job(scenario.name, tuple(scenario.state), tuple(found.actions), tuple(tuple(s) for s in found.states))
 
 
@@ -59,28 +62,30 @@ def show(
     height: Annotated[int, typer.Option(min=48, max=1440, help="Image height in pixels.")] = 720,
     labels: Annotated[bool, typer.Option("--labels/--no-labels", help=(
         "Mark the arms and name the objects on the image."))] = True,
+    domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
     """Lay out a scenario, render the camera image and print the fluents perceived in it.
 
     Perception runs on the unlabelled image; the labels are drawn on the saved copy only.
     """
-    from sim.camera import Camera
+    import dataclasses
+
+    from sim.domain_scene import scene_of
     from sim.images import save_png
     from sim.run import observe
-    from sim.scene import Scene
 
     _new_file(out)
-    job = _job(scenario, with_plan=False)
-    camera = Camera(width=width, height=height)
-    with Scene() as scene:
+    domain = domain_of(domain_name)
+    job = _job(scenario, domain, with_plan=False)
+    with scene_of(domain).open_scene() as scene:
         scene.set_state(job.state)
-        seen = observe(scene, camera)
-        tips = {arm: tool.tip.copy() for arm, tool in scene.tools.items()}
+        seen = observe(scene, dataclasses.replace(scene.camera, width=width, height=height))
+        points = scene.labels()
     if labels:
         from sim.labels import label_frame
 
-        save_png(out, label_frame(seen.frame, tips))
+        save_png(out, label_frame(seen.frame, points))
     else:
         save_png(out, seen.frame.rgb)
     payload: dict[str, Any] = {
@@ -119,6 +124,7 @@ def run(
     noise: NoiseOption = 0.0,
     seed: SeedOption = 0,
     record: Annotated[Path | None, typer.Option(help="Record the execution into this new folder.")] = None,
+    domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
     """Execute a scenario's ground-truth plan with perception after every action; check the goal."""
@@ -127,8 +133,9 @@ def run(
 
     if record is not None:
         check_new_folder(record)
+    domain = domain_of(domain_name)
     planned = time.perf_counter()
-    job = _job(scenario)
+    job = _job(scenario, domain)
     planning_seconds = time.perf_counter() - planned
     with _progress(len(job.actions), f"scenario {job.name}", enabled=not as_json) as bar:
         task = bar.add_task("", total=len(job.actions))
@@ -138,10 +145,11 @@ def run(
 
         if record is None:
             result = execute_plan(job.state, job.actions, noise=noise, seed=seed, predicted=job.predicted,
-                                  progress=advance)
+                                  progress=advance, domain=domain)
         else:
             results: list[RunResult] = []
-            manifest = record_dataset([job], 1, noise, seed, record, step_progress=advance, results=results)
+            manifest = record_dataset([job], 1, noise, seed, record, step_progress=advance, results=results,
+                                      domain=domain)
             result = results[0]
     matching = sum(1 for s in result.steps if s.matches_prediction)
     payload: dict[str, Any] = {
@@ -185,23 +193,25 @@ def record(
     executions: Annotated[int, typer.Option(min=1, help="Executions per scenario.")] = 1,
     noise: NoiseOption = 0.5,
     seed: SeedOption = 0,
+    domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
     """Record noisy executions of ground-truth plans as a dataset in the real recordings' layout."""
     from sim.dataset import check_new_folder, record_dataset
 
     check_new_folder(out)
+    domain = domain_of(domain_name)
     names = spaced_list(scenarios, ctx, "--scenarios")
     if not names:
         raise BadInputError("--scenarios names no scenario")
     jobs: list[Job] = []
     for name in names:
-        job = _job(name)
+        job = _job(name, domain)
         if all(job.name != known.name for known in jobs):  # "1,scenario1" is one scenario
             jobs.append(job)
     with _progress(len(jobs) * executions, "recording", enabled=not as_json) as bar:
         task = bar.add_task("", total=len(jobs) * executions)
-        manifest = record_dataset(jobs, executions, noise, seed, out,
+        manifest = record_dataset(jobs, executions, noise, seed, out, domain=domain,
                                   progress=lambda name: bar.update(task, advance=1, description=name))
     summary = {"out": str(out), "traces": len(manifest["traces"]),
                "segments": sum(t["segments"] for t in manifest["traces"]),
@@ -218,39 +228,39 @@ def bench_sim(
     scenarios: Annotated[Optional[list[str]], typer.Option("--scenarios", "-s", help=(
         "Scenarios, space-separated (default: all)."))] = None,
     frames: Annotated[int, typer.Option(min=1, help="Frames for the perception timing.")] = 30,
+    domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
     """Seconds per scenario (plan execution with perception at every step, planning excluded) and
-    milliseconds per camera frame (render + segmentation + back-projection at 320x240), wall clock and
-    CPU (the CPU figure does not grow when other processes share the cores)."""
+    milliseconds per camera frame (render + segmentation + back-projection + grounding at the scene's
+    camera size), wall clock and CPU (the CPU figure does not grow when other processes share the cores)."""
     import statistics
 
-    from sim.camera import Camera
-    from sim.perception import perceive
+    from sim.domain_scene import scene_of
     from sim.run import execute_plan
-    from sim.scene import Scene
     from workbench.scenarios import list_scenarios
 
-    names = spaced_list(scenarios, ctx, "--scenarios") or [s.name for s in list_scenarios()]
+    domain = domain_of(domain_name)
+    names = spaced_list(scenarios, ctx, "--scenarios") or [s.name for s in list_scenarios(domain)]
     rows = []
     for name in names:
-        job = _job(name)
-        result = execute_plan(job.state, job.actions, predicted=job.predicted)
+        job = _job(name, domain)
+        result = execute_plan(job.state, job.actions, predicted=job.predicted, domain=domain)
         rows.append({"scenario": job.name, "steps": len(job.actions), "seconds": round(result.seconds, 3),
                      "goal_reached": result.goal_reached,
                      "perception_agreement": round(result.perception_agreement, 6)})
-    camera = Camera()
     wall: list[float] = []
     cpu: list[float] = []
     render_ms: list[float] = []
-    with Scene() as scene:
-        scene.set_state(_job(names[0], with_plan=False).state)
-        perceive(camera.capture(scene.client))  # warm the colour table
+    with scene_of(domain).open_scene() as scene:
+        camera = scene.camera
+        scene.set_state(_job(names[0], domain, with_plan=False).state)
+        scene.perceived_fluents(scene.capture())  # warm the colour table
         for _ in range(frames):
             t0, c0 = time.perf_counter(), time.process_time()
-            frame = camera.capture(scene.client)
+            frame = scene.capture()
             t1 = time.perf_counter()
-            perceive(frame)
+            scene.perceived_fluents(frame)
             t2, c2 = time.perf_counter(), time.process_time()
             wall.append((t2 - t0) * 1000)
             cpu.append((c2 - c0) * 1000)

@@ -1,10 +1,19 @@
 """The blocks scene in pybullet: a table with three spots, four coloured cubes and one gripper.
 
-Loaded by path from the domain folder (``domain.toml``: ``[sim] scene = "scene.py"``). Cubes are
-dynamic 40 mm boxes that physics lets settle; the gripper is visual only, posed kinematically like a
-position-controlled robot (its tip and jaw opening are what the robot's kinematics report), and a
-held block is tied to the tip by a fixed constraint. An RGB-D camera in front of the table looks down
-at 40°, so the front face of every block is seen even inside a tower.
+Loaded by path from the domain folder (``domain.toml``: ``[sim] scene = "scene.py"``); it is the
+domain's :class:`sim.interface.SceneFile` and :class:`BlocksScene` its
+:class:`sim.interface.DomainScene`. Cubes are dynamic 40 mm boxes that physics lets settle; the
+gripper is visual only, posed kinematically like a position-controlled robot (its tip, roll and jaw
+opening are what the robot's kinematics report; the opening as the angle of two 50 mm fingers), and
+a held block is tied to the gripper by a fixed constraint, so it follows the gripper's motion and
+falls when the jaws open. An RGB-D camera in front of the table looks down at 40°, so the front face
+of every block is seen even inside a tower.
+
+Actions are minimum-jerk motions with seeded noise (``sim.motion``, stepped by
+``sim.execution.MotionExecutor``): the tip goes to a block's centre; the jaws close on it; a lift
+takes it up and back to the carrying pose away from every spot; a carry brings it 15 mm above a
+block or to the carrying height over a spot; a place lowers it to 1 mm above its support; a release
+opens the jaws while the tip rises 30 mm, letting the block drop onto its support.
 
 Perception reuses the peg-transfer machinery (``sim.camera`` back-projection, ``sim.perception``'s
 shaded-albedo colour segmentation): each cube's centre comes from its pixels' 3D points, as the top
@@ -16,19 +25,27 @@ seen; it is the scene's task and is carried over unchanged.
 
 from __future__ import annotations
 
+import functools
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
 
 import clingo
 import numpy as np
 import pybullet as p
 
 from sim.camera import Camera, Frame, back_project
+from sim.execution import MotionExecutor
+from sim.interface import ActionRecord, Kinematics, LabelPoint
+from sim.motion import Trajectory, plan_jaw, plan_move
 from sim.perception import classify
+from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 
-__all__ = ["BlocksScene", "ArmState", "ground", "perceive_blocks", "CAMERA", "SPOTS", "BLOCK_COLORS", "EDGE"]
+__all__ = ["BlocksScene", "BlocksExecutor", "ArmState", "ground", "perceive_blocks", "open_scene",
+           "recorded_fluents", "recording_label", "CAMERA", "SPOTS", "BLOCK_COLORS", "EDGE"]
 
 EDGE = 0.04  # cube edge
 HALF = EDGE / 2
@@ -55,9 +72,15 @@ RR = 0.01  # the tip is at a block within 10 mm of its centre
 XY_GATE = 0.02  # in the table plane: a block is on a spot / block, an arm is over it
 Z_GATE = 0.01
 MIN_PIXELS = 30
+FINGER = 0.05  # the jaws' length: the reported jaw angle is the fingers' opening for a gap
+GRASP_REACH = RR  # jaws closing with the tip within this of a block's centre take it
+PLACE_GAP = 0.001  # a placed block is lowered to this above its support, then dropped by the release
+RELEASE_RISE = 0.03  # the tip rises this far while the jaws open: it is no longer at the block
+DWELL = 0.25
+RELEASE_DWELL = 0.6
 #: In front of the table (-y), 40° down, seeing the whole table and towers four blocks high.
-CAMERA = Camera(width=320, height=240, eye=(0.0, -0.42, 0.36), fov=40.0, near=0.2, far=1.2)
-_TARGET = (0.0, 0.0, 0.06)
+CAMERA = Camera(width=320, height=240, eye=(0.0, -0.42, 0.36), fov=40.0, near=0.2, far=1.2,
+                target=(0.0, 0.0, 0.06), up=(0.0, 0.0, 1.0))
 
 
 @dataclass(frozen=True)
@@ -68,22 +91,53 @@ class ArmState:
     gap: float
 
 
-def _parse(fluents: Iterable[str]) -> list[clingo.Symbol]:
+def jaw_angle(gap: float) -> float:
+    """The opening angle (rad) of the two fingers for a gap between the jaws (m)."""
+    return 2.0 * math.atan(gap / (2.0 * FINGER))
+
+
+def jaw_gap(angle: float) -> float:
+    """The gap between the jaws for an opening angle: :func:`jaw_angle` inverted."""
+    return 2.0 * FINGER * math.tan(angle / 2.0)
+
+
+@functools.lru_cache(maxsize=1)
+def domain() -> Domain:
+    """The blocks domain of this folder: its fluents and actions are the scene's vocabulary."""
+    return load_domain(Path(__file__).resolve().parent)
+
+
+def _parse(atoms: Iterable[str], vocabulary: frozenset[clingo.Symbol], what: str) -> list[clingo.Symbol]:
     symbols = []
-    for text in fluents:
+    for text in atoms:
         try:
-            symbols.append(clingo.parse_term(text))
+            symbol = clingo.parse_term(text)
         except RuntimeError:
             raise BadInputError(f"not an atom: {text!r}") from None
+        if symbol not in vocabulary:
+            raise BadInputError(f"not {what} of the blocks scene: {text}")
+        symbols.append(symbol)
     return symbols
+
+
+def _orientation(roll: float) -> np.ndarray:
+    """The gripper's frame: upright, turned by ``roll`` about the vertical."""
+    return np.array(p.getQuaternionFromEuler([0.0, 0.0, roll]))
 
 
 class BlocksScene:
     """A headless pybullet world with the table, the cubes of a state and the gripper; close() it."""
 
+    agents: tuple[str, ...] = (ARM,)
+    objects: tuple[str, ...] = tuple(BLOCK_COLORS)
+    camera: Camera = CAMERA
+
     def __init__(self, physics_hz: int = 240) -> None:
         self.client = p.connect(p.DIRECT)
         self.physics_hz = physics_hz
+        self.time = 0.0
+        self.roll = 0.0
+        self._seen: tuple[Frame, dict[str, np.ndarray]] | None = None
         c = self.client
         p.setGravity(0, 0, -9.81, physicsClientId=c)
         p.setTimeStep(1.0 / physics_hz, physicsClientId=c)
@@ -104,12 +158,53 @@ class BlocksScene:
         return p.createMultiBody(0, -1, vis, [0, 0, 1], physicsClientId=self.client)
 
     def _pose_tool(self) -> None:
-        """Rod above the tip, two jaws either side of it along x, ``gap`` apart."""
+        """Rod above the tip, two jaws either side of it along the gripper's x, ``gap`` apart."""
         tip, gap = self.arm.tip, self.arm.gap
-        places = [tip + np.array([0, 0, HALF + 0.055]), tip + np.array([-gap / 2 - 0.003, 0, 0]),
-                  tip + np.array([gap / 2 + 0.003, 0, 0])]
-        for body, place in zip(self._tool, places):
-            p.resetBasePositionAndOrientation(body, place.tolist(), [0, 0, 0, 1], physicsClientId=self.client)
+        orientation = _orientation(self.roll)
+        turn = np.array(p.getMatrixFromQuaternion(orientation.tolist())).reshape(3, 3)
+        offsets = [np.array([0, 0, HALF + 0.055]), np.array([-gap / 2 - 0.003, 0, 0]), np.array([gap / 2 + 0.003, 0, 0])]
+        for body, offset in zip(self._tool, offsets):
+            p.resetBasePositionAndOrientation(body, (tip + turn @ offset).tolist(), orientation.tolist(),
+                                              physicsClientId=self.client)
+
+    def pose(self, tip: np.ndarray, roll: float, gap: float) -> None:
+        """Move the gripper (a held block follows through its constraint at the next step)."""
+        self.arm = ArmState(np.asarray(tip, dtype=float), float(gap))
+        self.roll = float(roll)
+        self._pose_tool()
+
+    def hold(self, block: str) -> None:
+        """Tie ``block`` to the gripper where it is now relative to it (a fixed constraint)."""
+        self.let_go()
+        c = self.client
+        rod = self._tool[0]
+        rod_pos, rod_q = p.getBasePositionAndOrientation(rod, physicsClientId=c)
+        block_pos, block_q = p.getBasePositionAndOrientation(self.blocks[block], physicsClientId=c)
+        inv_pos, inv_q = p.invertTransform(rod_pos, rod_q)
+        rel_pos, rel_q = p.multiplyTransforms(inv_pos, inv_q, block_pos, block_q)
+        constraint = p.createConstraint(rod, -1, self.blocks[block], -1, p.JOINT_FIXED, [0, 0, 0],
+                                        parentFramePosition=list(rel_pos), childFramePosition=[0, 0, 0],
+                                        parentFrameOrientation=list(rel_q), childFrameOrientation=[0, 0, 0, 1],
+                                        physicsClientId=c)
+        p.changeConstraint(constraint, maxForce=50, physicsClientId=c)
+        self._holds = (block, constraint)
+
+    def let_go(self) -> str | None:
+        """Remove the grasp constraint, if any; return the block that was held."""
+        if self._holds is None:
+            return None
+        block, constraint = self._holds
+        p.removeConstraint(constraint, physicsClientId=self.client)
+        self._holds = None
+        return block
+
+    @property
+    def held(self) -> str | None:
+        return self._holds[0] if self._holds is not None else None
+
+    def step(self) -> None:
+        p.stepSimulation(physicsClientId=self.client)
+        self.time += 1.0 / self.physics_hz
 
     def _block(self, color: str, centre: np.ndarray) -> int:
         c = self.client
@@ -123,7 +218,7 @@ class BlocksScene:
     def set_state(self, fluents: Iterable[str], settle_seconds: float = 0.3) -> None:
         """Lay the scene out as the fluents say (towers on their spots, the gripper at or carrying
         its block), keep the task, and let physics settle it."""
-        symbols = _parse(fluents)
+        symbols = _parse(fluents, domain().fluents, "a fluent")
         args = [(s.name, [str(a) for a in s.arguments]) for s in symbols]
         base = {a[0]: a[2] for n, a in args if n == "on" and a[1] == "table"}
         below = {a[0]: a[2] for n, a in args if n == "on" and a[1] == "block"}
@@ -158,50 +253,73 @@ class BlocksScene:
                 centres[lifted] = np.array([x, y, CARRY_HEIGHT])
             else:
                 centres[lifted] = HOME_TIP.copy()
-        if self._holds is not None:
-            p.removeConstraint(self._holds[1], physicsClientId=self.client)
-            self._holds = None
+        self.let_go()
+        self._seen = None
         for color in list(self.blocks):
             p.removeBody(self.blocks.pop(color), physicsClientId=self.client)
         for color, centre in sorted(centres.items()):
             self.blocks[color] = self._block(color, centre)
-        if at is not None:
-            self.arm = ArmState(centres[at].copy(), JAW_HOLDING if closed else JAW_OPEN)
-        else:
-            self.arm = ArmState(HOME_TIP.copy(), JAW_HOLDING if closed else JAW_OPEN)
-        if lifted is not None:  # the held block hangs in the jaws
-            constraint = p.createConstraint(self.blocks[lifted], -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
-                                            centres[lifted].tolist(), physicsClientId=self.client)
-            self._holds = (lifted, constraint)
-        self._pose_tool()
+        if at is not None and at not in centres:
+            raise BadInputError(f"the arm is at block {at}, which is nowhere in this state")
+        tip = centres[at].copy() if at is not None else HOME_TIP.copy()
+        self.pose(tip, 0.0, JAW_HOLDING if closed else JAW_OPEN)
+        if at is not None and closed:  # the block in the closed jaws is held (lifted or not)
+            self.hold(at)
         for _ in range(int(round(settle_seconds * self.physics_hz))):
-            p.stepSimulation(physicsClientId=self.client)
+            self.step()
 
     def block_centres(self) -> dict[str, np.ndarray]:
         """The true centres of the cubes in the scene."""
         return {color: np.array(p.getBasePositionAndOrientation(body, physicsClientId=self.client)[0])
                 for color, body in self.blocks.items()}
 
-    def capture(self) -> Frame:
-        view = p.computeViewMatrix(list(CAMERA.eye), list(_TARGET), [0.0, 0.0, 1.0])
-        projection = p.computeProjectionMatrixFOV(CAMERA.fov, CAMERA.width / CAMERA.height, CAMERA.near, CAMERA.far)
-        from sim.camera import LIGHT
+    def capture(self, camera: Camera | None = None) -> Frame:
+        return (camera or self.camera).capture(self.client)
 
-        _, _, rgba, depth, _ = p.getCameraImage(CAMERA.width, CAMERA.height, view, projection,
-                                                renderer=p.ER_TINY_RENDERER, flags=p.ER_NO_SEGMENTATION_MASK,
-                                                physicsClientId=self.client, **LIGHT)
-        rgb = np.asarray(rgba, dtype=np.uint8).reshape(CAMERA.height, CAMERA.width, 4)[:, :, :3].copy()
-        buffer = np.asarray(depth, dtype=np.float32).reshape(CAMERA.height, CAMERA.width)
-        return Frame(rgb, buffer, np.array(view).reshape(4, 4).T, np.array(projection).reshape(4, 4).T)
+    def seen(self, frame: Frame) -> dict[str, np.ndarray]:
+        """The cube centres perceived in ``frame`` (the last frame's are kept)."""
+        if self._seen is None or self._seen[0] is not frame:
+            self._seen = (frame, perceive_blocks(frame))
+        return self._seen[1]
 
     def perceived_fluents(self, frame: Frame | None = None) -> frozenset[str]:
         """The fluents grounded from the camera (blocks) and the kinematics (the arm), plus the task."""
-        seen = perceive_blocks(frame if frame is not None else self.capture())
-        return ground({ARM: self.arm}, seen) | frozenset(self.task)
+        seen = self.seen(frame if frame is not None else self.capture())
+        return ground({ARM: self.arm}, seen) | self.carried()
+
+    def unseen(self, frame: Frame) -> frozenset[str]:
+        seen = self.seen(frame)
+        return frozenset(f"block:{b}" for b in self.blocks if b not in seen)
 
     def true_fluents(self) -> frozenset[str]:
         """The same grounding from the simulator's true block poses."""
-        return ground({ARM: self.arm}, self.block_centres()) | frozenset(self.task)
+        return ground({ARM: self.arm}, self.block_centres()) | self.carried()
+
+    def carried(self) -> frozenset[str]:
+        """The task (``goal_on/2``): no camera sees it, no action changes it."""
+        return frozenset(self.task)
+
+    def kinematics(self) -> dict[str, Kinematics]:
+        return {ARM: Kinematics(self.arm.tip, _orientation(self.roll), jaw_angle(self.arm.gap))}
+
+    def object_positions(self) -> dict[str, np.ndarray]:
+        return self.block_centres()
+
+    def executor(self, noise: float = 0.0, rng: np.random.Generator | None = None,
+                 on_step: Callable[[Any], None] | None = None) -> "BlocksExecutor":
+        return BlocksExecutor(self, noise, rng, on_step)
+
+    def goal_reached(self) -> bool:
+        """The domain's goal (goal.lp) on the true state."""
+        from workbench.planning import goal_holds
+
+        return goal_holds(sorted(self.true_fluents()), domain())
+
+    def labels(self) -> dict[str, LabelPoint]:
+        points: dict[str, LabelPoint] = {spot: (np.array([x, y - HALF - 0.012, 0.0]), "spot")
+                                         for spot, (x, y) in SPOTS.items()}
+        points[ARM] = (self.arm.tip.copy(), "agent")
+        return points
 
     def close(self) -> None:
         if self.client >= 0 and p.isConnected(self.client):
@@ -213,6 +331,97 @@ class BlocksScene:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+class BlocksExecutor(MotionExecutor):
+    """The seven actions of the domain as gripper motion (see the module docstring)."""
+
+    scene: BlocksScene
+
+    def pose(self, agent: str, tip: np.ndarray, roll: float, jaw: float) -> None:
+        self.scene.pose(tip, roll, jaw)
+
+    def _move(self, goal: np.ndarray) -> Trajectory:
+        arm = self.scene.arm
+        return plan_move(arm.tip, goal, arm.gap, self.noise, self.rng)
+
+    def _centre(self, block: str, action: str) -> np.ndarray:
+        if block not in self.scene.blocks:
+            raise BadInputError(f"{action}: there is no {block} block in this scene")
+        return self.scene.block_centres()[block]
+
+    def _held_offset(self, action: str) -> tuple[np.ndarray, np.ndarray]:
+        """The held block's centre and the tip minus it."""
+        held = self.scene.held
+        if held is None:
+            raise BadInputError(f"{action}: the gripper holds no block")
+        centre = self._centre(held, action)
+        return centre, self.scene.arm.tip - centre
+
+    def _support(self, held: str, centre: np.ndarray) -> float:
+        """The height of the top of what is below the held block: the highest block under it, else the table."""
+        below = [c for b, c in self.scene.block_centres().items()
+                 if b != held and math.hypot(*(c[:2] - centre[:2])) < XY_GATE and c[2] < centre[2]]
+        return max(c[2] for c in below) + HALF if below else 0.0
+
+    def execute(self, action: str) -> ActionRecord:
+        """Perform one ground action; BadInputError for one outside the domain or this scene."""
+        symbol = _parse([action], domain().actions, "an action")[0]
+        name, args = symbol.name, [str(a) for a in symbol.arguments]
+        scene = self.scene
+        dwell = DWELL
+        if name == "move" and args[1] == "block":
+            start, end = self.run({ARM: self._move(self._centre(args[2], action))})
+        elif name == "grasp":
+            block = args[2]
+            centre = self._centre(block, action)
+
+            def take() -> None:
+                if np.linalg.norm(scene.arm.tip - centre) < GRASP_REACH:
+                    scene.hold(block)
+
+            arm = scene.arm
+            start, end = self.run({ARM: plan_jaw(arm.tip, arm.gap, JAW_HOLDING, self.noise, self.rng)}, at_end=take)
+        elif name == "lift":
+            centre, offset = self._held_offset(action)
+            start, end = self.run({ARM: self._move(HOME_TIP + offset)})
+        elif name == "move" and args[1] == "over":
+            _, offset = self._held_offset(action)
+            target = self._centre(args[2], action) + np.array([0.0, 0.0, EDGE + CLEARANCE])
+            start, end = self.run({ARM: self._move(target + offset)})
+        elif name == "move":  # over a spot
+            _, offset = self._held_offset(action)
+            x, y = SPOTS[args[2]]
+            start, end = self.run({ARM: self._move(np.array([x, y, CARRY_HEIGHT]) + offset)})
+        elif name == "place":
+            centre, offset = self._held_offset(action)
+            drop = self._support(str(scene.held), centre) + HALF + PLACE_GAP - centre[2]
+            start, end = self.run({ARM: self._move(scene.arm.tip + np.array([0.0, 0.0, drop]))})
+        else:  # release
+            scene.let_go()
+            arm = scene.arm
+            trajectory = plan_jaw(arm.tip, arm.gap, JAW_OPEN, self.noise, self.rng, np.array([0.0, 0.0, RELEASE_RISE]))
+            start, end = self.run({ARM: trajectory})
+            dwell = RELEASE_DWELL
+        self.dwell(dwell)
+        return self.done(str(symbol), (ARM,), start, end)
+
+
+def open_scene(physics_hz: int = 240) -> BlocksScene:
+    """A new blocks scene (its own pybullet connection), laid out by :meth:`BlocksScene.set_state`."""
+    return BlocksScene(physics_hz)
+
+
+def recorded_fluents(frame: Frame, kinematics: Mapping[str, Kinematics]) -> frozenset[str]:
+    """The grounding of a recorded keyframe with the arm's recorded tip and jaw (the task is carried
+    by the recording, not seen)."""
+    arms = {agent: ArmState(np.asarray(k.tip, dtype=float), jaw_gap(float(k.jaw))) for agent, k in kinematics.items()}
+    return ground(arms, perceive_blocks(frame))
+
+
+def recording_label(action: str) -> str:
+    """The blocks recordings write actions as the domain does."""
+    return str(clingo.parse_term(action))
 
 
 def perceive_blocks(frame: Frame) -> dict[str, np.ndarray]:

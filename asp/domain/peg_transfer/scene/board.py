@@ -8,12 +8,20 @@ where their geometry says at this millimetre scale (measured facts in ../shared/
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
+from typing import Any
 
 import numpy as np
 import pybullet as p
 
-from sim.geometry import (
+from sim.atoms import parse_atom
+from sim.camera import Camera, Frame
+from sim.interface import Kinematics, LabelPoint
+from sim.meshes import cylinder_mesh, torus_mesh
+from workbench.errors import BadInputError
+
+from .actions import Executor
+from .geometry import (
     ARMS,
     BOARD_HALF,
     BOARD_RGB,
@@ -30,31 +38,28 @@ from sim.geometry import (
     RING_RGB,
     TUBE_RADIUS,
     arm_side,
-    cylinder_mesh,
+    center_tip,
+    grasp_point,
     other_arm,
     peg_tip,
-    torus_mesh,
 )
-from sim.atoms import parse_atom
-from sim.instruments import JAW_HOLDING, JAW_OPEN, Instrument
-from workbench.errors import BadInputError
+from .grounding import ArmState, ground, ground_state
+from .instruments import JAW_HOLDING, JAW_OPEN, Instrument
+from .perception import Percept, perceive
 
-__all__ = ["Scene", "HANDOVER_HEIGHT", "grasp_point", "center_tip"]
+__all__ = ["Scene", "CAMERA", "label_points"]
 
-HANDOVER_HEIGHT = 0.032
 RING_MASS = 0.001
 CAPSULES = 8
+#: Straight down from 30 cm: a 320x240 image covers the 160x120 mm board at about 0.55 mm per pixel.
+CAMERA = Camera(eye=(0.0, 0.0, 0.30), fov=25.0, near=0.15, far=0.45)
 
 
-def grasp_point(ring: np.ndarray, arm: str) -> np.ndarray:
-    """Where an arm takes a ring: the point of the tube centre line nearest to its base."""
-    return np.asarray(ring, dtype=float) + np.array([0.0, arm_side(arm) * RING_RADIUS, 0.0])
-
-
-def center_tip(arm: str) -> np.ndarray:
-    """Where an arm bringing a ring to the centre stops: 3 mm past the centre, towards the other arm,
-    so that the ring (held by its near rim) lies on the other arm's side and is reachable by it."""
-    return CENTER + np.array([0.0, -arm_side(arm) * 0.003, HANDOVER_HEIGHT])
+def label_points(tips: dict[str, np.ndarray]) -> dict[str, LabelPoint]:
+    """What to label on a picture: each peg's top, each arm's tip; the value is (world point, kind)."""
+    points: dict[str, LabelPoint] = {name: (np.array([x, y, PEG_HEIGHT]), "peg") for name, (x, y) in PEGS.items()}
+    points.update({arm: (np.asarray(tip, dtype=float), "agent") for arm, tip in tips.items()})
+    return points
 
 
 def _check_fluent(name: str, args: tuple[str, ...]) -> None:
@@ -73,11 +78,18 @@ def _check_fluent(name: str, args: tuple[str, ...]) -> None:
 
 
 class Scene:
-    """A headless pybullet world holding one peg-transfer board; close() it (or use ``with``)."""
+    """A headless pybullet world holding one peg-transfer board; close() it (or use ``with``).
+
+    It is the domain's :class:`sim.interface.DomainScene`: the rings are its objects, the arms its agents."""
+
+    agents: tuple[str, ...] = ARMS
+    objects: tuple[str, ...] = RING_COLORS
+    camera: Camera = CAMERA
 
     def __init__(self, physics_hz: int = 240) -> None:
         self.client = p.connect(p.DIRECT)
         self.physics_hz = physics_hz
+        self._percept: tuple[Frame, Percept] | None = None
         c = self.client
         p.setGravity(0, 0, -9.81, physicsClientId=c)
         p.setTimeStep(1.0 / physics_hz, physicsClientId=c)
@@ -123,7 +135,7 @@ class Scene:
             collisionFrameOrientations=[p.getQuaternionFromEuler([math.pi / 2, 0, a]) for a in angles],
             physicsClientId=c,
         )
-        mesh = torus_mesh()
+        mesh = torus_mesh(RING_RADIUS, TUBE_RADIUS)
         vis = p.createVisualShape(p.GEOM_MESH, vertices=mesh.vertices, indices=mesh.indices, normals=mesh.normals,
                                   rgbaColor=list(RING_RGB[color]) + [1], physicsClientId=c)
         x, y = FREE_SPOTS["psm1"][index]  # until set_state() lays the scene out
@@ -223,6 +235,54 @@ class Scene:
 
     def other(self, arm: str) -> Instrument:
         return self.tools[other_arm(arm)]
+
+    # -- the DomainScene interface ------------------------------------------------------------------
+    def capture(self, camera: Camera | None = None) -> Frame:
+        return (camera or self.camera).capture(self.client)
+
+    def percept(self, frame: Frame) -> Percept:
+        """Ring centres and peg tips seen in ``frame`` (the last frame's percept is kept)."""
+        if self._percept is None or self._percept[0] is not frame:
+            self._percept = (frame, perceive(frame))
+        return self._percept[1]
+
+    def _arms(self) -> dict[str, ArmState]:
+        return {arm: ArmState(tool.tip.copy(), tool.jaw) for arm, tool in self.tools.items()}
+
+    def perceived_fluents(self, frame: Frame | None = None) -> frozenset[str]:
+        """The camera grounding: perceived rings and pegs, arms from the kinematics."""
+        seen = self.percept(frame if frame is not None else self.capture())
+        return ground(self._arms(), seen.rings, seen.pegs)
+
+    def unseen(self, frame: Frame) -> frozenset[str]:
+        """Rings and pegs on the board the camera missed; colours a scenario leaves out are not "unseen"."""
+        in_scene = {f"ring:{c}" for c in self.rings} | {f"peg:{name}" for name in self.pegs}
+        return self.percept(frame).unseen & in_scene
+
+    def true_fluents(self) -> frozenset[str]:
+        """The simulator-state grounding: true ring poses and the pegs' true tips."""
+        return ground_state(self._arms(), self.ring_positions())
+
+    def carried(self) -> frozenset[str]:
+        return frozenset()
+
+    def kinematics(self) -> dict[str, Kinematics]:
+        return {arm: Kinematics(tool.tip, tool.orientation, tool.jaw) for arm, tool in self.tools.items()}
+
+    def object_positions(self) -> dict[str, np.ndarray]:
+        return self.ring_positions()
+
+    def executor(self, noise: float = 0.0, rng: np.random.Generator | None = None,
+                 on_step: Callable[[Any], None] | None = None) -> Executor:
+        return Executor(self, noise, rng, on_step)
+
+    def goal_reached(self) -> bool:
+        """The domain's goal on the true state: every ring in the scene sits on the peg of its colour."""
+        atoms = self.true_fluents()
+        return all(f"placed(ring,{color},peg,{color})" in atoms for color in self.rings)
+
+    def labels(self) -> dict[str, LabelPoint]:
+        return label_points({arm: tool.tip.copy() for arm, tool in self.tools.items()})
 
     def close(self) -> None:
         if self.client >= 0 and p.isConnected(self.client):

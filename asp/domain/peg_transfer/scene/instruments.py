@@ -13,7 +13,9 @@ import math
 import numpy as np
 import pybullet as p
 
-from sim.geometry import TOOL_RGB, arm_side, cylinder_mesh
+from sim.meshes import cylinder_mesh
+
+from .geometry import TOOL_RGB, arm_side
 
 __all__ = ["Instrument", "JAW_OPEN", "JAW_CLOSED", "JAW_HOLDING", "JAW_LENGTH", "tool_orientation"]
 
@@ -101,7 +103,7 @@ class Instrument:
 
     def detach(self) -> str | None:
         """Let go of the held ring, if any; return its colour. The ring stays awake: only the scene
-        knows whether the other tool still holds it (see :meth:`sim.scene.Scene.let_sleep`)."""
+        knows whether the other tool still holds it (see :meth:`board.Scene.let_sleep`)."""
         ring = self.held
         if self.constraint is not None:
             p.removeConstraint(self.constraint, physicsClientId=self.client)

@@ -12,14 +12,14 @@ An object that was not seen yields no atom at all.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
-from sim.geometry import ARM_BASES, ARMS, CENTER, PEGS, peg_tip
+from .geometry import ARM_BASES, ARMS, CENTER, PEGS, peg_tip
 
-__all__ = ["ArmState", "ground", "ground_state", "agreement", "RR", "CLOSED_JAW"]
+__all__ = ["ArmState", "ground", "ground_state", "RR", "CLOSED_JAW"]
 
 RR = 0.010  # the paper's r_r: 10 mm
 CLOSED_JAW = math.pi / 8
@@ -76,13 +76,3 @@ def ground(
 def ground_state(arms: Mapping[str, ArmState], rings: Mapping[str, np.ndarray], rr: float = RR) -> frozenset[str]:
     """The simulator-state grounding: true ring poses and the pegs' true tips."""
     return ground(arms, rings, {peg: peg_tip(peg) for peg in PEGS}, rr)
-
-
-def agreement(pairs: Iterable[tuple[Iterable[str], Iterable[str]]]) -> float:
-    """Fraction of atoms two groundings agree on over many steps: Σ|A ∩ B| / Σ|A ∪ B| (1.0 if empty)."""
-    common = union = 0
-    for a, b in pairs:
-        sa, sb = set(a), set(b)
-        common += len(sa & sb)
-        union += len(sa | sb)
-    return common / union if union else 1.0

@@ -1,15 +1,12 @@
-"""Dimensions, board layout and exact visual meshes of the peg-transfer scene.
+"""Dimensions, board layout and colours of the peg-transfer scene.
 
 Everything is in metres at real size (rings 15 mm across, pegs 4 mm wide and 25 mm tall): pybullet
-handles these sizes once collision margins are lowered (see ``scene.py``). The layout puts the pegs of
+handles these sizes once collision margins are lowered (see ``board.py``). The layout puts the pegs of
 PSM1 (red, blue, white1, white4) on the -y half of the board and those of PSM2 on the +y half, so that
 reachability by y relative to each arm's base, as in the paper, reproduces the recordings' sides.
 """
 
 from __future__ import annotations
-
-import math
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -31,12 +28,12 @@ __all__ = [
     "PEG_RGB",
     "BOARD_RGB",
     "TOOL_RGB",
-    "Mesh",
-    "torus_mesh",
-    "cylinder_mesh",
     "other_arm",
     "arm_side",
     "peg_tip",
+    "grasp_point",
+    "center_tip",
+    "HANDOVER_HEIGHT",
 ]
 
 ARMS: tuple[str, str] = ("psm1", "psm2")
@@ -49,6 +46,7 @@ PEG_HEIGHT = 0.025
 BOARD_HALF = (0.080, 0.060)  # 160 x 120 mm
 BOARD_THICKNESS = 0.005
 CENTER = np.array([0.0, 0.0, 0.0])
+HANDOVER_HEIGHT = 0.032
 
 # Peg base centres (x, y) on the board surface (z = 0).
 PEGS: dict[str, tuple[float, float]] = {
@@ -97,63 +95,6 @@ BOARD_RGB = (0.50, 0.40, 0.28)
 TOOL_RGB = (0.20, 0.20, 0.22)
 
 
-@dataclass(frozen=True)
-class Mesh:
-    """Vertices, triangle indices and normals, as createVisualShape(GEOM_MESH) takes them."""
-
-    vertices: list[list[float]]
-    indices: list[int]
-    normals: list[list[float]]
-
-
-def torus_mesh(radius: float = RING_RADIUS, tube: float = TUBE_RADIUS, nu: int = 32, nv: int = 12) -> Mesh:
-    """An exact torus: the tiny renderer draws primitive capsules 1 mm too large, meshes exactly."""
-    vertices: list[list[float]] = []
-    normals: list[list[float]] = []
-    for i in range(nu):
-        u = 2 * math.pi * i / nu
-        for j in range(nv):
-            v = 2 * math.pi * j / nv
-            n = (math.cos(v) * math.cos(u), math.cos(v) * math.sin(u), math.sin(v))
-            vertices.append([radius * math.cos(u) + tube * n[0], radius * math.sin(u) + tube * n[1], tube * n[2]])
-            normals.append(list(n))
-    indices: list[int] = []
-    for i in range(nu):
-        for j in range(nv):
-            a, b = i * nv + j, ((i + 1) % nu) * nv + j
-            c, d = ((i + 1) % nu) * nv + (j + 1) % nv, i * nv + (j + 1) % nv
-            indices += [a, b, c, a, c, d]
-    return Mesh(vertices, indices, normals)
-
-
-def cylinder_mesh(radius: float, height: float, n: int = 16) -> Mesh:
-    """A closed cylinder centred on its axis at the origin, from -height/2 to +height/2."""
-    vertices: list[list[float]] = []
-    normals: list[list[float]] = []
-    indices: list[int] = []
-    h = height / 2
-    for k in range(n):  # side: two vertices per angle, radial normals
-        a = 2 * math.pi * k / n
-        c, s = math.cos(a), math.sin(a)
-        vertices += [[radius * c, radius * s, -h], [radius * c, radius * s, h]]
-        normals += [[c, s, 0.0], [c, s, 0.0]]
-    for k in range(n):
-        a, b = 2 * k, 2 * ((k + 1) % n)
-        indices += [a, b, b + 1, a, b + 1, a + 1]
-    for z, nz in ((h, 1.0), (-h, -1.0)):  # caps: a centre vertex and a ring with axial normals
-        centre = len(vertices)
-        vertices.append([0.0, 0.0, z])
-        normals.append([0.0, 0.0, nz])
-        for k in range(n):
-            a = 2 * math.pi * k / n
-            vertices.append([radius * math.cos(a), radius * math.sin(a), z])
-            normals.append([0.0, 0.0, nz])
-        for k in range(n):
-            a, b = centre + 1 + k, centre + 1 + (k + 1) % n
-            indices += [centre, a, b] if nz > 0 else [centre, b, a]
-    return Mesh(vertices, indices, normals)
-
-
 def other_arm(arm: str) -> str:
     return ARMS[1] if arm == ARMS[0] else ARMS[0]
 
@@ -166,3 +107,14 @@ def arm_side(arm: str) -> float:
 def peg_tip(peg: str) -> np.ndarray:
     x, y = PEGS[peg]
     return np.array([x, y, PEG_HEIGHT])
+
+
+def grasp_point(ring: np.ndarray, arm: str) -> np.ndarray:
+    """Where an arm takes a ring: the point of the tube centre line nearest to its base."""
+    return np.asarray(ring, dtype=float) + np.array([0.0, arm_side(arm) * RING_RADIUS, 0.0])
+
+
+def center_tip(arm: str) -> np.ndarray:
+    """Where an arm bringing a ring to the centre stops: 3 mm past the centre, towards the other arm,
+    so that the ring (held by its near rim) lies on the other arm's side and is reachable by it."""
+    return CENTER + np.array([0.0, -arm_side(arm) * 0.003, HANDOVER_HEIGHT])

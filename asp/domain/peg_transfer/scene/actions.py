@@ -1,4 +1,4 @@
-"""The physical actions of peg transfer, executed in a :class:`~sim.scene.Scene`.
+"""The physical actions of peg transfer, executed in a :class:`~board.Scene`.
 
 Each action of the domain (move to a ring / peg / the centre, grasp, release, extract) becomes one or
 two simultaneous tool trajectories from :mod:`sim.motion`, stepped with real physics: the ring a tool
@@ -10,18 +10,24 @@ an operator does, which is also what lets the segmentation find action boundarie
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from sim.atoms import parse_atom
-from sim.geometry import ARMS, PEG_HEIGHT, PEGS, RING_COLORS, RING_RADIUS, TUBE_RADIUS, arm_side, other_arm, peg_tip
-from sim.instruments import JAW_HOLDING, JAW_OPEN, tool_orientation
+from sim.execution import MotionExecutor
+from sim.interface import ActionRecord
 from sim.motion import Trajectory, plan_jaw, plan_move
-from sim.scene import Scene, center_tip, grasp_point
 from workbench.errors import BadInputError
 
-__all__ = ["Executor", "ActionRecord", "parse_action", "GRASP_DISTANCE", "EXTRACT_CLEARANCE", "PEG_APPROACH"]
+from .geometry import (ARMS, PEG_HEIGHT, PEGS, RING_COLORS, RING_RADIUS, TUBE_RADIUS, arm_side, center_tip,
+                       grasp_point, other_arm, peg_tip)
+from .instruments import JAW_HOLDING, JAW_OPEN, tool_orientation
+
+if TYPE_CHECKING:
+    from .board import Scene
+
+__all__ = ["Executor", "parse_action", "GRASP_DISTANCE", "EXTRACT_CLEARANCE", "PEG_APPROACH"]
 
 GRASP_DISTANCE = 0.003  # jaws closing within 3 mm of a ring's tube take it
 EXTRACT_CLEARANCE = 0.012  # ring centre above the peg tip after an extraction
@@ -29,16 +35,6 @@ PEG_APPROACH = 0.0045  # ring centre above the peg tip before a release onto it
 DWELL = 0.25
 RELEASE_DWELL = 0.6
 HANDOVER_RETRACT = 0.008  # after a handover the giving tip backs off 8 mm: away from the ring
-
-
-@dataclass(frozen=True)
-class ActionRecord:
-    """One executed action: its label and when the tools moved for it (seconds of simulated time)."""
-
-    action: str
-    arms: tuple[str, ...]
-    start: float
-    end: float
 
 
 def parse_action(action: str) -> tuple[str, str, tuple[str, ...]]:
@@ -58,52 +54,24 @@ def parse_action(action: str) -> tuple[str, str, tuple[str, ...]]:
     return name, args[0], rest
 
 
-class Executor:
+class Executor(MotionExecutor):
     """Runs actions in a scene; ``on_step`` is called after every physics step (for recording)."""
+
+    scene: "Scene"
 
     def __init__(
         self,
-        scene: Scene,
+        scene: "Scene",
         noise: float = 0.0,
         rng: np.random.Generator | None = None,
-        on_step: Callable[[Scene], None] | None = None,
+        on_step: Callable[[Any], None] | None = None,
         retract_after_handover: bool = True,
     ) -> None:
-        if not 0.0 <= noise <= 1.0:
-            raise BadInputError(f"noise must be between 0 and 1, not {noise}")
-        self.scene = scene
-        self.noise = noise
-        self.rng = rng if rng is not None else np.random.default_rng(0)
-        self.on_step = on_step
+        super().__init__(scene, noise, rng, on_step)
         self.retract_after_handover = retract_after_handover
-        self.history: list[ActionRecord] = []
 
-    # -- running trajectories -------------------------------------------------------------------
-    def _run(self, moves: dict[str, Trajectory], at_end: Callable[[], None] | None = None) -> tuple[float, float]:
-        scene = self.scene
-        start = scene.time
-        longest = max(t.duration for t in moves.values())
-        steps = int(np.ceil(longest * scene.physics_hz))
-        for k in range(1, steps + 1):
-            t = k / scene.physics_hz
-            for arm, trajectory in moves.items():
-                tip, roll, jaw = trajectory.at(t)
-                scene.tools[arm].pose(tip, tool_orientation(arm, roll), jaw)
-            scene.step()
-            if self.on_step is not None:
-                self.on_step(scene)
-        end = scene.time
-        if at_end is not None:
-            at_end()
-        return start, end
-
-    def _dwell(self, seconds: float) -> None:
-        if self.noise > 0:
-            seconds *= 1.0 + self.noise * self.rng.uniform(-0.4, 0.8)
-        for _ in range(int(round(seconds * self.scene.physics_hz))):
-            self.scene.step()
-            if self.on_step is not None:
-                self.on_step(self.scene)
+    def pose(self, agent: str, tip: np.ndarray, roll: float, jaw: float) -> None:
+        self.scene.tools[agent].pose(tip, tool_orientation(agent, roll), jaw)
 
     def _move(self, arm: str, goal: np.ndarray, duration: float | None = None) -> Trajectory:
         tool = self.scene.tools[arm]
@@ -120,11 +88,11 @@ class Executor:
         arms: tuple[str, ...] = (arm,)
         dwell = DWELL
         if name == "move" and rest[0] == "ring":
-            start, end = self._run({arm: self._move(arm, grasp_point(scene.ring_position(rest[1]), arm))})
+            start, end = self.run({arm: self._move(arm, grasp_point(scene.ring_position(rest[1]), arm))})
         elif name == "move" and rest[0] == "peg":
             offset = self._held_offset(arm)
             goal = peg_tip(rest[1]) + np.array([0.0, 0.0, PEG_APPROACH]) + offset
-            start, end = self._run({arm: self._move(arm, goal)})
+            start, end = self.run({arm: self._move(arm, goal)})
         elif name == "move":
             other = other_arm(arm)
             goal = center_tip(arm)
@@ -132,10 +100,10 @@ class Executor:
             first = self._move(arm, goal)
             second = self._move(other, grasp_point(ring_goal, other), duration=first.duration * 1.05)
             arms = (arm, other)
-            start, end = self._run({arm: first, other: second})
+            start, end = self.run({arm: first, other: second})
         elif name == "grasp":
             color = rest[1]
-            start, end = self._run(
+            start, end = self.run(
                 {arm: plan_jaw(tool.tip, tool.jaw, JAW_HOLDING, self.noise, self.rng)},
                 at_end=lambda: self._take(arm, color),
             )
@@ -148,15 +116,13 @@ class Executor:
                     # The other arm has the ring: back off from it, staying at the centre.
                     shift = np.array([0.0, arm_side(arm) * HANDOVER_RETRACT, 0.0])
             trajectory = plan_jaw(tool.tip, tool.jaw, JAW_OPEN, self.noise, self.rng, shift)
-            start, end = self._run({arm: trajectory})
+            start, end = self.run({arm: trajectory})
             dwell = RELEASE_DWELL
         else:  # extract
             lift = max(0.0, PEG_HEIGHT + EXTRACT_CLEARANCE - scene.ring_position(rest[1])[2])
-            start, end = self._run({arm: self._move(arm, tool.tip + np.array([0.0, 0.0, lift]))})
-        self._dwell(dwell)
-        record = ActionRecord(action, arms, start, end)
-        self.history.append(record)
-        return record
+            start, end = self.run({arm: self._move(arm, tool.tip + np.array([0.0, 0.0, lift]))})
+        self.dwell(dwell)
+        return self.done(action, arms, start, end)
 
     def _held_offset(self, arm: str) -> np.ndarray:
         """Tip minus centre of the ring the arm holds (the grasp point offset if it holds none)."""
