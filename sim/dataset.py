@@ -2,8 +2,9 @@
 
 ``OUT/traces/<name>/`` holds ``fluents.txt`` and ``coeffs.npy`` exactly as the real traces do (plus
 ``labels.txt`` and ``segments.json`` for evaluation), ``OUT/streams/<name>.npz`` + ``.json`` the raw
-video-kinematic stream each trace was cut from, and ``OUT/dataset.json`` what was generated with which
-versions. The whole folder is built under a temporary name beside ``OUT`` and renamed at the end.
+video-kinematic stream each trace was cut from (left out with ``streams=False``: they are most of
+the bytes), and ``OUT/dataset.json`` what was generated with which versions. The whole folder is
+built under a temporary name beside ``OUT`` and renamed at the end.
 """
 
 from __future__ import annotations
@@ -104,6 +105,7 @@ def record_dataset(
     step_progress: Callable[[int, str], None] | None = None,
     results: list[RunResult] | None = None,
     domain: "Domain | str | Path | None" = None,
+    streams: bool = True,
 ) -> dict[str, Any]:
     """``executions`` recordings of every job with seeds ``seed, seed+1, ...`` in the domain's scene
     (default: the default domain); returns the manifest (and appends each execution's
@@ -128,7 +130,12 @@ def record_dataset(
                               "perception_agreement": result.perception_agreement})
                 if progress is not None:
                     progress(name)
-        manifest = {"layout": "traces/<name>/{fluents.txt,coeffs.npy,labels.txt}; streams/<name>.{npz,json}",
+        layout = "traces/<name>/{fluents.txt,coeffs.npy,labels.txt}"
+        if streams:
+            layout += "; streams/<name>.{npz,json}"
+        else:
+            shutil.rmtree(staging / "streams")
+        manifest = {"layout": layout,
                     "noise": noise, "seed": seed, "executions": executions, "versions": versions(),
                     "traces": items}
         atomic_write_text(staging / "dataset.json", json.dumps(manifest, indent=2) + "\n")

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -53,6 +53,7 @@ class ActionExecutor(Protocol):
         ...
 
 
+@runtime_checkable
 class DomainScene(Protocol):
     """A headless pybullet world of one domain, laid out from fluents (close it, or use ``with``)."""
 

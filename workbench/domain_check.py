@@ -249,7 +249,8 @@ def _matches(kind: _Kind, action: clingo.Symbol) -> bool:
 
 
 def _check_extras(path: Path, data: dict[str, Any], text: str, agent: str, domain: Domain, out: _Collector) -> None:
-    """The optional tables: [recordings] agents of the agent sort, [sim] a scene file that exists."""
+    """The optional tables: [recordings] agents of the agent sort and a shipped folder that exists,
+    [sim] a scene file (or package folder) that exists."""
     recordings = data.get("recordings")
     if recordings is not None:
         agents = recordings.get("agents") if isinstance(recordings, dict) else None
@@ -257,11 +258,17 @@ def _check_extras(path: Path, data: dict[str, Any], text: str, agent: str, domai
         if not isinstance(agents, list) or not agents or not all(isinstance(a, str) and a in members for a in agents):
             out.add(path, _line_of(text, r"^\s*\[recordings\]"), f"[recordings] agents must list agents of the sort "
                                                                   f"{agent!r} ({', '.join(sorted(members))})")
+        shipped = recordings.get("shipped") if isinstance(recordings, dict) else None
+        if shipped is not None and not (isinstance(shipped, str) and (domain.folder / shipped).is_dir()):
+            out.add(path, _line_of(text, r"^\s*shipped\s*="), "[recordings] shipped must name a recording folder "
+                                                                "of the domain folder")
     sim = data.get("sim")
     if sim is not None:
         scene = sim.get("scene") if isinstance(sim, dict) else None
-        if not isinstance(scene, str) or not (domain.folder / scene).is_file():
-            out.add(path, _line_of(text, r"^\s*\[sim\]"), "[sim] scene must name the scene file of the domain folder")
+        target = domain.folder / scene if isinstance(scene, str) else None
+        if target is None or not (target.is_file() or (target / "__init__.py").is_file()):
+            out.add(path, _line_of(text, r"^\s*\[sim\]"), "[sim] scene must name the scene file (or package "
+                                                         "folder) of the domain folder")
 
 
 def _check_kinds(path: Path, text: str, kinds: Sequence[_Kind], domain: Domain, out: _Collector) -> None:

@@ -193,6 +193,9 @@ def record(
     executions: Annotated[int, typer.Option(min=1, help="Executions per scenario.")] = 1,
     noise: NoiseOption = 0.5,
     seed: SeedOption = 0,
+    streams: Annotated[bool, typer.Option("--streams/--no-streams", help=(
+        "Keep the raw video-kinematic streams (streams/) beside the traces; --no-streams keeps the traces "
+        "only (a small folder, e.g. to ship)."))] = True,
     domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
@@ -211,7 +214,7 @@ def record(
             jobs.append(job)
     with _progress(len(jobs) * executions, "recording", enabled=not as_json) as bar:
         task = bar.add_task("", total=len(jobs) * executions)
-        manifest = record_dataset(jobs, executions, noise, seed, out, domain=domain,
+        manifest = record_dataset(jobs, executions, noise, seed, out, domain=domain, streams=streams,
                                   progress=lambda name: bar.update(task, advance=1, description=name))
     summary = {"out": str(out), "traces": len(manifest["traces"]),
                "segments": sum(t["segments"] for t in manifest["traces"]),
