@@ -77,7 +77,7 @@ class Stream:
 
 
 class Recorder:
-    """Collects a stream while an :class:`~sim.actions.Executor` runs (pass :meth:`on_step`)."""
+    """Collects a stream while a scene's executor runs (pass :meth:`on_step`)."""
 
     def __init__(self, physics_hz: int, rate_hz: int = RATE_HZ) -> None:
         self.every = max(1, round(physics_hz / rate_hz))

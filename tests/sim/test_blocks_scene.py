@@ -63,3 +63,26 @@ def test_a_domain_without_a_scene_is_bad_input(tmp_path: Path) -> None:
         scene_file(tmp_path)
     assert scene_file(FOLDER) == FOLDER / "scene.py"
     assert scene_file(FOLDER.parent / "peg_transfer") == FOLDER.parent / "peg_transfer" / "scene"
+
+
+@pytest.mark.parametrize(("name", "noise"), [("heldout_held", 1.0), ("reverse", 0.0)])
+def test_plans_executed_as_motion_reach_the_goal_as_the_theory_predicts(name: str, noise: float) -> None:
+    from sim.run import execute_plan
+
+    domain = load_domain("blocks")
+    found = plan(read_state(FOLDER / "scenarios" / f"{name}.lp", domain, legal=False), domain=domain)
+    result = execute_plan(found.states[0], found.actions, noise=noise, seed=1, predicted=found.states, domain=domain)
+    assert result.goal_reached and result.prediction_mismatches == []
+    assert result.perception_agreement == 1.0
+    assert [a.action for a in result.actions] == list(found.actions)
+
+
+def test_actions_outside_the_domain_or_the_scene_are_bad_input() -> None:
+    with scene_module().open_scene() as scene:
+        scene.set_state(["on(red,table,left)"])
+        executor = scene.executor(0.0, np.random.default_rng(0))
+        for action in ("fly(arm1)", "move(arm2,block,red)", "move(arm1,block,green)", "lift(arm1,block,red)"):
+            with pytest.raises(BadInputError):
+                executor.execute(action)
+        with pytest.raises(BadInputError, match="not a fluent"):
+            scene.set_state(["on(purple,table,left)"])

@@ -91,6 +91,6 @@ def test_the_command_module_imports_nothing_heavy() -> None:
     import sys
 
     code = ("import sys, workbench.cli.sim; "
-            "heavy = [m for m in ('pybullet', 'PIL', 'rich', 'sim.scene') if m in sys.modules]; "
+            "heavy = [m for m in ('pybullet', 'PIL', 'rich', 'sim.run') if m in sys.modules]; "
             "assert not heavy, heavy")
     subprocess.run([sys.executable, "-c", code], check=True)
