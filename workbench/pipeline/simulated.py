@@ -69,7 +69,7 @@ def record_random_executions(out: str | Path, count: int, seed: int = 0, noise: 
 
     jobs = [Job(f"random{n + 1:03d}", state, tuple(actions), tuple(states))
             for n, (state, actions, states) in enumerate(initial_states(count, seed, domain))]
-    manifest = record_dataset(jobs, 1, noise, seed, Path(out), progress=progress)
+    manifest = record_dataset(jobs, 1, noise, seed, Path(out), progress=progress, domain=domain)
     return {"out": str(out), "executions": count, "noise": noise, "seed": seed,
             "traces": len(manifest["traces"]), "segments": sum(t["segments"] for t in manifest["traces"]),
             "goal_reached": sum(1 for t in manifest["traces"] if t["goal_reached"])}
