@@ -119,3 +119,14 @@ def test_both_scenes_provide_the_interface(name: str) -> None:
     with scene_of(name).open_scene() as scene:
         assert isinstance(scene, DomainScene)
         assert scene.agents == load_domain(name).agents
+
+
+def test_random_executions_are_recorded_in_their_domains_scene(tmp_path: Path) -> None:
+    from workbench.pipeline.simulated import record_random_executions
+
+    domain = load_domain("blocks")
+    summary = record_random_executions(tmp_path / "rec", 1, seed=0, domain=domain)
+    assert summary["traces"] == 1 and summary["goal_reached"] == 1
+    sidecar = json.loads((tmp_path / "rec" / "streams" / "random001_001.json").read_text(encoding="utf-8"))
+    assert sidecar["arms"] == list(domain.agents)
+    assert len(load_dataset([tmp_path / "rec" / "traces"], domain)) == summary["segments"]
