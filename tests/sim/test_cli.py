@@ -9,10 +9,12 @@ import numpy as np
 import typer
 from typer.testing import CliRunner
 
-from sim.geometry import RING_COLORS
 from sim.images import read_png
-from sim.perception import CLASSES, classify
+from tests.sim.scenes import peg
 from workbench.cli.app import app as wb_app
+
+RING_COLORS = peg.geometry.RING_COLORS
+CLASSES, classify = peg.perception.CLASSES, peg.perception.classify
 
 runner = CliRunner()
 
@@ -89,6 +91,6 @@ def test_the_command_module_imports_nothing_heavy() -> None:
     import sys
 
     code = ("import sys, workbench.cli.sim; "
-            "heavy = [m for m in ('pybullet', 'PIL', 'rich', 'sim.scene') if m in sys.modules]; "
+            "heavy = [m for m in ('pybullet', 'PIL', 'rich', 'sim.run') if m in sys.modules]; "
             "assert not heavy, heavy")
     subprocess.run([sys.executable, "-c", code], check=True)
