@@ -345,7 +345,7 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         facts: list[str] = []
         for i, current in enumerate(layer, first):
             facts.append(f"state({depth},{i}).")
-            facts.extend(f"holds({f},{i})." for f in current)
+            facts.extend(f"holds({f},{i})." for f in sorted(current))  # no hash order: same plan every run
         output.atoms.clear()
         name = f"layer_{depth}"
         try:
@@ -384,7 +384,7 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         successors: list[frozenset[str]] = []
         for index, current in enumerate(layer):
             adds, dels = initiated.get(index, []), terminated.get(index, [])
-            for action in feasible[index]:
+            for action in sorted(feasible[index]):  # the first shortest plan by action text, every run
                 prefix = action + ","
                 added = {f[len(prefix):] for f in adds if f.startswith(prefix)}
                 removed = {f[len(prefix):] for f in dels if f.startswith(prefix)}
