@@ -94,11 +94,34 @@ def _violated(location: ast.Location) -> ast.AST:
     return ast.Literal(location, ast.Sign.NoSign, atom)
 
 
+def _derived(show: ast.AST) -> list[ast.AST]:
+    """A ``#show`` of valid_state.lp as ``derived(F)`` rules: what it shows is a candidate's state.
+
+    ``#show T : B.`` becomes ``derived(T) :- B.`` and ``#show p/n.`` becomes
+    ``derived(p(X1,...,Xn)) :- p(X1,...,Xn).``; the bare ``#show.`` is dropped.
+    """
+    location = _loc(show)
+
+    def rule(term: ast.AST, body: list[ast.AST]) -> ast.AST:
+        head = ast.SymbolicAtom(ast.Function(location, "derived", [term], 0))
+        return ast.Rule(location, ast.Literal(location, ast.Sign.NoSign, head), body)
+
+    if show.ast_type == ast.ASTType.ShowTerm:
+        return [rule(show.term, list(show.body))]
+    if not show.name:
+        return []
+    variables = [ast.Variable(location, f"X{index}") for index in range(1, show.arity + 1)]
+    atom = ast.Function(location, show.name, variables, 0) if variables else \
+        ast.SymbolicTerm(location, clingo.Function(show.name))
+    literal = ast.Literal(location, ast.Sign.NoSign, ast.SymbolicAtom(atom))
+    return [rule(atom, [literal])]
+
+
 def _soft(statement: ast.AST) -> list[ast.AST]:
     """The statement with its condition turned into ``violated(LINE)`` (see the module docstring)."""
     kind = statement.ast_type
     if kind in (ast.ASTType.ShowSignature, ast.ASTType.ShowTerm):
-        return []
+        return _derived(statement)
     if kind != ast.ASTType.Rule:
         return [statement]
     head = statement.head
