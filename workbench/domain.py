@@ -195,6 +195,18 @@ class Domain:
         return found
 
     @property
+    def reference(self) -> str:
+        """What :func:`load_domain` reads this domain back from: a shipped domain's name, else its folder
+        (what a session records, so that resuming it uses the same domain)."""
+        shipped = asp_root() / "domain" / self.folder.name
+        return self.folder.name if shipped.is_dir() and shipped.resolve() == self.folder.resolve() else str(self.folder)
+
+    @property
+    def is_default(self) -> bool:
+        """The shipped default domain (whose reports and files keep their unprefixed names)."""
+        return self.name == DEFAULT_DOMAIN
+
+    @property
     def signature_file(self) -> Path:
         return self.folder / "signature.lp"
 

@@ -205,7 +205,7 @@ def _read_kinds(path: Path, data: dict[str, Any], text: str, out: _Collector) ->
         term = _head_term(head_text) if isinstance(head_text, str) else None
         if term is None:
             out.add(path, line, f"kind {name} needs 'head', an atom of variables and constants such as "
-                                "\"release(A)\"")
+                                "\"move(A,B)\"")
             continue
         variables = [a.name for a in term.arguments if a.ast_type == ast.ASTType.Variable]
         if set(variables) != set(sorts) or "_" in variables:

@@ -413,7 +413,7 @@ def evaluate_with_truth_constraints(theory: Path, truth: Theory | TruthOn, conte
     """``theory`` evaluated with the ground truth's own constraints added: what learning every
     constraint would give on top of the theory's preconditions (evidence for the reports)."""
     ground = truth.theory if isinstance(truth, TruthOn) else truth
-    return evaluate(load_theory([theory, ground.domain.folder / "constraints.lp"]), truth, contexts, seed)
+    return evaluate(load_theory([theory, ground.domain.folder / "constraints.lp"], ground.domain), truth, contexts, seed)
 
 
 def _arm(action: str) -> str:

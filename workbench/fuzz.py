@@ -220,13 +220,15 @@ class _Case:
 
 def _session_template(work: Path) -> Path:
     """A finished two-action oracle session of scenario 1 from the ground truth (symbolic backend)."""
-    from workbench.domain import load_domain
+    from workbench.domain import DEFAULT_DOMAIN, load_domain
     from workbench.refinement.experts import OracleExpert
     from workbench.refinement.run import start_session
     from workbench.refinement.session import release_session
 
     theory = work / "truth.lp"
-    theory.write_text("\n".join(p.read_text(encoding="utf-8") for p in load_domain().theory_files()), encoding="utf-8")
+    # The corpus (examples/) is the default domain's: its ground truth makes the session template.
+    truth = load_domain(DEFAULT_DOMAIN).theory_files()
+    theory.write_text("\n".join(p.read_text(encoding="utf-8") for p in truth), encoding="utf-8")
     folder = work / "template"
     start_session(["1"], OracleExpert(), "symbolic", theory, folder, work, 2)
     release_session(folder)

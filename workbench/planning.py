@@ -70,6 +70,13 @@ def ground_truth(domain: Domain | None = None, variant: str = "constraints") -> 
     return load_theory(domain.theory_files(variant), domain)
 
 
+def _domain(theory: Theory | Iterable[str | Path] | None, domain: Domain | None) -> Domain:
+    """The domain given, else the theory's own (a loaded theory knows its domain), else the default."""
+    if domain is not None:
+        return domain
+    return theory.domain if isinstance(theory, Theory) else load_domain()
+
+
 def _theory(theory: Theory | Iterable[str | Path] | None, domain: Domain) -> Theory:
     if theory is None:
         return ground_truth(domain)
@@ -122,7 +129,7 @@ def _plan(state: Iterable[str], theory: Theory | Iterable[str | Path] | None = N
     if not 0 <= max_steps <= MAX_STEPS_LIMIT:
         raise BadInputError(f"--max-steps must be between 0 and {MAX_STEPS_LIMIT}, got {max_steps}")
     started = time.perf_counter()
-    domain = domain or load_domain()
+    domain = _domain(theory, domain)
     theory = _theory(theory, domain)
     state = tuple(state)
     budget = EXPLORE_BUDGET if explore_budget is None else explore_budget
@@ -418,7 +425,7 @@ def _one_step(domain: Domain, theory: Theory, state: Iterable[str],
 def feasible_actions(state: Iterable[str], theory: Theory | Iterable[str | Path] | None = None,
                      domain: Domain | None = None) -> list[str]:
     """The ground actions the theory allows in ``state`` (brave consequences, one action a step)."""
-    domain = domain or load_domain()
+    domain = _domain(theory, domain)
     theory = _theory(theory, domain)
     solver = _one_step(domain, theory, state, ("precondition", "constraint"),
                        ["--enum-mode=brave", "0"])
@@ -434,7 +441,7 @@ def feasible_actions(state: Iterable[str], theory: Theory | Iterable[str | Path]
 def successor(state: Iterable[str], action: str, theory: Theory | Iterable[str | Path] | None = None,
               domain: Domain | None = None) -> tuple[str, ...]:
     """The state after ``action``; :class:`NoResultError` if the theory does not allow it there."""
-    domain = domain or load_domain()
+    domain = _domain(theory, domain)
     theory = _theory(theory, domain)
     solver = _one_step(domain, theory, state, arguments=["1"])
     occurs = clingo.Function("occurs", [_parse_action(action, domain), clingo.Number(1)])
@@ -451,7 +458,7 @@ def successor(state: Iterable[str], action: str, theory: Theory | Iterable[str |
 def effects_of(state: Iterable[str], action: str, theory: Theory | Iterable[str | Path] | None = None,
                domain: Domain | None = None) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """(initiated, terminated) fluents of ``action`` in ``state`` by the effect rules alone."""
-    domain = domain or load_domain()
+    domain = _domain(theory, domain)
     theory = _theory(theory, domain)
     solver = Solver(["1"])
     solver.load(domain.signature_file)

@@ -22,7 +22,7 @@ from typing import Any
 
 from workbench import __version__
 from workbench.errors import BadInputError, Position
-from workbench.domain import load_domain
+from workbench.domain import Domain, load_domain
 from workbench.evaluation import Evaluation, TruthOn, evaluate, evaluate_with_truth_constraints, truth_on_random
 from workbench.pipeline.theory import portable_path
 from workbench.experiments.truth_labelled import TRUTH_CONTEXTS, TRUTH_SEED
@@ -32,11 +32,24 @@ from workbench.theory import load_theory
 
 __all__ = ["VARIANTS", "VariantResult", "PaperRow", "offline_report", "paper_rows", "render_offline",
            "record_simulated", "write_offline_figures", "section", "sections", "check_sections", "offline_sections", "num",
-           "compare", "truth_name", "MARKER"]
+           "compare", "truth_name", "MARKER", "heads", "report_path", "RESULTS"]
 
-#: The evaluation heads of the (default) domain the reports are about, read from its folder.
-ACTION_HEADS, FLUENT_HEADS, PAPER_FLUENTS = (load_domain().action_heads, load_domain().fluent_heads,
-                                             load_domain().paper_fluents)
+#: Where the generated reports live (relative to the repository root).
+RESULTS = Path("docs/results")
+
+
+def report_path(report: str, domain: Domain) -> Path:
+    """A report's default file: ``docs/results/REPORT.md`` for the default domain, else
+    ``docs/results/NAME-REPORT.md`` (``blocks-offline.md``), so the domains' reports sit side by side."""
+    return RESULTS / (f"{report}.md" if domain.is_default else f"{domain.name}-{report}.md")
+
+
+def heads(payload: dict[str, Any]) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
+    """The evaluation heads of the report's domain (``payload["domain"]``, read from its folder):
+    action heads, fluent heads and the effect fluents of the published table."""
+    domain: Domain = payload.get("domain") or load_domain()
+    return domain.action_heads, domain.fluent_heads, domain.paper_fluents
+
 
 #: (name, phi, baseline) in the order of the paper's Table 2.
 VARIANTS: tuple[tuple[str, str, bool], ...] = (
@@ -122,8 +135,8 @@ def truth_name(count: int) -> str:
     return f"ground-truth labels ({count} random training contexts)"
 
 
-def _rules(path: str | Path) -> list[str]:
-    return [r.text for r in load_theory([path]).rules]
+def _rules(path: str | Path, domain: Domain) -> list[str]:
+    return [r.text for r in load_theory([path], domain).rules]
 
 
 def paper_rows(truth: TruthOn, keys: Sequence[str] = ("A_sem", "A_kin", "baseline (A_sem, no exclusions)")
@@ -136,14 +149,18 @@ def paper_rows(truth: TruthOn, keys: Sequence[str] = ("A_sem", "A_kin", "baselin
         path = paper_theory(key)
         label = "refined" if key == "refined" else name.split(" ", 1)[0]
         rows.append(PaperRow(f"paper's {label} (published rules)", key, portable_path(path),
-                             evaluate(load_theory([path]), truth), tables[key]))
+                             evaluate(load_theory([path], truth.theory.domain), truth), tables[key]))
     return rows
 
 
 def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int = 1000, seed: int = 0,
                    progress: Callable[[str], None] | None = None, truth_contexts: int | None = TRUTH_CONTEXTS,
-                   max_rule_length: int | None = None, with_paper: bool = True) -> dict[str, Any]:
+                   max_rule_length: int | None = None, with_paper: bool = True,
+                   domain: Domain | None = None) -> dict[str, Any]:
     """Run and evaluate every variant; returns the payload the Markdown is rendered from.
+
+    The paper's published theories are scored (``with_paper``) only for a domain with a published
+    table to compare with (``[evaluation] paper_fluents`` of its domain.toml).
 
     With ``truth_contexts`` N, one more row learns from N random training contexts labelled by the
     ground truth (a stream disjoint from the evaluation's): what the bias and learner reach from
@@ -156,7 +173,9 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
         max_rule_length = int(inspect.signature(run_offline).parameters["max_rule_length"].default)
     if progress:
         progress(f"the ground truth on {contexts} contexts")
-    truth = truth_on_random(ground_truth(), contexts, seed)
+    domain = domain or load_domain()
+    with_paper = with_paper and bool(domain.paper_fluents)
+    truth = truth_on_random(ground_truth(domain), contexts, seed)
     variants: list[VariantResult] = []
     segments = 0
     runs_to_do: list[tuple[str, str, bool]] = list(VARIANTS)
@@ -168,25 +187,28 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
         result: OfflineResult
         if phi == "truth":
             result = run_truth_labelled(truth_contexts or TRUTH_CONTEXTS, TRUTH_SEED, out=runs,
-                                        max_rule_length=max_rule_length)
+                                        max_rule_length=max_rule_length, domain=domain)
         else:
-            result = run_offline(data, phi=phi, baseline=baseline, out=runs, max_rule_length=max_rule_length)
+            result = run_offline(data, phi=phi, baseline=baseline, out=runs, max_rule_length=max_rule_length,
+                                 domain=domain)
             segments = result.segments
         if progress:
             progress(f"evaluating {name}")
         started = time.perf_counter()
-        evaluation = evaluate(load_theory([result.theory]), truth)
+        evaluation = evaluate(load_theory([result.theory], domain), truth)
         variants.append(VariantResult(name, phi, baseline, portable_path(result.theory), result.phi_accuracy,
-                                      result.seconds, time.perf_counter() - started, _rules(result.theory), evaluation))
+                                      result.seconds, time.perf_counter() - started, _rules(result.theory, domain),
+                                      evaluation))
     if progress:
         progress("evaluating the paper's published theories and the evidence rows")
     folder = truth.theory.domain.folder
     # Evidence: the ground truth's own preconditions without its constraints ...
-    loose = evaluate(load_theory([folder / "preconditions.lp", folder / "effects.lp"]), truth)
+    loose = evaluate(load_theory([folder / "preconditions.lp", folder / "effects.lp"], domain), truth)
     # ... and the oracle's learned theory given the ground truth's own constraints.
     oracle = [v for v in variants if v.phi == "oracle"]
     constrained = evaluate_with_truth_constraints(Path(oracle[0].theory), truth) if oracle else None
     return {
+        "domain": domain,
         "created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "version": __version__,
         "python": platform.python_version(),
@@ -204,17 +226,25 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
 
 
 def record_simulated(out: str | Path, executions: int, noise: float = 0.5, seed: int = 0,
-                     scenarios: Sequence[str] = ("full", "blue_red", "fail_test"),
-                     progress: Callable[[str], None] | None = None) -> dict[str, Any]:
-    """Record ``executions`` noisy executions of each scenario's ground-truth plan in the simulator."""
+                     scenarios: Sequence[str] | None = None,
+                     progress: Callable[[str], None] | None = None, domain: Domain | None = None) -> dict[str, Any]:
+    """Record ``executions`` noisy executions of each scenario's ground-truth plan in the simulator.
+
+    ``scenarios`` default to the recorded executions of the domain (``[recordings.fetch] executions``)."""
     from sim.dataset import Job, record_dataset
     from workbench.planning import plan
     from workbench.scenarios import load_scenario
 
+    domain = domain or load_domain()
+    if scenarios is None:
+        scenarios = tuple(domain.settings.get("recordings", {}).get("fetch", {}).get("executions", ()))
+    if not scenarios:
+        raise BadInputError(f"the {domain.name} domain names no recorded executions to simulate "
+                            "([recordings.fetch] executions of its domain.toml); use --sim-executions 0")
     jobs = []
     for name in scenarios:
-        scenario = load_scenario(name)
-        found = plan(scenario.state)
+        scenario = load_scenario(name, domain)
+        found = plan(scenario.state, domain=domain)
         jobs.append(Job(scenario.name, tuple(scenario.state), tuple(found.actions),
                         tuple(tuple(s) for s in found.states)))
     manifest = record_dataset(jobs, executions, noise, seed, Path(out), progress=progress)
@@ -242,7 +272,8 @@ def write_offline_figures(payload: dict[str, Any], out: Path, suffix: str = "") 
     if not panels:
         return {}
     path = out.with_name(f"{out.stem}{suffix}-per-head.png")
-    per_head_figure(panels, [*ACTION_HEADS, *FLUENT_HEADS], path, head_labels(ACTION_HEADS, FLUENT_HEADS))
+    action_heads, fluent_heads, _ = heads(payload)
+    per_head_figure(panels, [*action_heads, *fluent_heads], path, head_labels(action_heads, fluent_heads))
     return {"per_head": path.name}
 
 
@@ -309,6 +340,7 @@ def _summary_table(payload: dict[str, Any]) -> list[str]:
 
 
 def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: str) -> list[str]:
+    action_heads, fluent_heads, paper_fluents = heads(payload)
     variants: list[VariantResult] = payload["variants"]
     paper: list[PaperRow] = payload["paper"]
     columns = [(v.name, v.evaluation) for v in variants] + [(p.name, p.evaluation) for p in paper]
@@ -332,16 +364,16 @@ def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: s
                       f"({figures['per_head']})"]
     lines += ["", "### Micro F1 per head", "", "| head | " + " | ".join(n for n, _ in columns) + " |",
               "|---|" + "---|" * len(columns)]
-    for head in ACTION_HEADS:
+    for head in action_heads:
         lines.append(f"| `{head}` | " + " | ".join(_micro_cell(e.micro["per_head"][head]) for _, e in columns) + " |")
-    for head in FLUENT_HEADS:
+    for head in fluent_heads:
         lines.append(f"| `{head}` (effect) | " + " | ".join(_micro_cell(e.micro["effects"][head]) for _, e in columns)
                      + " |")
     lines += ["", "### The paper's protocol: F1 median (IQR) per row, both sides empty = agreement", "",
               "| row | " + " | ".join(n for n, _ in columns) + " | " + " | ".join(f"printed in the paper: {p.name.split(' ')[1]}"
                                                                               for p in paper) + " |",
               "|---|" + "---|" * (len(columns) + len(paper))]
-    for head in (*ACTION_HEADS, *PAPER_FLUENTS):
+    for head in (*action_heads, *paper_fluents):
         cells = [_cell(e.paper["per_head"][head] if head in e.paper["per_head"] else e.paper["effects"][head])
                  for _, e in columns]
         printed = [f"{p.published.rows[head][0]:.2f} ({p.published.rows[head][1]:.2f})" for p in paper]
@@ -360,6 +392,7 @@ def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: s
 
 def _findings(payload: dict[str, Any], source: str) -> list[str]:
     """Numbered statements, each a measured number or a comparison of two."""
+    action_heads = heads(payload)[0]
     variants: list[VariantResult] = payload["variants"]
     items: list[str] = []
     for v, p in _pairs(payload):
@@ -375,7 +408,7 @@ def _findings(payload: dict[str, Any], source: str) -> list[str]:
         f"**The ground truth without its constraints.** Its own preconditions alone score micro F1 "
         f"{num(loose.micro['mean_f1'])} and {num(loose.paper['mean_f1'])} by the paper's protocol: what leaving out "
         "every constraint costs on these contexts (" + ", ".join(
-            f"`{h}` {_micro_cell(loose.micro['per_head'][h])}" for h in ACTION_HEADS) + ").")
+            f"`{h}` {_micro_cell(loose.micro['per_head'][h])}" for h in action_heads) + ").")
     first = variants[0] if variants else None
     if first is not None:
         e = first.evaluation
@@ -392,7 +425,7 @@ def _findings(payload: dict[str, Any], source: str) -> list[str]:
     oracle = [v for v in variants if v.phi == "oracle"]
     if truth:
         t = truth[0].evaluation
-        weak = [h for h in ACTION_HEADS if (t.micro["per_head"][h]["f1"] or 0.0) < 1.0]
+        weak = [h for h in action_heads if (t.micro["per_head"][h]["f1"] or 0.0) < 1.0]
         items.append(
             f"**What the bias can express.** The row *{truth[0].name}* learns with the same biases and learner "
             f"(seed {payload['truth_seed']}; `wb offline --truth-contexts N`) from complete examples: every feasible "

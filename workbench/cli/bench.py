@@ -9,10 +9,11 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stdout
+from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stdout
 from workbench.errors import BadInputError
 
 if TYPE_CHECKING:
+    from workbench.domain import Domain
     from workbench.learner import Example
 
 __all__ = ["bench_app"]
@@ -20,20 +21,19 @@ __all__ = ["bench_app"]
 bench_app = typer.Typer(help="Benchmarks: print seconds (and memory) per workload.", no_args_is_help=True)
 
 
-def _online_rounds(kind: str, rounds: int) -> "list[tuple[Example, ...]]":
+def _online_rounds(kind: str, rounds: int, domain: "Domain") -> "list[tuple[Example, ...]]":
     """Online-style examples, deterministic: per round a state reached by ground-truth actions from
     the scenarios' starts, a forbidden grounding of ``kind`` there (``#neg``) and the expert's
     alternative, an allowed one (``#pos`` excluding the label's other groundings)."""
     from workbench.planning import feasible_actions, ground_truth, successor
-    from workbench.domain import load_domain
     from workbench.refinement.examples import alternative_example, forbidden_example
     from workbench.scenarios import list_scenarios
 
-    truth = ground_truth()
-    groundings = load_domain().groundings(kind)
+    truth = ground_truth(domain)
+    groundings = domain.groundings(kind)
     found: list[tuple[tuple[str, ...], list[str], list[str]]] = []
     seen: set[tuple[str, ...]] = set()
-    for scenario in list_scenarios():
+    for scenario in list_scenarios(domain):
         state = tuple(sorted(scenario.state))
         for step in range(12):
             feasible = feasible_actions(state, truth)
@@ -52,7 +52,7 @@ def _online_rounds(kind: str, rounds: int) -> "list[tuple[Example, ...]]":
     for number in range(rounds):
         state, allowed, forbidden = found[number % len(found)]
         out.append((forbidden_example(f"bench_neg{number}", state, forbidden[number % len(forbidden)]),
-                    alternative_example(f"bench_pos{number}", state, allowed[number % len(allowed)])))
+                    alternative_example(f"bench_pos{number}", state, allowed[number % len(allowed)], domain)))
     return out
 
 
@@ -64,6 +64,7 @@ def bench_relearn_command(
     kind: Annotated[Optional[str], typer.Option("--kind", help="The label whose preconditions are relearned "
                                                 "(default: the domain's [bench] relearn_kind, else its first kind).")] = None,
     rounds: Annotated[int, typer.Option("--rounds", min=1, help="Relearning calls, two examples more each.")] = 10,
+    domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Seconds per online relearning call: learn() on the whole task (the old path: the task file
@@ -72,15 +73,14 @@ def bench_relearn_command(
 
     from workbench.learner import learn
     from workbench.learner.space import generate_space
-    from workbench.domain import load_domain
     from workbench.refinement.relearning import Learners, precondition_task, relearn_label, run_rule_length
 
-    domain = load_domain()
+    domain = domain_of(domain_name)
     kind = kind or str(domain.settings.get("bench", {}).get("relearn_kind") or domain.kind_names[0])
     domain.kind(kind)  # an unknown label is bad input
     if not (offline_run / f"{kind}.las").is_file():
         raise BadInputError(f"no {kind}.las in {offline_run} (create a run with `wb offline --out DIR`)")
-    batches = _online_rounds(kind, rounds)
+    batches = _online_rounds(kind, rounds, domain)
     online: list[Example] = []
     learners: Learners = {}
     space = None
@@ -88,12 +88,12 @@ def bench_relearn_command(
     for number, batch in enumerate(batches, 1):
         online.extend(batch)
         started = time.perf_counter()
-        task = precondition_task(kind, offline_run, online)
+        task = precondition_task(kind, offline_run, online, domain)
         if space is None:
             space = generate_space(task, max_rule_length=run_rule_length(offline_run)).space
         old = learn(replace(task, space=space), max_rule_length=run_rule_length(offline_run))
         old_seconds = time.perf_counter() - started
-        _, new = relearn_label(kind, offline_run, online, learners)
+        _, new = relearn_label(kind, offline_run, online, learners, domain)
         same = (old.status, old.hypothesis, old.cost, old.uncovered) == (new.status, new.hypothesis, new.cost,
                                                                          new.uncovered)
         rows.append({"round": number, "examples": len(task.examples), "old_s": round(old_seconds, 4),

@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     from workbench.domain import Domain
 
 __all__ = ["cli_errors", "emit_json", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
-           "domain_of"]
+           "domain_of", "domain_flag"]
 
 #: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
 DomainOption = Annotated[Optional[str], typer.Option(
@@ -36,6 +36,17 @@ def domain_of(value: str | None) -> "Domain":
     from workbench.domain import DEFAULT_DOMAIN, load_domain
 
     return load_domain(value or DEFAULT_DOMAIN)
+
+
+def domain_flag(domain: "Domain") -> str:
+    """`` --domain NAME`` (a folder: its portable path) to repeat in a generated command; empty for the
+    default domain, whose commands are unchanged."""
+    from workbench.pipeline.theory import portable_path
+
+    if domain.is_default:
+        return ""
+    reference = domain.reference
+    return f" --domain {reference if reference == domain.folder.name else portable_path(domain.folder)}"
 
 #: ``context_settings`` of a command with a space-separated list option (see :func:`spaced_list`).
 LIST_SETTINGS = {"allow_extra_args": True}

@@ -18,6 +18,7 @@ import typer
 from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stderr, stdout
 
 if TYPE_CHECKING:
+    from workbench.domain import Domain
     from workbench.learner import LearningResult
     from workbench.pipeline.inspection import TheoryRule
 
@@ -40,10 +41,10 @@ class Naming(str, Enum):
     labels = "labels"
 
 
-def _data_dirs(data: Optional[list[Path]]) -> list[Path]:
+def _data_dirs(data: Optional[list[Path]], domain: "Domain | None" = None) -> list[Path]:
     from workbench.data import default_data_dirs
 
-    return list(data) if data else default_data_dirs()
+    return list(data) if data else default_data_dirs(domain)
 
 
 def offline_command(
@@ -92,7 +93,9 @@ def offline_command(
 
     max_rule_length = RULE_LENGTH if max_rule_length is None else max_rule_length
     domain = domain_of(domain_name)
-    dirs = _data_dirs(data) if truth_contexts is None else []
+    # Another domain's simulated executions may be its only data (it has no default recordings).
+    only_simulated = not data and sim_executions > 0 and not domain.is_default
+    dirs = _data_dirs(data, domain) if truth_contexts is None and not only_simulated else []
     source = phi.value if truth_contexts is None else f"{truth_contexts} truth-labelled contexts"
     console = stderr()
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
@@ -263,9 +266,9 @@ def bench_offline_command(
     from workbench.planning import ground_truth
     from workbench.theory import load_theory
 
-    dirs = _data_dirs(data)
-    rows = []
     domain = domain_of(domain_name)
+    dirs = _data_dirs(data, domain)
+    rows = []
     truth = ground_truth(domain)
     with tempfile.TemporaryDirectory(prefix="wb-bench-offline-") as scratch:
         for phi, baseline in (("sem", False), ("kin", False), ("oracle", False), ("sem", True)):

@@ -8,7 +8,7 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, spaced_list, stderr, stdout
+from workbench.cli.common import DomainOption, cli_errors, domain_flag, domain_of, emit_json, spaced_list, stderr, stdout
 from workbench.refinement.choices import BACKENDS, EXPERTS
 
 __all__ = ["refine_command", "refine_report_command"]
@@ -31,6 +31,7 @@ def refine_command(
     resume: Annotated[Optional[Path], typer.Option("--resume", file_okay=False,
                                                    help="Continue an interrupted session folder.")] = None,
     max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
+    domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
 ) -> None:
     """Plan, ask the expert before each action, learn from every forbidden one (paper section 3.2)."""
@@ -44,6 +45,7 @@ def refine_command(
 
     if expert is not None and expert not in EXPERTS:
         raise BadInputError(f"unknown expert {expert!r} (choose one of {', '.join(EXPERTS)})")
+    domain = domain_of(domain_name)  # an unknown domain is bad input before anything else
     names = ([scenario] if scenario else []) + spaced_list(scenarios, ctx, "--scenarios")
     console = stderr()
     human = expert == "human" or (expert is None and (resume is None or open_session(resume).config.expert == "human"))
@@ -52,8 +54,9 @@ def refine_command(
         raise BadInputError("--expert human needs a terminal on stdin (use --expert oracle in scripts)")
     try:
         if resume is not None:
-            if names or theory is not None or session is not None:
-                raise BadInputError("--resume continues a session as configured: no --scenario, --theory or --session")
+            if names or theory is not None or session is not None or domain_name is not None:
+                raise BadInputError("--resume continues a session as configured: no --scenario, --theory, --session "
+                                    "or --domain")
             if human:  # no spinner over the questions: progress lines only
                 result = resume_session(resume, expert, progress=lambda m: console.print(f"[dim]{m}[/dim]"))
             else:
@@ -64,11 +67,11 @@ def refine_command(
                 raise BadInputError("name a scenario: --scenario 2, or --scenarios 1 2 3")
             if human:
                 result = start_session(names, "human", backend, theory, session, Path.cwd(), max_actions,
-                                       progress=lambda m: console.print(f"[dim]{m}[/dim]"))
+                                       progress=lambda m: console.print(f"[dim]{m}[/dim]"), domain=domain)
             else:
                 with console.status("refining") as status:
                     result = start_session(names, expert or "oracle", backend, theory, session, Path.cwd(), max_actions,
-                                           progress=lambda m: status.update(m))
+                                           progress=lambda m: status.update(m), domain=domain)
     except ExpertQuit as stop:
         where = os.path.relpath(stop.session) if stop.session is not None else "the session folder"
         sys.stderr.write(f"paused: nothing unanswered was logged; continue with: wb refine --resume {where}\n")
@@ -105,10 +108,13 @@ def refine_report_command(
     backend: Annotated[str, typer.Option("--backend", help="sim (pybullet + camera) or symbolic.")] = "sim",
     theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False,
                                                    help="Starting theory (default: newest runs/offline/*-sem).")] = None,
-    out: Annotated[Path, typer.Option("--out", dir_okay=False, help="The Markdown report (figures go beside it).")] = Path("docs/results/refine.md"),
+    out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
+        "The Markdown report (figures go beside it); default docs/results/refine.md, for another domain "
+        "docs/results/NAME-refine.md."))] = None,
     contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts of the evaluation.")] = 1000,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
+    domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Table 3: the oracle over scenarios 1, 2, 3 from the offline A_sem theory, scored beside the
@@ -121,8 +127,12 @@ def refine_report_command(
     from workbench.refinement.report import MARKER, SECTIONS, render_refine, write_refine_figures
     from workbench.refinement.run import start_session
     from workbench.refinement.summary import f1_with_truth_constraints, learning_curve, summarize
-    from workbench.reporting import check_sections, paper_rows
+    from workbench.reporting import check_sections, paper_rows, report_path
     from workbench.theory import load_theory
+
+    domain = domain_of(domain_name)
+    out = out or report_path("refine", domain)
+    names = ["1", "2", "3"]  # the paper's Table 3 (every domain numbers its refinement scenarios 1..3)
 
     old = out.read_text(encoding="utf-8", errors="replace") if out.exists() else None
     if old is not None and MARKER not in old:
@@ -130,11 +140,11 @@ def refine_report_command(
     if old is not None and not drop_sections:  # before the session runs
         check_sections(old, SECTIONS, out)
     console = stderr()
-    with console.status("refining scenarios 1, 2, 3 with the oracle") as status:
-        result = start_session(["1", "2", "3"], "oracle", backend, theory, None, Path.cwd(),
-                               progress=lambda m: status.update(m))
+    with console.status(f"refining scenarios {', '.join(names)} with the oracle") as status:
+        result = start_session(names, "oracle", backend, theory, None, Path.cwd(),
+                               progress=lambda m: status.update(m), domain=domain)
         status.update(f"the ground truth on {contexts} contexts")
-        truth = truth_on_random(ground_truth(), contexts, 0)
+        truth = truth_on_random(ground_truth(domain), contexts, 0)
         status.update(f"evaluating before and after ({contexts} contexts)")
         payload = summarize(result, contexts, truth=truth)
         constrained = f1_with_truth_constraints(result.final_theory, truth=truth)
@@ -144,14 +154,14 @@ def refine_report_command(
         payload["contexts"], payload["seed"] = contexts, 0
         payload["learning_curve"] = learning_curve(result.session, truth, progress=lambda m: status.update(m))
         status.update("scoring the paper's published theories")
-        paper = {row.key: row for row in paper_rows(truth, ("A_sem", "refined"))}
-        before = evaluate(load_theory([result.start_theory]), truth)
-        after = evaluate(load_theory([result.final_theory]), truth)
+        paper = {row.key: row for row in paper_rows(truth, ("A_sem", "refined"))} if domain.paper_fluents else {}
+        before = evaluate(load_theory([result.start_theory], domain), truth)
+        after = evaluate(load_theory([result.final_theory], domain), truth)
     for key in ("origin_theory", "start_theory", "final_theory", "session"):  # never a machine path in the report
         payload[key] = portable_path(payload[key])
-    command = "wb report refine" + (f" --backend {backend}" if backend != "sim" else "") + \
+    command = "wb report refine" + domain_flag(domain) + (f" --backend {backend}" if backend != "sim" else "") + \
         (f" --theory {portable_path(theory)}" if theory is not None else "") + (f" --contexts {contexts}" if contexts != 1000 else "")
-    figures = write_refine_figures(payload, paper, before, after, out)
+    figures = write_refine_figures(payload, paper, before, after, out, domain)
     text = render_refine(payload, command, backend, paper, figures)
     write_text_atomic(out, text, overwrite=True)
     if json_:

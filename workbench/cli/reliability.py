@@ -13,7 +13,7 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stderr, stdout
 
 __all__ = ["bench_fuzz_command", "bench_guards_command"]
 
@@ -71,6 +71,7 @@ def bench_fuzz_command(
 @cli_errors
 def bench_guards_command(
     repeat: Annotated[int, typer.Option("--repeat", min=1, help="Timings per measure (the median is shown).")] = 5,
+    domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Seconds of the input checks against the planning they guard, per shipped scenario."""
@@ -80,7 +81,8 @@ def bench_guards_command(
     from workbench.solving import parse_program
     from workbench.states import check_state
 
-    truth = ground_truth()
+    domain = domain_of(domain_name)
+    truth = ground_truth(domain)
     statements = [s for f in truth.files for s in parse_program(f)]
 
     def median(function: Any) -> float:
@@ -93,9 +95,9 @@ def bench_guards_command(
 
     guard = median(lambda: check_grounding(statements))
     rows: list[dict[str, Any]] = []
-    for scenario in list_scenarios():
+    for scenario in list_scenarios(domain):
         state = scenario.state
-        rows.append({"scenario": scenario.name, "legal_state_check_s": median(lambda: check_state(state)),
+        rows.append({"scenario": scenario.name, "legal_state_check_s": median(lambda: check_state(state, None, domain)),
                      "plan_s": median(lambda: plan(state, truth))})
     payload = {"grounding_guard_ground_truth_s": guard, "scenarios": rows}
     if json_output:

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json
+from workbench.cli.common import DomainOption, cli_errors, domain_flag, domain_of, emit_json
 
 if TYPE_CHECKING:
     from workbench.evaluation import Evaluation
@@ -29,11 +29,13 @@ def offline_report_command(
     contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts of the evaluation.")] = 1000,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the random contexts.")] = 0,
     runs: Annotated[Path, typer.Option("--runs", help="Where the learning runs are kept.")] = Path("runs/offline"),
-    out: Annotated[Path, typer.Option("--out", dir_okay=False, help="The Markdown report (figures go beside it).")] = Path("docs/results/offline.md"),
-    sim_executions: Annotated[int, typer.Option("--sim-executions", min=0,
-                                                help="Also record this many noisy executions of each recorded "
-                                                     "scenario in the simulator and report Table 2 on them "
-                                                     "(0: no simulated section).")] = SIM_EXECUTIONS,
+    out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
+        "The Markdown report (figures go beside it); default docs/results/offline.md, for another domain "
+        "docs/results/NAME-offline.md."))] = None,
+    sim_executions: Annotated[Optional[int], typer.Option(
+        "--sim-executions", min=0, help="Also record this many noisy executions of each recorded scenario in the "
+        f"simulator and report Table 2 on them (0: no simulated section; default {SIM_EXECUTIONS} for a domain "
+        "with recorded executions, else 0).")] = None,
     sim_noise: Annotated[float, typer.Option("--sim-noise", min=0.0, max=1.0,
                                              help="Teleoperation-like noise of the simulated executions.")] = 0.5,
     truth_contexts: Annotated[Optional[int], typer.Option(
@@ -41,6 +43,7 @@ def offline_report_command(
         "(0: skip; default: workbench.experiments.truth_labelled.TRUTH_CONTEXTS).")] = None,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
+    domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Table 2: learn with A_sem, A_kin, the baseline and the oracle, evaluate them and the paper's
@@ -51,10 +54,14 @@ def offline_report_command(
     from workbench.errors import BadInputError, Position
     from workbench.io import next_free_path, write_text_atomic
     from workbench.reporting import (MARKER, check_sections, offline_report, offline_sections, record_simulated,
-                                     render_offline, write_offline_figures)
+                                     render_offline, report_path, write_offline_figures)
 
     from workbench.experiments.truth_labelled import TRUTH_CONTEXTS
 
+    domain = domain_of(domain_name)
+    out = out or report_path("offline", domain)
+    recorded = bool(domain.settings.get("recordings", {}).get("fetch", {}).get("executions"))
+    sim_executions = (SIM_EXECUTIONS if recorded else 0) if sim_executions is None else sim_executions
     explicit_truth = truth_contexts is not None
     truth_contexts = TRUTH_CONTEXTS if truth_contexts is None else truth_contexts
     old = out.read_text(encoding="utf-8", errors="replace") if out.exists() else None
@@ -62,23 +69,24 @@ def offline_report_command(
         raise BadInputError("refusing to overwrite a file that is not a generated report", Position(str(out)))
     if old is not None and not drop_sections:  # before any work: the options say which sections there will be
         check_sections(old, offline_sections(bool(sim_executions)), out)
-    folders = [str(d) for d in (data or default_data_dirs())]
+    folders = [str(d) for d in (data or default_data_dirs(domain))]
     console = Console(stderr=True)
     with console.status("running the offline pipeline") as status:
         payload = offline_report(folders, runs, contexts, seed, progress=lambda m: status.update(m),
-                                 truth_contexts=truth_contexts or None)
+                                 truth_contexts=truth_contexts or None, domain=domain)
         simulated = None
         if sim_executions:
             target = next_free_path(runs, "simulated", "")
             dataset = record_simulated(target, sim_executions, sim_noise, seed,
-                                       progress=lambda name: status.update(f"recording {name}"))
+                                       progress=lambda name: status.update(f"recording {name}"), domain=domain)
             report = offline_report([str(target / "traces")], runs, contexts, seed,
                                     progress=lambda m: status.update(f"{m} (simulated)"), truth_contexts=None,
-                                    with_paper=False)
+                                    with_paper=False, domain=domain)
             simulated = {"dataset": dataset, "report": report}
-    command = "wb report offline" + "".join(f" --data {d}" for d in (data or [])) + \
+    command = "wb report offline" + domain_flag(domain) + \
+        "".join(f" --data {d}" for d in (data or [])) + \
         (f" --contexts {contexts}" if contexts != 1000 else "") + (f" --seed {seed}" if seed else "") + \
-        (f" --sim-executions {sim_executions}" if sim_executions != SIM_EXECUTIONS else "") + \
+        (f" --sim-executions {sim_executions}" if sim_executions != (SIM_EXECUTIONS if recorded else 0) else "") + \
         (f" --sim-noise {sim_noise}" if sim_executions and sim_noise != 0.5 else "") + \
         (f" --truth-contexts {truth_contexts}" if explicit_truth and truth_contexts != TRUTH_CONTEXTS else "")
     figures = write_offline_figures(payload, out)

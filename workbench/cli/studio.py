@@ -12,7 +12,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, spaced_list
+from workbench.cli.common import DomainOption, cli_errors, domain_of, spaced_list
 from workbench.refinement.choices import BACKENDS
 
 __all__ = ["studio_command"]
@@ -37,6 +37,7 @@ def studio_command(
     max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
     ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", dir_okay=False, help=(
         "An ILASP binary for the Learn screen (default: ILASP on PATH, if any)."))] = None,
+    domain_name: DomainOption = None,
 ) -> None:
     """Open the studio: Tasks, Theory, Diff, Learn and Refine screens (F1..F5 switch, ctrl+q quits).
 
@@ -50,6 +51,7 @@ def studio_command(
     from workbench.errors import BadInputError
     from workbench.studio import NewSession, StudioApp, open_workspace
 
+    domain = domain_of(domain_name)  # a session folder brings its own (config.json)
     if screen is not None and screen not in SCREEN_NAMES:
         raise BadInputError(f"unknown screen {screen!r} (choose one of {', '.join(SCREEN_NAMES)})")
     if backend not in BACKENDS:
@@ -57,5 +59,5 @@ def studio_command(
     if not (sys.stdin.isatty() and sys.stdout.isatty()):
         raise BadInputError("wb studio needs a terminal (stdin and stdout); for scripts use wb refine --expert oracle")
     names = tuple(spaced_list(scenarios, ctx, "--scenarios") or ["1"])
-    workspace = open_workspace(folder, NewSession(names, backend, session, max_actions))
+    workspace = open_workspace(folder, NewSession(names, backend, session, max_actions), domain)
     StudioApp(workspace, screen, ilasp_bin).run()

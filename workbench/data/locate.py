@@ -7,9 +7,13 @@ beside the checkout (the layout CI and the developers' machines use); otherwise 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from workbench.data.fetch import cache_dir
 from workbench.errors import BadInputError
+
+if TYPE_CHECKING:
+    from workbench.domain import Domain
 
 __all__ = ["default_data_dirs", "shared_traces"]
 
@@ -20,8 +24,14 @@ def shared_traces() -> Path:
     return checkout.parent / "shared" / "data" / "dvrk_peg_transfer" / "traces"
 
 
-def default_data_dirs() -> list[Path]:
-    """The recording folders to use by default, or :class:`BadInputError` saying how to get some."""
+def default_data_dirs(domain: "Domain | None" = None) -> list[Path]:
+    """The recording folders to use by default, or :class:`BadInputError` saying how to get some.
+
+    The cache and ``../shared`` hold the default domain's published recordings; another domain's
+    recordings are named with ``--data``."""
+    if domain is not None and not domain.is_default:
+        raise BadInputError(f"no default recordings of the {domain.name} domain: pass --data DIR "
+                            f"(recordings of `wb sim record --domain {domain.name}`)")
     cached = cache_dir() / "traces"
     for candidate in (cached, shared_traces()):
         if candidate.is_dir() and any((p / "fluents.txt").is_file() for p in candidate.iterdir()):

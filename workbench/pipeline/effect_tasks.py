@@ -60,9 +60,10 @@ class EffectTask:
     support: int
 
 
-def effect_heads(bias_dir: str | Path | None = None) -> tuple[list[ModeDecl], list[ModeDecl]]:
+def effect_heads(bias_dir: str | Path | None = None,
+                 domain: Domain | None = None) -> tuple[list[ModeDecl], list[ModeDecl]]:
     """The flat effect heads of ``effects.las`` and its extra body declarations."""
-    path = bias_folder(bias_dir) / EFFECTS_FILE
+    path = bias_folder(bias_dir, domain) / EFFECTS_FILE
     if not path.is_file():
         raise BadInputError.missing_file(path, "effect bias")
     parsed = parse_task(path.read_text(encoding="utf-8"), path=str(path))
@@ -90,9 +91,9 @@ def _head_matches(head: ModeDecl, atom: clingo.Symbol) -> bool:
                or p == a for p, a in zip(pattern.arguments, atom.arguments))
 
 
-def _action_mode(kind: str, bias_dir: str | Path | None) -> ModeDecl:
+def _action_mode(kind: str, bias_dir: str | Path | None, domain: Domain) -> ModeDecl:
     """The kind's action as a positive body declaration (its precondition head, used once)."""
-    head = read_bias(kind, bias_dir).modes.heads[0]
+    head = read_bias(kind, bias_dir, domain).modes.heads[0]
     return ModeDecl("modeb", head.atom, 1, True, head.position)
 
 
@@ -100,7 +101,7 @@ def effect_tasks(tuples: Sequence[ActionContextTuple], kinds: Sequence[str], bia
                  domain: Domain | None = None, threshold: float = EFFECT_THRESHOLD) -> list[EffectTask]:
     """The effect tasks the transitions in ``tuples`` support (see the module docstring)."""
     domain = domain or load_domain()
-    heads, extra_bodies = effect_heads(bias_dir)
+    heads, extra_bodies = effect_heads(bias_dir, domain)
     fluents = sorted(domain.fluents, key=str)
     transitions = [t for t in tuples if t.ground and t.next_context is not None]
     parsed = {t.index: ({clingo.parse_term(a) for a in t.context}, {clingo.parse_term(a) for a in t.next_context or ()})
@@ -111,7 +112,7 @@ def effect_tasks(tuples: Sequence[ActionContextTuple], kinds: Sequence[str], bia
         if not mine:
             continue
         base = read_bias(kind, bias_dir, domain)
-        action_mode = _action_mode(kind, bias_dir)
+        action_mode = _action_mode(kind, bias_dir, domain)
         for head in heads:
             direction, name = _split_head(head)
             shaped = [f for f in fluents if f.name == name and _head_matches(head, _flat(direction, f))]
@@ -144,9 +145,9 @@ def effect_tasks(tuples: Sequence[ActionContextTuple], kinds: Sequence[str], bia
 
 
 def with_action(task: LearningTask, kind: str, max_rule_length: int,
-                bias_dir: str | Path | None = None) -> LearningTask:
+                bias_dir: str | Path | None = None, domain: Domain | None = None) -> LearningTask:
     """The task's mode space restricted to rules whose body contains the kind's action positively."""
-    action = parse_atom(_action_mode(kind, bias_dir).atom)
+    action = parse_atom(_action_mode(kind, bias_dir, domain or load_domain()).atom)
     signature = (action[1], len(action[2]))
     rules = [rule for rule in space_rules(task, max_rule_length)
              if any(isinstance(literal, Atom) and not literal.negated
@@ -166,12 +167,12 @@ def fluent_rule(rule: str, direction: str, fluent: str) -> str:
     return render_rule(parsed._replace(head=nested))
 
 
-def learn_effects(tasks: Sequence[EffectTask], max_rule_length: int,
-                  bias_dir: str | Path | None = None) -> list[tuple[EffectTask, LearningResult, list[str]]]:
+def learn_effects(tasks: Sequence[EffectTask], max_rule_length: int, bias_dir: str | Path | None = None,
+                  domain: Domain | None = None) -> list[tuple[EffectTask, LearningResult, list[str]]]:
     """Learn every effect task (rules only: an effect is derived or not); the rules in theory form."""
     out = []
     for effect in tasks:
-        task = with_action(effect.task, effect.kind, max_rule_length, bias_dir)
+        task = with_action(effect.task, effect.kind, max_rule_length, bias_dir, domain)
         result = learn_feasibility(task, max_rule_length=max_rule_length, constraint_length=0)
         rules = [fluent_rule(r, effect.direction, effect.fluent) for r in result.hypothesis]
         out.append((effect, result, rules))

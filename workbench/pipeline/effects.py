@@ -24,32 +24,35 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from workbench.domain import load_domain
+import clingo
+
+from workbench.domain import Domain, load_domain
 from workbench.pipeline.tuples import ActionContextTuple
 
 __all__ = ["EffectRule", "EffectRanking", "lift", "rank_effects", "fluent_signature"]
 
 def _split(atom: str) -> tuple[str, list[str]]:
-    name, _, rest = atom.partition("(")
-    return name, (rest[:-1].split(",") if rest else [])
+    """Name and argument texts of a ground atom, read by clingo (``at(psm1,ring,red)``)."""
+    symbol = clingo.parse_term(atom)
+    return symbol.name, [str(argument) for argument in symbol.arguments]
 
 
-def _typed(name: str, args: Sequence[str]) -> list[tuple[str, str] | None]:
+def _typed(name: str, args: Sequence[str], domain: Domain) -> list[tuple[str, str] | None]:
     """Type of each argument: (its sort, its value) from the domain's pattern of the atom, ``None``
     for a constant of the pattern (``ring`` in ``at(A,ring,C)``); ``value`` for an unknown atom."""
-    sorts = load_domain().argument_sorts(f"{name}({','.join(args)})" if args else name)
+    sorts = domain.argument_sorts(_render(name, args))
     if sorts is None:
         return [("value", arg) for arg in args]
     return [None if sort is None else (sort, arg) for sort, arg in zip(sorts, args)]
 
 
-def _is_agent(typed: tuple[str, str]) -> bool:
-    return typed[0] == load_domain().agent
+def _is_agent(typed: tuple[str, str], domain: Domain) -> bool:
+    return typed[0] == domain.agent
 
 
-def fluent_signature(atom: str) -> str:
+def fluent_signature(atom: str, domain: Domain | None = None) -> str:
     """The fluent's shape with ``_`` for every variable of its pattern: ``at(_,ring,_)``."""
-    pattern = load_domain().pattern_of(atom)
+    pattern = (domain or load_domain()).pattern_of(atom)
     if pattern is not None:
         return pattern.wildcard()
     name, args = _split(atom)
@@ -60,12 +63,14 @@ def _render(name: str, args: Sequence[str]) -> str:
     return f"{name}({','.join(args)})" if args else name
 
 
-def lift(direction: str, fluent: str, action: str, context: Sequence[str]) -> str | None:
+def lift(direction: str, fluent: str, action: str, context: Sequence[str],
+         domain: Domain | None = None) -> str | None:
     """The lifted rule of one initiating/terminating example, or None when a value cannot be bound."""
+    domain = domain or load_domain()
     a_name, a_args = _split(action)
     variables: dict[tuple[str, str], str] = {}
     lifted_action = []
-    for arg, typed in zip(a_args, _typed(a_name, a_args)):
+    for arg, typed in zip(a_args, _typed(a_name, a_args, domain)):
         if typed is None:
             lifted_action.append(arg)
         else:
@@ -74,7 +79,7 @@ def lift(direction: str, fluent: str, action: str, context: Sequence[str]) -> st
     f_name, f_args = _split(fluent)
     fresh: list[tuple[str, str]] = []
     lifted_fluent = []
-    for arg, typed in zip(f_args, _typed(f_name, f_args)):
+    for arg, typed in zip(f_args, _typed(f_name, f_args, domain)):
         if typed is None:
             lifted_fluent.append(arg)
             continue
@@ -84,7 +89,7 @@ def lift(direction: str, fluent: str, action: str, context: Sequence[str]) -> st
         lifted_fluent.append(variables[typed])
     body: list[str] = [_render(a_name, lifted_action)]
     if fresh:
-        binding = _bind(direction, fluent, fresh, variables, context)
+        binding = _bind(direction, fluent, fresh, variables, context, domain)
         if binding is None:
             return None
         body.extend(binding)
@@ -93,31 +98,31 @@ def lift(direction: str, fluent: str, action: str, context: Sequence[str]) -> st
 
 
 def _bind(direction: str, fluent: str, fresh: list[tuple[str, str]], variables: dict[tuple[str, str], str],
-          context: Sequence[str]) -> list[str] | None:
+          context: Sequence[str], domain: Domain) -> list[str] | None:
     """Body atoms binding each fresh value to something that holds (or to the other arm)."""
     bound_before = {t for t in variables if t not in fresh}
     atoms: list[str] = []
     unbound = list(fresh)
     for typed in fresh:
-        if _is_agent(typed):
-            others = [t for t in bound_before if _is_agent(t) and t[1] != typed[1]]
+        if _is_agent(typed, domain):
+            others = [t for t in bound_before if _is_agent(t, domain) and t[1] != typed[1]]
             if others:
                 atoms.append(f"other({variables[others[0]]},{variables[typed]})")
                 unbound.remove(typed)
     f_name, f_args = _split(fluent)
-    f_types = [t for t in _typed(f_name, f_args) if t is not None]
+    f_types = [t for t in _typed(f_name, f_args, domain) if t is not None]
     if not unbound:
         return atoms
     connected = any(t in bound_before or t not in unbound for t in f_types)
     if direction == "terminated" and fluent in context and connected:
         # The fluent held: it binds its own values, being about the action's arm/object (or the other arm).
-        atoms.append(_render(f_name, [variables[t] if t else a for a, t in zip(f_args, _typed(f_name, f_args))]))
+        atoms.append(_render(f_name, [variables[t] if t else a for a, t in zip(f_args, _typed(f_name, f_args, domain))]))
         return atoms
     for typed in list(unbound):
         best = None
         for atom in sorted(context):
             name, args = _split(atom)
-            types = _typed(name, args)
+            types = _typed(name, args, domain)
             if typed not in types:
                 continue
             if any(t is not None and t not in variables for t in types):
@@ -154,8 +159,10 @@ class EffectRanking:
     chosen: list[EffectRule] = field(default_factory=list)
 
 
-def rank_effects(tuples: Sequence[ActionContextTuple], min_score: float = 0.25) -> EffectRanking:
+def rank_effects(tuples: Sequence[ActionContextTuple], min_score: float = 0.25,
+                 domain: Domain | None = None) -> EffectRanking:
     """Rank lifted effect examples by mean ρ per label; keep the argmax per lifted fluent and direction."""
+    domain = domain or load_domain()
     ranking = EffectRanking()
     totals: dict[str, int] = {}
     for t in tuples:
@@ -169,10 +176,10 @@ def rank_effects(tuples: Sequence[ActionContextTuple], min_score: float = 0.25) 
         seen: set[tuple[str, str, str, str]] = set()
         for direction, changed in (("initiated", end - start), ("terminated", start - end)):
             for fluent in sorted(changed):
-                rule = lift(direction, fluent, action, t.context)
+                rule = lift(direction, fluent, action, t.context, domain)
                 if rule is None:
                     continue
-                key = (direction, fluent_signature(fluent), t.kind, rule)
+                key = (direction, fluent_signature(fluent, domain), t.kind, rule)
                 if key in seen:
                     continue
                 seen.add(key)

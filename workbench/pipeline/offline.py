@@ -242,7 +242,7 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
         reports.append(TaskReport(kind, learned.status, learned.cost, learned.length, learned.penalty,
                                   learned.seconds, len(task.examples), str(task_paths[kind]),
                                   tuple(learned.hypothesis)))
-    effects = learn_effects(effect_tasks(kept, domain.kind_names), max_rule_length)
+    effects = learn_effects(effect_tasks(kept, domain.kind_names, domain=domain), max_rule_length, domain=domain)
     notes = [(rule, f"{e.kind}, share {e.share:.2f} of its transitions, {e.support} example"
                     f"{'' if e.support == 1 else 's'}, cost {r.cost}")
              for e, r, rules in effects for rule in rules]

@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any, Protocol
 
+from workbench.domain import DEFAULT_DOMAIN, Domain
 from workbench.errors import BadInputError, NoResultError
 from workbench.planning import feasible_actions, ground_truth, successor
 from workbench.refinement.choices import BACKENDS
@@ -49,8 +50,8 @@ class SymbolicBackend:
 
     name = "symbolic"
 
-    def __init__(self) -> None:
-        self.truth = ground_truth()
+    def __init__(self, domain: Domain | None = None) -> None:
+        self.truth = ground_truth(domain)
         self.state: tuple[str, ...] = ()
 
     def reset(self, state: Sequence[str]) -> tuple[str, ...]:
@@ -79,15 +80,19 @@ class SimBackend:
 
     name = "sim"
 
-    def __init__(self, noise: float = 0.0, seed: int = 0) -> None:
+    def __init__(self, noise: float = 0.0, seed: int = 0, domain: Domain | None = None) -> None:
         self.noise = noise
         self.seed = seed
+        self.domain = domain
         self.stepper: Any = None
         self.truth: Theory | None = None
 
     def reset(self, state: Sequence[str]) -> tuple[str, ...]:
         from sim.stepper import Stepper  # pybullet only when the simulator is used
 
+        if self.domain is not None and not self.domain.is_default:
+            raise BadInputError(f"the sim backend's stepper runs the {DEFAULT_DOMAIN} scene; use --backend "
+                                f"symbolic for the {self.domain.name} domain")
         self.close()
         self.stepper = Stepper(state, self.noise, self.seed)
         return tuple(self.stepper.perceive())
@@ -96,7 +101,7 @@ class SimBackend:
         # The physical primitives are defined for the actions the world allows; one it does not
         # (grasping nothing, carrying a ring that is on a peg) is refused rather than played out.
         if self.truth is None:
-            self.truth = ground_truth()
+            self.truth = ground_truth(self.domain)
         return action in feasible_actions(state, self.truth)
 
     def execute(self, action: str) -> tuple[str, ...]:
@@ -117,9 +122,9 @@ class SimBackend:
             self.stepper = None
 
 
-def make_backend(name: str) -> Backend:
+def make_backend(name: str, domain: Domain | None = None) -> Backend:
     if name == "symbolic":
-        return SymbolicBackend()
+        return SymbolicBackend(domain)
     if name == "sim":
-        return SimBackend()
+        return SimBackend(domain=domain)
     raise BadInputError(f"unknown backend {name!r} (choose one of {', '.join(BACKENDS)})")

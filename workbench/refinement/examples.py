@@ -46,8 +46,8 @@ def context_text(state: Iterable[str], extra: Iterable[str] = ()) -> str:
     return state_program(sorted(set(state) | set(extra)), predicate=None)
 
 
-def approved_example(example_id: str, state: Sequence[str], action: str) -> Example:
-    domain = load_domain()
+def approved_example(example_id: str, state: Sequence[str], action: str, domain: Domain | None = None) -> Example:
+    domain = domain or load_domain()
     others = tuple(a for a in domain.groundings(label_of(action, domain)) if a != action)
     return Example(example_id, "pos", ONLINE_PENALTY, (action,), others, context_text(state))
 

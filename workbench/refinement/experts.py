@@ -16,6 +16,7 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any, Protocol
 
+from workbench.domain import Domain
 from workbench.errors import BadInputError, NoResultError, Position, WorkbenchError
 from workbench.planning import feasible_actions, ground_truth, goal_holds, plan, successor
 from workbench.theory import Theory
@@ -51,15 +52,15 @@ class OracleExpert:
 
     name = "oracle"
 
-    def __init__(self, truth: Theory | None = None) -> None:
-        self.truth = truth or ground_truth()
+    def __init__(self, truth: Theory | None = None, domain: Domain | None = None) -> None:
+        self.truth = truth or ground_truth(domain)
         self._reachable: dict[frozenset[str], bool] = {}
         self._first: dict[frozenset[str], str | None] = {}
 
     def goal_reachable(self, state: Iterable[str]) -> bool:
         key = frozenset(state)
         if key not in self._reachable:
-            if goal_holds(key):
+            if goal_holds(key, self.truth.domain):
                 self._reachable[key] = True
             else:
                 try:

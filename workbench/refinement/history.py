@@ -12,7 +12,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from workbench.refinement.session import open_session
+from workbench.refinement.session import open_session, session_domain
 
 __all__ = ["session_history"]
 
@@ -53,11 +53,12 @@ def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
         from workbench.planning import ground_truth
         from workbench.theory import load_theory
 
-        truth = ground_truth()
+        domain = session_domain(config)
+        truth = ground_truth(domain)
         for row in theories:
             if progress:
                 progress(f"F1 of {row['theory']} on {f1_contexts} contexts")
-            row["f1"] = evaluate(load_theory([folder / row["theory"]]), truth, f1_contexts, seed).mean_f1
+            row["f1"] = evaluate(load_theory([folder / row["theory"]], domain), truth, f1_contexts, seed).mean_f1
     images = sorted(str(p.relative_to(folder)) for p in (folder / "images").glob("*.png")) \
         if (folder / "images").is_dir() else []
     return {"session": str(folder), "expert": config.expert, "backend": config.backend,

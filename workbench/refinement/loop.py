@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from workbench.domain import load_domain
+from workbench.domain import Domain
 from workbench.errors import NoResultError, WorkbenchError
 from workbench.learner import Example, write_task
 from workbench.planning import goal_holds, plan
@@ -36,7 +36,7 @@ from workbench.refinement.explain import rules_allowing
 from workbench.pipeline.theory import background_definitions
 from workbench.refinement.relearning import Knowledge, Learners, relearn_label, update_effects
 from workbench.refinement.safety import ForbiddenPairs
-from workbench.refinement.session import Session
+from workbench.refinement.session import Session, session_domain
 from workbench.rules import with_commas
 from workbench.scenarios import load_scenario
 from workbench.states import check_state
@@ -80,6 +80,7 @@ class SessionResult:
     session: Path
     replayed_answers: int
     origin_theory: Path
+    domain: Domain | None = None  # the session's domain (None: the default one)
 
     @property
     def actions(self) -> int:
@@ -95,7 +96,7 @@ class RefinementLoop:
         self.backend = backend
         self.progress = progress or (lambda message: None)
         self.observe: Observer = observer or (lambda event: None)
-        self.domain = load_domain()
+        self.domain = session_domain(session.config)
         entries = session.entries()
         self.expert = LoggedExpert(expert, session.append,
                                    [e for e in entries if e.get("type") == "answer"], str(session.log_path))
@@ -106,7 +107,7 @@ class RefinementLoop:
         if not self.start_theory.is_file():
             shutil.copyfile(config.theory, self.start_theory)
         self.theory = self.start_theory
-        self.knowledge = Knowledge.from_file(self.theory)
+        self.knowledge = Knowledge.from_file(self.theory, self.domain)
         self.forbidden = ForbiddenPairs()
         self.forbidden_file: Path | None = None
         self.online: dict[str, list[Example]] = {}
@@ -154,7 +155,8 @@ class RefinementLoop:
         calls: list[dict[str, Any]] = []
         for kind in kinds:
             self.progress(f"{scenario}: relearning {kind}")
-            task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners)
+            task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners,
+                                         self.domain)
             task_path = self.session.new_file(kind, ".las", write_task(task), under="tasks")
             if result.status == "optimal":
                 self.knowledge.preconditions[kind] = [with_commas(r) for r in result.hypothesis]
@@ -171,11 +173,11 @@ class RefinementLoop:
                   f"relearned: {', '.join(kinds)} after {why} in {scenario}"]
         with tempfile.TemporaryDirectory(prefix="wb-refine-") as scratch:
             staged = Path(scratch) / "staged.lp"
-            staged.write_text(self.knowledge.text(header), encoding="utf-8")
-            added = update_effects(self.knowledge, staged, self.effects, changed)
+            staged.write_text(self.knowledge.text(header, self.domain), encoding="utf-8")
+            added = update_effects(self.knowledge, staged, self.effects, changed, self.domain)
         self.effect_rules_added += len(added)
         self.theory = self.session.new_file("theory", ".lp", self.knowledge.text(
-            header + [f"effect rules added: {len(added)}"]))
+            header + [f"effect rules added: {len(added)}"], self.domain))
         self.session.append({"type": "relearn", "index": index, "scenario": scenario, "kinds": list(kinds), "why": why,
                              "calls": calls, "effects_added": added,
                              "theory": self.theory.name, "knowledge": self.knowledge.as_dict()})
@@ -213,7 +215,7 @@ class RefinementLoop:
         refused = set(self.forbidden.in_state(state))
         for _attempt in range(ALTERNATIVE_ATTEMPTS):
             action = self.expert.alternative(state, refused, reason)
-            label_of(action)
+            label_of(action, self.domain)
             if action not in refused and self.backend.can_execute(state, action):
                 return action
             self.progress(f"refused {action}: forbidden here or not executable")
@@ -231,38 +233,39 @@ class RefinementLoop:
         return examples
 
     def run_scenario(self, name: str) -> ScenarioOutcome:
-        scenario = load_scenario(name)
+        scenario = load_scenario(name, self.domain)
         outcome = ScenarioOutcome(scenario.name)
         relearns_before = len(self.relearn_seconds)
         state = tuple(sorted(self.backend.reset(scenario.state)))
         self.observe({"event": "scenario", "scenario": scenario.name, "step": 0, "state": list(state),
                       "image": self._snapshot(scenario.name, 0)})
         limit = self.session.config.max_actions
-        while not goal_holds(state) and len(outcome.actions) < limit:
+        while not goal_holds(state, self.domain) and len(outcome.actions) < limit:
             self.expert.context = {"scenario": scenario.name, "step": len(outcome.actions)}
             self.progress(f"{scenario.name}: planning from step {len(outcome.actions)}")
             check_state(state, f"the state perceived at step {len(outcome.actions)} of {scenario.name}", self.domain)
             try:
-                proposal = plan(state, self._theory_files())
+                proposal = plan(state, self._theory_files(), domain=self.domain)
             except NoResultError:
                 self.observe({"event": "no_plan", "scenario": scenario.name, "step": len(outcome.actions),
                               "state": list(state)})
                 action = self._alternative(state, "no_plan")
                 outcome.expert_choices += 1
                 outcome.answers += 1
-                self._example(scenario.name, alternative_example(self._next_id("on"), state, action), label_of(action))
+                self._example(scenario.name, alternative_example(self._next_id("on"), state, action, self.domain),
+                              label_of(action, self.domain))
                 after = self._execute(state, action)
                 outcome.actions.append(action)
                 self._executed(scenario.name, len(outcome.actions), action, after)
                 changed = self._effects(scenario.name, state, action, after)
-                self._relearn(scenario.name, [label_of(action)], changed, "no plan")
+                self._relearn(scenario.name, [label_of(action, self.domain)], changed, "no plan")
                 state = after
                 continue
             for step, proposed in enumerate(proposal.actions):
                 self.expert.context = {"scenario": scenario.name, "step": len(outcome.actions)}
                 if self.forbidden.forbids(state, proposed):
                     raise SafetyError(f"the planner proposed {proposed}, forbidden in this context")
-                allowing = rules_allowing(self.knowledge.preconditions.get(label_of(proposed), []), state,
+                allowing = rules_allowing(self.knowledge.preconditions.get(label_of(proposed, self.domain), []), state,
                                           proposed, self.domain)
                 self.observe({"event": "plan", "scenario": scenario.name, "step": len(outcome.actions),
                               "state": list(state), "remaining": list(proposal.actions[step:]),
@@ -270,34 +273,34 @@ class RefinementLoop:
                 approved = self.expert.review(state, proposed, allowing)
                 outcome.answers += 1
                 if approved:
-                    self._example(scenario.name, approved_example(self._next_id("on"), state, proposed),
-                                  label_of(proposed))
+                    self._example(scenario.name, approved_example(self._next_id("on"), state, proposed, self.domain),
+                                  label_of(proposed, self.domain))
                     executed = proposed
                 else:
                     self._example(scenario.name, forbidden_example(self._next_id("on"), state, proposed),
-                                  label_of(proposed))
+                                  label_of(proposed, self.domain))
                     self._forbid(state, proposed)
                     outcome.forbidden += 1
                     executed = self._alternative(state, "forbidden")
                     outcome.answers += 1
-                    self._example(scenario.name, alternative_example(self._next_id("on"), state, executed),
-                                  label_of(executed))
+                    self._example(scenario.name, alternative_example(self._next_id("on"), state, executed,
+                                                                     self.domain), label_of(executed, self.domain))
                 after = self._execute(state, executed)
                 outcome.actions.append(executed)
                 self._executed(scenario.name, len(outcome.actions), executed, after)
                 changed = self._effects(scenario.name, state, executed, after)
                 state = after
                 if not approved:
-                    kinds = list(dict.fromkeys([label_of(proposed), label_of(executed)]))
+                    kinds = list(dict.fromkeys([label_of(proposed, self.domain), label_of(executed, self.domain)]))
                     self._relearn(scenario.name, kinds, changed, "a forbidden action")
                     outcome.replans += 1
                     break
                 if set(after) != set(proposal.states[step + 1]):
                     outcome.replans += 1
                     break
-                if goal_holds(state) or len(outcome.actions) >= limit:
+                if goal_holds(state, self.domain) or len(outcome.actions) >= limit:
                     break
-        outcome.goal_reached = goal_holds(state)
+        outcome.goal_reached = goal_holds(state, self.domain)
         outcome.relearns = len(self.relearn_seconds) - relearns_before
         self.session.append_once({"type": "scenario_end", "scenario": scenario.name,
                                   "actions": len(outcome.actions), "goal_reached": outcome.goal_reached})
@@ -315,7 +318,7 @@ class RefinementLoop:
             self.backend.close()
         return SessionResult(outcomes, self.relearn_seconds, len(self.relearn_seconds), self.effect_rules_added,
                              self.start_theory, self.theory, self.session.folder, self.expert.replayed,
-                             Path(self.session.config.theory))
+                             Path(self.session.config.theory), self.domain)
 
 
 def _write_new(path: Path, text: str) -> Path:

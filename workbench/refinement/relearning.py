@@ -28,7 +28,7 @@ from pathlib import Path
 from workbench.errors import BadInputError, Position
 from workbench.learner import Example, IncrementalLearner, LearningResult, LearningTask, learn, read_task
 from workbench.pipeline.cdpi import bias_path, read_bias
-from workbench.domain import load_domain
+from workbench.domain import Domain, load_domain
 from workbench.pipeline.effects import fluent_signature, lift
 from workbench.pipeline.theory import theory_file
 from workbench.planning import effects_of
@@ -73,13 +73,15 @@ class Knowledge:
     definitions: list[str] = field(default_factory=list)
 
     @classmethod
-    def from_file(cls, path: Path) -> "Knowledge":
-        theory = load_theory([path])
-        knowledge = cls({kind: [] for kind in load_domain().kind_names})
+    def from_file(cls, path: Path, domain: Domain | None = None) -> "Knowledge":
+        domain = domain or load_domain()
+        theory = load_theory([path], domain)
+        knowledge = cls({kind: [] for kind in domain.kind_names})
         for rule in theory.rules:
             text = with_commas(rule.text)
             if rule.role == "precondition":
-                knowledge.preconditions.setdefault(label_of(text.split(" :- ", 1)[0].rstrip(".")), []).append(text)
+                knowledge.preconditions.setdefault(label_of(text.split(" :- ", 1)[0].rstrip("."), domain),
+                                                   []).append(text)
             elif rule.role == "constraint":
                 knowledge.constraints.append(text)
             elif rule.role == DEFINITION:
@@ -88,10 +90,11 @@ class Knowledge:
                 knowledge.effects.append(text)
         return knowledge
 
-    def text(self, header: Sequence[str]) -> str:
+    def text(self, header: Sequence[str], domain: Domain | None = None) -> str:
         """The theory file, written as the offline theory is (:func:`theory_file`)."""
         sections: list[tuple[str, Sequence[str]]] = [("definitions", self.definitions)] if self.definitions else []
-        sections.extend((f"precondition of {kind}", self.preconditions.get(kind, [])) for kind in load_domain().kind_names)
+        sections.extend((f"precondition of {kind}", self.preconditions.get(kind, []))
+                        for kind in (domain or load_domain()).kind_names)
         if self.constraints:
             sections.append(("constraints", self.constraints))
         sections.append(("effects", self.effects))
@@ -115,28 +118,30 @@ class Knowledge:
 Learners = dict[str, IncrementalLearner]
 
 
-def _task_source(kind: str, offline_run: Path | None) -> Path:
+def _task_source(kind: str, offline_run: Path | None, domain: Domain) -> Path:
     """``<kind>.las`` of the offline run, else the label's bias head file (read with its folder)."""
     source = offline_run / f"{kind}.las" if offline_run is not None else None
     if source is None or not source.is_file():
-        source = bias_path(kind)
+        source = bias_path(kind, None, domain)
     return source
 
 
-def _base_task(kind: str, source: Path) -> LearningTask:
+def _base_task(kind: str, source: Path, domain: Domain) -> LearningTask:
     """An offline run's task file as it is; the shipped bias as :func:`read_bias` assembles it."""
-    return read_bias(kind) if source == bias_path(kind) else read_task(source)
+    return read_bias(kind, None, domain) if source == bias_path(kind, None, domain) else read_task(source)
 
 
-def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Example]) -> LearningTask:
+def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Example],
+                      domain: Domain | None = None) -> LearningTask:
     """The offline task of ``kind`` (or its bare bias) with the online examples appended."""
-    source = _task_source(kind, offline_run)
-    task = _base_task(kind, source)
+    domain = domain or load_domain()
+    source = _task_source(kind, offline_run, domain)
+    task = _base_task(kind, source, domain)
     return replace(task, examples=tuple(task.examples) + tuple(online), source=str(source))
 
 
 def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example],
-                  learners: Learners | None = None) -> tuple[LearningTask, LearningResult]:
+                  learners: Learners | None = None, domain: Domain | None = None) -> tuple[LearningTask, LearningResult]:
     """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
 
     The offline task (read once), its hypothesis space (generated once, with the run's own rule-length
@@ -147,15 +152,16 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
     is learned from scratch. The returned task is the one without the space (as ILASP would read it).
     """
     started = time.perf_counter()
-    source = _task_source(kind, offline_run)
+    domain = domain or load_domain()
+    source = _task_source(kind, offline_run, domain)
     if learners is None:
-        task = precondition_task(kind, offline_run, online)
+        task = precondition_task(kind, offline_run, online, domain)
         result = learn(task, max_rule_length=run_rule_length(offline_run))
     else:
         key = f"{kind}:{source}"
         learner = learners.get(key)
         if learner is None:
-            learner = learners[key] = IncrementalLearner(_base_task(kind, source),
+            learner = learners[key] = IncrementalLearner(_base_task(kind, source, domain),
                                                          max_rule_length=run_rule_length(offline_run))
         base = learner.task
         task = replace(base, examples=tuple(base.examples) + tuple(online), source=str(source))
@@ -164,23 +170,24 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
     return task, result
 
 
-def _slot(example: EffectExample) -> tuple[str, str]:
-    return example.direction, fluent_signature(example.fluent)
+def _slot(example: EffectExample, domain: Domain) -> tuple[str, str]:
+    return example.direction, fluent_signature(example.fluent, domain)
 
 
 def update_effects(knowledge: Knowledge, theory_file: Path, examples: Sequence[EffectExample],
-                   changed: Sequence[EffectExample]) -> list[str]:
+                   changed: Sequence[EffectExample], domain: Domain | None = None) -> list[str]:
     """Add the lifted rule of every uncovered example in the slots of ``changed``; the rules added."""
-    slots = {_slot(e) for e in changed}
+    domain = domain or load_domain()
+    slots = {_slot(e, domain) for e in changed}
     added: list[str] = []
-    current = load_theory([theory_file])
+    current = load_theory([theory_file], domain)
     for example in examples:
-        if _slot(example) not in slots:
+        if _slot(example, domain) not in slots:
             continue
         predicted = effects_of(example.state, example.action, current)
         if example.fluent in predicted[0 if example.direction == "initiated" else 1]:
             continue
-        rule = lift(example.direction, example.fluent, example.action, example.state)
+        rule = lift(example.direction, example.fluent, example.action, example.state, domain)
         if rule is None or rule in knowledge.effects or rule in added:
             continue
         added.append(rule)

@@ -6,6 +6,7 @@ import datetime as _dt
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from workbench.domain import DEFAULT_DOMAIN, Domain, load_domain
 from workbench.errors import BadInputError, Position
 from workbench.planning import check_theory
 from workbench.refinement.backends import BACKENDS, make_backend
@@ -13,7 +14,8 @@ from workbench.refinement.choices import EXPERTS
 from workbench.refinement.examples import ONLINE_PENALTY
 from workbench.refinement.experts import Expert, OracleExpert
 from workbench.refinement.loop import Observer, RefinementLoop, SessionResult
-from workbench.refinement.session import SessionConfig, create_session, default_session_dir, open_session
+from workbench.refinement.session import (SessionConfig, create_session, default_session_dir, open_session,
+                                          session_domain)
 from workbench.refinement.summary import newest_offline_theory, offline_run_of
 from workbench.scenarios import load_scenario
 from workbench.theory import load_theory
@@ -22,36 +24,37 @@ __all__ = ["EXPERTS", "make_expert", "start_session", "resume_session"]
 
 
 
-def make_expert(name: str) -> Expert:
+def make_expert(name: str, domain: Domain | None = None) -> Expert:
     if name == "oracle":
-        return OracleExpert()
+        return OracleExpert(domain=domain)
     if name == "human":
         from workbench.refinement.terminal import HumanExpert
 
-        return HumanExpert()
+        return HumanExpert(domain=domain)
     raise BadInputError(f"unknown expert {name!r} (choose one of {', '.join(EXPERTS)})")
 
 
 def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, theory: Path | None,
                   session: Path | None, root: Path, max_actions: int = 60,
                   progress: Callable[[str], None] | None = None,
-                  observer: Observer | None = None) -> SessionResult:
+                  observer: Observer | None = None, domain: Domain | None = None) -> SessionResult:
     """A new session over ``scenarios`` from ``theory`` (default: the newest offline A_sem theory)."""
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
-    names = tuple(load_scenario(s).name for s in scenarios)
-    start = theory.resolve() if theory is not None else newest_offline_theory(root)
+    domain = domain or load_domain()
+    names = tuple(load_scenario(s, domain).name for s in scenarios)
+    start = theory.resolve() if theory is not None else newest_offline_theory(root, domain)
     if not start.is_file():
         raise BadInputError.missing_file(start, "theory file")
-    check_theory(load_theory([start]))  # a bad theory is refused before the session folder is made
-    live = make_expert(expert) if isinstance(expert, str) else expert
+    check_theory(load_theory([start], domain))  # a bad theory is refused before the session folder is made
+    live = make_expert(expert, domain) if isinstance(expert, str) else expert
     created = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
     run = offline_run_of(start)
     config = SessionConfig(names, live.name, backend, str(start), str(run) if run else None, ONLINE_PENALTY,
-                           max_actions, created)
+                           max_actions, created, domain=None if domain.reference == DEFAULT_DOMAIN else domain.reference)
     folder = session or default_session_dir(root)
     handle = create_session(folder, config)
-    return RefinementLoop(handle, live, make_backend(backend), progress, observer).run()
+    return RefinementLoop(handle, live, make_backend(backend, domain), progress, observer).run()
 
 
 def resume_session(folder: Path, expert: str | Expert | None = None,
@@ -65,8 +68,9 @@ def resume_session(folder: Path, expert: str | Expert | None = None,
     if expert is None and handle.config.expert not in EXPERTS:
         raise BadInputError(f"bad session config: unknown expert {handle.config.expert!r} "
                             f"(choose one of {', '.join(EXPERTS)})", Position(str(folder / "config.json")))
+    domain = session_domain(handle.config)
     if expert is None or isinstance(expert, str):
-        live = make_expert(expert or handle.config.expert)
+        live = make_expert(expert or handle.config.expert, domain)
     else:
         live = expert
-    return RefinementLoop(handle, live, make_backend(handle.config.backend), progress, observer).run()
+    return RefinementLoop(handle, live, make_backend(handle.config.backend, domain), progress, observer).run()

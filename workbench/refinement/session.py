@@ -3,7 +3,8 @@
 Layout of a session folder (never overwritten; new versions get new names)::
 
     session.lock         held (fcntl) by the one process working on the session; holds its PID
-    config.json          the run's settings (scenarios, expert, backend, starting theory, offline run)
+    config.json          the run's settings (scenarios, expert, backend, starting theory, offline run,
+                         and the domain when it is not the default one)
     log.jsonl            every expert answer and every event, one JSON object a line, fsync'ed
     examples.jsonl       every example, in the order the loop produced it
     tasks/<kind>-NNN.las the learning task of each relearning call
@@ -24,13 +25,14 @@ from dataclasses import MISSING, asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
+from workbench.domain import DEFAULT_DOMAIN, Domain, load_domain
 from workbench.errors import BadInputError, Position
 from workbench.io import write_text_atomic
 from workbench.learner import Example
 from workbench.textio import read_text
 
 __all__ = ["SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
-           "lock_session", "release_session"]
+           "lock_session", "release_session", "session_domain"]
 
 LOCK_FILE = "session.lock"
 
@@ -83,6 +85,13 @@ class SessionConfig:
     max_actions: int = 60
     created: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
+    #: The domain (:attr:`workbench.domain.Domain.reference`); ``None``: the default domain.
+    domain: str | None = None
+
+
+def session_domain(config: SessionConfig) -> Domain:
+    """The domain a session works in (the default one for sessions that name none)."""
+    return load_domain(config.domain or DEFAULT_DOMAIN)
 
 
 def _fsync_append(path: Path, line: str) -> None:
@@ -231,6 +240,8 @@ def create_session(folder: Path, config: SessionConfig) -> Session:
         raise BadInputError("the session folder exists and is not empty (use --resume to continue it)",
                             Position(str(folder)))
     payload = asdict(config)
+    if payload["domain"] is None:  # the default domain's sessions are written as before
+        del payload["domain"]
     write_text_atomic(folder / "config.json", json.dumps(payload, indent=2, sort_keys=True) + "\n")
     return Session(folder, config)
 
@@ -281,7 +292,8 @@ def _config(path: Path) -> SessionConfig:
 
 _FIELD_TYPES: dict[str, Any] = {"scenarios": list, "expert": str, "backend": str, "theory": str,
                                 "offline_run": (str, type(None)), "penalty": int, "max_actions": int,
-                                "created": str, "extra": dict}
+                                "created": str, "extra": dict, "domain": (str, type(None))}
 _DESCRIBED = {"scenarios": "a non-empty list of scenario names", "expert": "a string", "backend": "a string",
               "theory": "a path", "offline_run": "a path or null", "penalty": "a positive integer",
-              "max_actions": "a positive integer", "created": "a string", "extra": "an object"}
+              "max_actions": "a positive integer", "created": "a string", "extra": "an object",
+              "domain": "a domain name or folder, or null"}

@@ -7,6 +7,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+from workbench.domain import Domain
 from workbench.errors import BadInputError, Position
 from workbench.evaluation import Evaluation, TruthOn, evaluate, evaluate_with_truth_constraints, truth_on_random
 from workbench.planning import ground_truth
@@ -46,8 +47,9 @@ def summarize(result: SessionResult, contexts: int = 1000, seed: int = 0,
     (convention *skip*, as ``wb eval``); ``*_agree``: the same with contexts where both sides are empty
     counted as perfect matches.  ``truth``: the ground truth's answers, when already computed.
     """
-    truth = truth or truth_on_random(ground_truth(), contexts, seed)
-    start, final = load_theory([result.start_theory]), load_theory([result.final_theory])
+    truth = truth or truth_on_random(ground_truth(result.domain), contexts, seed)
+    domain = truth.theory.domain
+    start, final = load_theory([result.start_theory], domain), load_theory([result.final_theory], domain)
     before = evaluate(start, truth)
     after = evaluate(final, truth)
     return {
@@ -96,9 +98,9 @@ def _agree_mean(evaluation: Evaluation) -> float | None:
 
 
 def f1_with_truth_constraints(theory: Path, contexts: int = 1000, seed: int = 0,
-                              truth: TruthOn | None = None) -> Evaluation:
+                              truth: TruthOn | None = None, domain: Domain | None = None) -> Evaluation:
     """``theory`` with the ground truth's own constraints added, evaluated (evidence for the report)."""
-    return evaluate_with_truth_constraints(theory, truth or ground_truth(), contexts, seed)
+    return evaluate_with_truth_constraints(theory, truth or ground_truth(domain), contexts, seed)
 
 
 def learning_curve(session: Path, truth: TruthOn, progress: Callable[[str], None] | None = None
@@ -120,7 +122,7 @@ def learning_curve(session: Path, truth: TruthOn, progress: Callable[[str], None
             points.append({"answers": answers, "relearn": int(entry["index"]) + 1, "theory": str(entry["theory"])})
     scored: dict[tuple[str, ...], Evaluation] = {}
     for number, point in enumerate(points, start=1):
-        theory = load_theory([session / str(point["theory"])])
+        theory = load_theory([session / str(point["theory"])], truth.theory.domain)
         key = tuple(sorted(r.text for r in theory.rules))
         if key not in scored:
             if progress:
@@ -131,13 +133,30 @@ def learning_curve(session: Path, truth: TruthOn, progress: Callable[[str], None
     return points
 
 
-def newest_offline_theory(root: Path) -> Path:
-    """The newest ``runs/offline/*-sem/theory-*.lp`` under ``root``, or a message saying how to make one."""
+def newest_offline_theory(root: Path, domain: Domain | None = None) -> Path:
+    """The newest ``runs/offline/*-sem/theory-*.lp`` under ``root``, or a message saying how to make one.
+
+    For a domain other than the default one, only theories whose header names it (``% domain: NAME``,
+    written by ``wb offline --domain``) are candidates."""
     candidates = sorted(root.glob("runs/offline/*-sem/theory-*.lp"), key=lambda p: (p.stat().st_mtime, str(p)))
+    if domain is not None and not domain.is_default:
+        candidates = [p for p in candidates if _names_domain(p, domain)]
     if not candidates:
         raise BadInputError("no offline A_sem theory under runs/offline/ — run `wb offline --phi sem` first "
                             "(or pass --theory THEORY.lp)", Position(str(root)))
     return candidates[-1].resolve()
+
+
+def _names_domain(theory: Path, domain: Domain) -> bool:
+    """Whether the theory's header has the line ``% domain: NAME (...)`` of ``domain``."""
+    from workbench.textio import read_text
+
+    for line in read_text(theory, "theory file").splitlines():
+        if not line.startswith("%"):
+            return False
+        if line.startswith(f"% domain: {domain.name} (") or line.strip() == f"% domain: {domain.name}":
+            return True
+    return False
 
 
 def offline_run_of(theory: Path) -> Path | None:

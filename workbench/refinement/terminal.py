@@ -15,7 +15,7 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from typing import Any
 
-from workbench.domain import load_domain
+from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.refinement.experts import ExpertQuit
 
@@ -47,11 +47,11 @@ class HumanExpert:
 
     name = "human"
 
-    def __init__(self, console: Any = None) -> None:
+    def __init__(self, console: Any = None, domain: Domain | None = None) -> None:
         from rich.console import Console
 
         self.console = console or Console()
-        self.actions = [str(a) for a in load_domain().sorted_actions()]
+        self.actions = [str(a) for a in (domain or load_domain()).sorted_actions()]
 
     def _context(self, state: Sequence[str]) -> Any:
         from rich.columns import Columns

@@ -48,9 +48,9 @@ class StudioApp(App[None]):
             with TabPane("Tasks", id="tasks"):
                 yield TasksPane(ws.tasks, id="tasks-pane")
             with TabPane("Theory", id="theory"):
-                yield TheoryPane(ws.theories, ws.tasks, id="theory-pane")
+                yield TheoryPane(ws.theories, ws.tasks, ws.domain, id="theory-pane")
             with TabPane("Diff", id="diff"):
-                yield DiffPane(ws.theories, self.diff_contexts, id="diff-pane")
+                yield DiffPane(ws.theories, self.diff_contexts, ws.domain, id="diff-pane")
             with TabPane("Learn", id="learn"):
                 yield LearnPane(ws.tasks, self.ilasp_bin, id="learn-pane")
             with TabPane("Refine", id="refine"):

@@ -14,7 +14,7 @@ import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from workbench.domain import load_domain
+from workbench.domain import Domain, load_domain
 from workbench.refinement.experts import ExpertQuit
 
 __all__ = ["Question", "ScreenExpert", "QUIT"]
@@ -40,9 +40,9 @@ class ScreenExpert:
 
     name = "human"
 
-    def __init__(self, ask: Callable[[Question], None]) -> None:
+    def __init__(self, ask: Callable[[Question], None], domain: Domain | None = None) -> None:
         self.ask = ask
-        self.actions = [str(a) for a in load_domain().sorted_actions()]
+        self.actions = [str(a) for a in (domain or load_domain()).sorted_actions()]
         self._answers: "queue.Queue[object]" = queue.Queue()
         self._quit = threading.Event()
 

@@ -12,6 +12,7 @@ from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.widgets import Select, Static
 
+from workbench.domain import Domain
 from workbench.theory_diff import TheoryDiff, diff_theories
 
 __all__ = ["DiffPane", "diff_table"]
@@ -46,9 +47,11 @@ class DiffPane(Vertical):
     DiffPane #diff-summary { height: auto; }
     """
 
-    def __init__(self, theories: list[Path], contexts: int = 500, **kwargs: object) -> None:
+    def __init__(self, theories: list[Path], contexts: int = 500, domain: Domain | None = None,
+                 **kwargs: object) -> None:
         super().__init__(**kwargs)  # type: ignore[arg-type]
         self.theories = theories
+        self.domain = domain
         self.contexts = contexts
         self.computed = False
 
@@ -80,7 +83,7 @@ class DiffPane(Vertical):
 
     @work(thread=True, exclusive=True, group="diff")
     def compute(self, first: Path, second: Path) -> None:
-        diff = diff_theories(first, second, self.contexts)
+        diff = diff_theories(first, second, self.contexts, domain=self.domain)
         self.app.call_from_thread(self.show, diff)
 
     def show(self, diff: TheoryDiff) -> None:

@@ -125,7 +125,8 @@ class RefinePane(Vertical):
             self._status("no theory to start from: open a run folder with a theory-*.lp")
             return
         self.result, self.stopped = None, None
-        self.expert = ScreenExpert(lambda question: self.app.call_from_thread(self.ask, question))
+        self.expert = ScreenExpert(lambda question: self.app.call_from_thread(self.ask, question),
+                                   self.workspace.domain)
         resume = self.folder is not None
         if self.folder is None:
             self.folder = self.workspace.new_session.folder or default_session_dir(Path.cwd())
@@ -141,14 +142,14 @@ class RefinePane(Vertical):
 
         def observe(event: dict[str, Any]) -> None:
             if event["event"] == "no_plan":
-                event = {**event, "unreached": unreached_goal(event["state"])}
+                event = {**event, "unreached": unreached_goal(event["state"], self.workspace.domain)}
             self.app.call_from_thread(self.seen, event)
 
         if resume:
             return resume_session(folder, expert, progress=progress, observer=observe)
         new = self.workspace.new_session
         return start_session(new.scenarios, expert, new.backend, self.workspace.theories[-1], folder, Path.cwd(),
-                             new.max_actions, progress=progress, observer=observe)
+                             new.max_actions, progress=progress, observer=observe, domain=self.workspace.domain)
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
         if event.worker is not self.worker:

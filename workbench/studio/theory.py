@@ -13,6 +13,7 @@ from textual.message import Message
 from textual.widgets import OptionList, Select, Static, Tree
 from textual.widgets.option_list import Option
 
+from workbench.domain import Domain
 from workbench.learner import read_task
 from workbench.pipeline.inspection import TheoryRule, read_theory, rule_examples
 
@@ -46,9 +47,11 @@ class TheoryPane(Vertical):
             self.task = task
             self.ident = ident
 
-    def __init__(self, theories: list[Path], tasks: list[Path], **kwargs: object) -> None:
+    def __init__(self, theories: list[Path], tasks: list[Path], domain: Domain | None = None,
+                 **kwargs: object) -> None:
         super().__init__(**kwargs)  # type: ignore[arg-type]
         self.theories = theories
+        self.domain = domain
         self.tasks = {path.stem: path for path in tasks}
         self.rules: list[TheoryRule] = []
         self.selected: TheoryRule | None = None
@@ -70,7 +73,7 @@ class TheoryPane(Vertical):
             self.query_one("#rule-detail", Static).update("no theory-*.lp file in this folder")
 
     def load(self, index: int) -> None:
-        _header, self.rules = read_theory(self.theories[index])
+        _header, self.rules = read_theory(self.theories[index], self.domain)
         tree = self.query_one("#rules", Tree)
         tree.clear()
         tree.root.set_label(self.theories[index].name)

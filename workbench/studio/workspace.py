@@ -12,8 +12,9 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, Position
-from workbench.refinement.session import open_session
+from workbench.refinement.session import open_session, session_domain
 
 __all__ = ["Workspace", "open_workspace", "NewSession"]
 
@@ -46,6 +47,8 @@ class Workspace:
     theories: list[Path] = field(default_factory=list)
     session: Path | None = None
     new_session: NewSession = NewSession()
+    #: The domain: a session's own (its config.json), else the one given (``wb studio --domain``).
+    domain: Domain = field(default_factory=load_domain)
 
     @property
     def title(self) -> str:
@@ -60,15 +63,16 @@ class Workspace:
             return path.name
 
 
-def open_workspace(path: Path, new_session: NewSession | None = None) -> Workspace:
+def open_workspace(path: Path, new_session: NewSession | None = None, domain: Domain | None = None) -> Workspace:
     """The workspace of ``path`` (a run or a session folder, or one .las / .lp file)."""
     path = path.resolve()
     new = new_session or NewSession()
+    domain = domain or load_domain()
     if path.is_file():
         if path.suffix == ".las":
-            return Workspace(path.parent, tasks=[path], new_session=new)
+            return Workspace(path.parent, tasks=[path], new_session=new, domain=domain)
         if path.suffix == ".lp":
-            return Workspace(path.parent, theories=[path], new_session=new)
+            return Workspace(path.parent, theories=[path], new_session=new, domain=domain)
         raise BadInputError("expected a run or session folder, a .las task or a .lp theory", Position(str(path)))
     if not path.is_dir():
         raise BadInputError.missing_file(path, "run or session folder")
@@ -77,9 +81,9 @@ def open_workspace(path: Path, new_session: NewSession | None = None) -> Workspa
         tasks = sorted((path / "tasks").glob("*.las"))
         if not tasks and session.config.offline_run:
             tasks = sorted(Path(session.config.offline_run).glob("*.las"))
-        return Workspace(path, tasks, _versions(path), path, new)
+        return Workspace(path, tasks, _versions(path), path, new, session_domain(session.config))
     tasks = sorted(path.glob("*.las"))
     theories = _versions(path)
     if not tasks and not theories:
         raise BadInputError("no .las tasks, theory-*.lp files or session config.json here", Position(str(path)))
-    return Workspace(path, tasks, theories, None, new)
+    return Workspace(path, tasks, theories, None, new, domain)
