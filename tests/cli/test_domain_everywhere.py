@@ -1,0 +1,131 @@
+"""``--domain NAME|DIR`` on every command that touches a domain, and a user's copy of the blocks domain
+planned, learned offline and refined from a folder outside the package."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from workbench.cli.app import app
+from workbench.domain import load_domain
+from workbench.reporting import report_path
+from workbench.resources import asp_path
+
+runner = CliRunner()
+
+#: Each command that reads a domain, with the arguments it needs to get as far as reading it.
+COMMANDS = {
+    "plan": ["plan", "--scenario", "1"],
+    "offline": ["offline", "--truth-contexts", "1"],
+    "eval": ["eval", "THEORY"],
+    "diff": ["diff", "THEORY", "THEORY"],
+    "rules": ["rules", "THEORY"],
+    "refine": ["refine", "--scenario", "1", "--expert", "oracle"],
+    "report offline": ["report", "offline"],
+    "report refine": ["report", "refine"],
+    "bench offline": ["bench", "offline"],
+    "bench relearn": ["bench", "relearn", "--offline-run", "RUN"],
+    "bench guards": ["bench", "guards"],
+}
+
+
+def _arguments(command: list[str], tmp_path: Path) -> list[str]:
+    theory = tmp_path / "truth.lp"
+    theory.write_text("\n".join(p.read_text(encoding="utf-8") for p in load_domain().theory_files()),
+                      encoding="utf-8")
+    return [str(theory) if a == "THEORY" else str(tmp_path) if a == "RUN" else a for a in command]
+
+
+@pytest.mark.parametrize("name", sorted(COMMANDS))
+def test_an_unknown_domain_is_one_line_exit_2(name: str, tmp_path: Path) -> None:
+    arguments = _arguments(COMMANDS[name], tmp_path) + ["--domain", "no_such_domain"]
+    result = runner.invoke(app, arguments)
+    assert result.exit_code == 2, result.output
+    assert result.stderr.strip().splitlines() == [
+        "error: unknown domain 'no_such_domain': a shipped one (blocks, peg_transfer) or a domain folder"]
+    as_json = runner.invoke(app, arguments + ["--json"])
+    assert as_json.exit_code == 2
+    assert json.loads(as_json.stdout) == {"error": "unknown domain 'no_such_domain': a shipped one (blocks, "
+                                                   "peg_transfer) or a domain folder", "exit_code": 2}
+
+
+def test_studio_takes_a_domain() -> None:
+    """The studio needs a terminal, so an unknown domain is checked first (exit 2, one line)."""
+    result = runner.invoke(app, ["studio", ".", "--domain", "no_such_domain"])
+    assert result.exit_code == 2 and "unknown domain 'no_such_domain'" in result.stderr
+
+
+def test_reports_of_another_domain_are_prefixed_with_its_name() -> None:
+    assert report_path("offline", load_domain()) == Path("docs/results/offline.md")
+    assert report_path("refine", load_domain()) == Path("docs/results/refine.md")
+    assert report_path("offline", load_domain("blocks")) == Path("docs/results/blocks-offline.md")
+    assert report_path("refine", load_domain("blocks")) == Path("docs/results/blocks-refine.md")
+
+
+@pytest.mark.parametrize("report", ["offline", "refine"])
+def test_report_commands_write_the_prefixed_file(report: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Before running anything the command checks its target: a hand-written file there is refused,
+    which names the file the report would be written to."""
+    monkeypatch.chdir(tmp_path)
+    target = tmp_path / "docs" / "results" / f"blocks-{report}.md"
+    target.parent.mkdir(parents=True)
+    target.write_text("my notes\n", encoding="utf-8")
+    result = runner.invoke(app, ["report", report, "--domain", "blocks", "--json"])
+    assert result.exit_code == 2, result.output
+    error = json.loads(result.stdout)["error"]
+    assert "blocks-" + report + ".md" in error and "refusing to overwrite" in error
+    assert target.read_text(encoding="utf-8") == "my notes\n"
+    assert not (tmp_path / "docs" / "results" / f"{report}.md").exists()
+
+
+def test_another_domain_has_no_default_recordings() -> None:
+    result = runner.invoke(app, ["offline", "--domain", "blocks", "--json"])
+    assert result.exit_code == 2
+    assert "no default recordings of the blocks domain: pass --data DIR" in json.loads(result.stdout)["error"]
+
+
+@pytest.fixture(scope="module")
+def blocks_copy(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("user") / "my_blocks"
+    shutil.copytree(asp_path("domain", "blocks"), folder)
+    return folder
+
+
+def test_plan_in_a_copied_blocks_folder(blocks_copy: Path) -> None:
+    shipped = runner.invoke(app, ["plan", "--scenario", "1", "--domain", "blocks", "--json"])
+    copied = runner.invoke(app, ["plan", "--scenario", "1", "--domain", str(blocks_copy), "--json"])
+    assert shipped.exit_code == 0 and copied.exit_code == 0, copied.output
+    plan = json.loads(copied.stdout)
+    assert plan["plan"] == json.loads(shipped.stdout)["plan"] and plan["length"] > 0
+    assert plan["scenario"] == "tower" and all(a.endswith(")") and "arm1" in a for a in plan["plan"])
+
+
+def test_offline_learning_and_refinement_in_a_copied_blocks_folder(blocks_copy: Path, tmp_path: Path) -> None:
+    """Truth-labelled learning reads the copy's biases (preconditions and effects), and a symbolic
+    oracle session from the learned theory records the folder, so that it resumes in the same domain."""
+    runs = tmp_path / "runs"
+    learned = runner.invoke(app, ["offline", "--domain", str(blocks_copy), "--truth-contexts", "12",
+                                  "--out", str(runs), "--workers", "1", "--json"])
+    assert learned.exit_code == 0, learned.output
+    payload = json.loads(learned.stdout)
+    kinds = load_domain(blocks_copy).kind_names
+    assert list(payload["actions"]) == list(kinds)
+    assert all(row["status"] == "optimal" for row in payload["actions"].values())
+    assert any("place(" in rule["rule"] for rule in payload["effects"])  # effects from the blocks bias
+    theory = Path(payload["theory"])
+    text = theory.read_text(encoding="utf-8")
+    assert "my_blocks/bias/" in text and "peg_transfer" not in text
+    session = tmp_path / "session"
+    refined = runner.invoke(app, ["refine", "--domain", str(blocks_copy), "--scenario", "1", "--expert", "oracle",
+                                  "--backend", "symbolic", "--theory", str(theory), "--session", str(session),
+                                  "--max-actions", "4", "--json"])
+    assert refined.exit_code == 0, refined.output
+    assert json.loads((session / "config.json").read_text(encoding="utf-8"))["domain"] == str(blocks_copy)
+    summary = json.loads(refined.stdout)
+    assert summary["scenarios"][0]["scenario"] == "tower" and summary["actions"] == 4
+    shown = runner.invoke(app, ["session", "show", str(session), "--json"])
+    assert shown.exit_code == 0 and all("arm1" in a for a in json.loads(shown.stdout)["scenarios"][0]["actions"])
