@@ -252,13 +252,13 @@ class _Output(Observer):
     """Collects the atoms each grounding call outputs (facts only; the layer program is stratified)."""
 
     def __init__(self) -> None:
-        self.atoms: list[str] = []
+        self.atoms: list[clingo.Symbol] = []
         self.undetermined = False
 
     def output_atom(self, symbol: clingo.Symbol, atom: int) -> None:
         if atom != 0:
             self.undetermined = True
-        self.atoms.append(str(symbol))
+        self.atoms.append(symbol)
 
 
 def _event_calculus(domain: Domain) -> bool:
@@ -363,22 +363,20 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         if output.undetermined:
             return _Exploration(depth, None)
         feasible: list[list[str]] = [[] for _ in layer]
-        initiated: dict[int, list[str]] = {}
-        terminated: dict[int, list[str]] = {}
+        initiated: dict[int, list[tuple[str, str]]] = {}  # state -> (action, fluent) pairs
+        terminated: dict[int, list[tuple[str, str]]] = {}
         goal: int | None = None
-        for text in output.atoms:
-            if text.startswith("goal("):
-                index = int(text[5:-1]) - first
+        for symbol in output.atoms:  # explore.lp's shown atoms, read by name and arguments
+            name, arguments = symbol.name, symbol.arguments
+            index = arguments[-1].number - first
+            if name == "goal":
                 goal = index if goal is None else min(goal, index)
-                continue
-            head, _, tail = text.rpartition(",")
-            index = int(tail[:-1]) - first
-            if text.startswith("feasible("):
-                feasible[index].append(head[len("feasible("):])
-            elif text.startswith("init_by("):
-                initiated.setdefault(index, []).append(head[len("init_by("):])
-            elif text.startswith("term_by("):
-                terminated.setdefault(index, []).append(head[len("term_by("):])
+            elif name == "feasible":
+                feasible[index].append(str(arguments[0]))
+            elif name == "init_by":
+                initiated.setdefault(index, []).append((str(arguments[0]), str(arguments[1])))
+            elif name == "term_by":
+                terminated.setdefault(index, []).append((str(arguments[0]), str(arguments[1])))
         if goal is not None:  # layers 0..depth-1 have no goal state: this is a shortest plan
             actions: list[str] = []
             node = parent[layer[goal]]
@@ -392,9 +390,8 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         for index, current in enumerate(layer):
             adds, dels = initiated.get(index, []), terminated.get(index, [])
             for action in feasible[index]:
-                prefix = action + ","
-                added = {f[len(prefix):] for f in adds if f.startswith(prefix)}
-                removed = {f[len(prefix):] for f in dels if f.startswith(prefix)}
+                added = {f for a, f in adds if a == action}
+                removed = {f for a, f in dels if a == action}
                 after = frozenset((current - removed) | added)
                 if after not in parent:
                     parent[after] = (current, action)

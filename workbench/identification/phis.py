@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+import clingo
 import numpy as np
 
 from workbench.data.model import SegmentView
@@ -99,7 +100,7 @@ class Oracle:
             if kind not in kinds:
                 raise BadInputError(f"segment {view.index}: unknown action kind {kind!r} for the oracle")
             d[row, kinds.index(kind)] = 0.0
-            arms.append((label.split("(", 1)[1].split(",")[0].rstrip(")"),))
+            arms.append((str(clingo.parse_term(label).arguments[0]),))  # the acting agent: the first argument
         return Identification(self.name, tuple(v.index for v in views), d, tuple(arms))
 
 

@@ -75,7 +75,7 @@ def _flat(direction: str, fluent: clingo.Symbol) -> clingo.Symbol:
 
 
 def _split_head(head: ModeDecl) -> tuple[str, str]:
-    name = head.atom.split("(", 1)[0]
+    name = clingo.parse_term(head.atom).name
     for direction in _DIRECTIONS:
         if name.startswith(direction + "_"):
             return direction, name[len(direction) + 1:]

@@ -11,7 +11,9 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
+
+from clingo import ast
 
 from workbench.errors import BadInputError, Position
 from workbench.learner import Example, LearningTask, read_task
@@ -137,10 +139,16 @@ def read_theory(path: str | Path, domain: "Domain | None" = None) -> tuple[dict[
             group, provenance = "constraint", note
         else:
             head = str(statement.head).replace(" ", "")
-            group = theory.domain.kind_of(head) if rule.role == "precondition" else head.partition("(")[0]
+            group = theory.domain.kind_of(head) if rule.role == "precondition" else _head_name(statement)
             provenance = note or header.get(f"task {group}", "")
         rules.append(TheoryRule(with_commas(rule.text), group, rule.role, length, rule.position.line or end_line, provenance))
     return header, rules
+
+
+def _head_name(statement: Any) -> str:
+    """The predicate name of a rule's head atom, read from clingo's AST."""
+    term = statement.head.atom.symbol
+    return str(term.name if term.ast_type == ast.ASTType.Function else term.symbol.name)
 
 
 def matches(pattern: str, atom: str) -> bool:
