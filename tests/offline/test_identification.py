@@ -109,3 +109,14 @@ def test_matching_is_the_optimal_assignment() -> None:
     names = match_labels(assignment, truth, ["a", "b", "c"], 3)
     assert names == {0: "b", 1: "a", 2: "c"}
     assert accuracy(assignment, truth, names) == pytest.approx(5 / 6)
+
+
+def test_one_agent_acts_in_every_segment() -> None:
+    """A one-arm domain (blocks): whatever the kinematic blocks hold, its only agent is the actor,
+    while two arms with two-arm segments get both (the recording convention)."""
+    from workbench.identification.features import acting_arms
+
+    both = np.ones(96)
+    views = [SegmentView(n, "e", n, (), None, both * n) for n in range(3)]
+    assert acting_arms(views, ("arm1",)) == (("arm1",),) * 3
+    assert acting_arms(views[1:], ("psm1", "psm2")) == (("psm1", "psm2"),) * 2

@@ -101,16 +101,19 @@ def block_signature(block: np.ndarray, samples: int = 11) -> np.ndarray:
     return np.array([np.polyval(p, t).mean() for p in polys])
 
 
-def acting_arms(views: Sequence[SegmentView], agents: Sequence[str] | None = None) -> tuple[tuple[str, ...], ...]:
+def acting_arms(views: Sequence[SegmentView], agents: Sequence[str]) -> tuple[tuple[str, ...], ...]:
     """The arms that move in each segment, from the kinematics alone.
 
     Two-arm segments (second block non-zero): both, block 1 being psm1 and block 2 psm2 by the
     recording convention. That convention gives, without any action label, a reference signature
     per arm (mean signal values of its block in the two-arm segments); a one-arm segment's block is
     attributed to the arm whose reference its signature is nearest to. Empty segments, or data
-    with no two-arm segment, leave the arm open (both arms are candidates).
+    with no two-arm segment, leave the arm open (both arms are candidates). A domain with one agent
+    (``agents``) has it act in every segment.
     """
-    ARMS = tuple(agents) if agents is not None else load_domain().agents  # the recordings' block order
+    ARMS = tuple(agents)  # the domain's recorded agents, in the recordings' block order
+    if len(ARMS) == 1:  # one agent: it acts in every segment
+        return tuple(ARMS for _ in views)
     references: dict[str, list[np.ndarray]] = {arm: [] for arm in ARMS}
     for view in views:
         if is_two_arm(view):
