@@ -182,8 +182,8 @@ def examples_command(
             console.print(f"{r.id} ({r.task}) exclusions: {{{', '.join(r.exclusions)}}}", markup=False,
                           highlight=False)
             console.print(f"context of {r.id} ({r.task}):", markup=False)
-            for atom in r.context.split(". "):
-                console.print("  " + atom.strip().rstrip(".") + ".", markup=False, highlight=False)
+            for statement in r.statements:
+                console.print("  " + statement, markup=False, highlight=False)
 
 
 def _abridged(atoms: tuple[str, ...], shown: int = 2) -> str:

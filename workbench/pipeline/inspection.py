@@ -7,12 +7,13 @@ inclusions and none of its exclusions (``_`` in an exclusion matches any term), 
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
+import clingo
 from clingo import ast
 
 from workbench.errors import BadInputError, Position
@@ -23,12 +24,10 @@ from workbench.solving import Solver
 from workbench.textio import read_text
 
 if TYPE_CHECKING:
-    import clingo
-
     from workbench.domain import Domain
 
 __all__ = ["ExampleRow", "example_rows", "task_files", "TheoryRule", "read_theory",
-           "covers", "coverage", "Coverage", "matches", "rule_examples"]
+           "covers", "coverage", "Coverage", "matches", "rule_examples", "context_statements"]
 
 
 @dataclass(frozen=True)
@@ -43,10 +42,23 @@ class ExampleRow:
     exclusions: tuple[str, ...]
     context_size: int
     context: str
+    statements: tuple[str, ...] = ()  # the context's facts (and any rules), one statement each
 
 
-def _context_atoms(context: str) -> list[str]:
-    return [a.strip() for a in re.split(r"\.(?:\s+|$)", context.strip()) if a.strip()]
+def context_statements(context: str, origin: str = "<context>") -> tuple[str, ...]:
+    """An example's context split into its statements by clingo's parser (``at(psm1,ring,red).``),
+    rules written as theory files write them (:func:`~workbench.rules.with_commas`)."""
+    found: list[str] = []
+
+    def keep(statement: ast.AST) -> None:
+        if statement.ast_type != ast.ASTType.Program:
+            found.append(with_commas(str(statement)))
+
+    try:
+        ast.parse_string(context, keep, logger=lambda _code, _message: None)
+    except RuntimeError:
+        raise BadInputError("an example's context is not valid ASP", Position(origin)) from None
+    return tuple(found)
 
 
 def task_files(path: str | Path, action: str | None = None) -> list[Path]:
@@ -73,8 +85,9 @@ def example_rows(files: Sequence[Path], ident: str | None = None) -> list[Exampl
         for e in task.examples:
             if ident is not None and e.id != ident:
                 continue
+            statements = context_statements(e.context, str(file))
             rows.append(ExampleRow(file.stem, e.id, e.kind, e.penalty, e.inclusions, e.exclusions,
-                                   len(_context_atoms(e.context)), e.context))
+                                   len(statements), e.context, statements))
     if ident is not None and not rows:
         raise BadInputError(f"no example with id {ident!r}", Position(str(files[0])) if len(files) == 1 else None)
     return rows
@@ -93,23 +106,6 @@ class TheoryRule:
     covers: int | None = None
     violates: int | None = None
     examples: int | None = None
-
-
-def _split_top(text: str) -> list[str]:
-    parts, depth, current = [], 0, ""
-    for char in text:
-        if char == "(":
-            depth += 1
-        elif char == ")":
-            depth -= 1
-        if char in ",;" and depth == 0:
-            parts.append(current.strip())
-            current = ""
-        else:
-            current += char
-    if current.strip():
-        parts.append(current.strip())
-    return parts
 
 
 def read_theory(path: str | Path, domain: "Domain | None" = None) -> tuple[dict[str, str], list[TheoryRule]]:
@@ -151,16 +147,27 @@ def _head_name(statement: Any) -> str:
     return str(term.name if term.ast_type == ast.ASTType.Function else term.symbol.name)
 
 
+@lru_cache(maxsize=4096)
+def _pattern(text: str) -> tuple[str, tuple[str | None, ...]]:
+    """An exclusion pattern read by clingo: its name and each argument's text (``None`` for ``_``)."""
+    found: list[ast.AST] = []
+    ast.parse_string(f"{text}.", found.append, logger=lambda _code, _message: None)
+    term = found[-1].head.atom.symbol
+    if term.ast_type != ast.ASTType.Function:
+        return str(term), ()
+    return term.name, tuple(None if a.ast_type == ast.ASTType.Variable and a.name == "_" else str(a)
+                            for a in term.arguments)
+
+
 def matches(pattern: str, atom: str) -> bool:
     """Does the ground ``atom`` match ``pattern``, where ``_`` stands for any argument?"""
     if "_" not in pattern:
         return pattern == atom
-    p_name, _, p_rest = pattern.partition("(")
-    a_name, _, a_rest = atom.partition("(")
-    if p_name != a_name:
+    name, arguments = _pattern(pattern)
+    symbol = clingo.parse_term(atom)
+    if symbol.type != clingo.SymbolType.Function or symbol.name != name or len(symbol.arguments) != len(arguments):
         return False
-    p_args, a_args = _split_top(p_rest[:-1]), _split_top(a_rest[:-1])
-    return len(p_args) == len(a_args) and all(p == "_" or p == a for p, a in zip(p_args, a_args))
+    return all(p is None or p == str(a) for p, a in zip(arguments, symbol.arguments))
 
 
 def _answer(rules: Sequence[str], context: str, background: str) -> set[str]:

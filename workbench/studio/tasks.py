@@ -36,10 +36,8 @@ def render_example(row: ExampleRow) -> Text:
     text.append("exclusions: ", style="red")
     text.append("{" + ", ".join(row.exclusions) + "}\n")
     text.append(f"context ({row.context_size} atoms):\n", style="bold")
-    for atom in row.context.split(". "):
-        atom = atom.strip().rstrip(".")
-        if atom:
-            text.append(f"  {atom}.\n")
+    for statement in row.statements:
+        text.append(f"  {statement}\n")
     return text
 
 
