@@ -33,7 +33,6 @@ COEFFS_FILE = "coeffs.npy"
 COEFFS_PER_SEGMENT = 96
 
 _HEADER = re.compile(r"^TIMESTEP\s+(\d+)$")
-_ATOM = re.compile(r"^[a-z][A-Za-z0-9_]*(\((?:[a-z0-9][A-Za-z0-9_]*)(?:,[a-z0-9][A-Za-z0-9_]*)*\))?$")
 _MAX_STEP = 2**31 - 1
 
 
@@ -48,15 +47,18 @@ class FluentBlock:
     label_line: int
 
 
-def _predicate(atom: str) -> str:
-    return atom.split("(", 1)[0]
+def _ground_atom(text: str) -> clingo.Symbol | None:
+    """The atom of a recording's line, read by clingo (``None``: not a ground atom)."""
+    try:
+        symbol = clingo.parse_term(text, logger=lambda _code, _message: None)
+    except RuntimeError:
+        return None
+    return symbol if symbol.type == clingo.SymbolType.Function and symbol.positive else None
 
 
 def _known(atom: str, known: frozenset[clingo.Symbol]) -> bool:
-    try:
-        return clingo.parse_term(atom) in known
-    except RuntimeError:
-        return False
+    symbol = _ground_atom(atom)
+    return symbol is not None and symbol in known
 
 
 def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[FluentBlock]:
@@ -69,7 +71,7 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
     lines = read_text(path, "fluents file").splitlines()
     blocks: list[FluentBlock] = []
     current: tuple[int, int] | None = None  # (step, header line)
-    atoms: list[tuple[int, str]] = []
+    atoms: list[tuple[int, clingo.Symbol]] = []
 
     def close() -> None:
         if current is None:
@@ -77,8 +79,9 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
         step, header = current
         if not atoms:
             raise BadInputError(f"TIMESTEP {step} has no executed action", Position(str(path), header))
-        label_line, label = atoms[-1]
-        if _predicate(label) not in action_names:
+        label_line, symbol = atoms[-1]
+        label = str(symbol)
+        if symbol.name not in action_names:
             raise BadInputError(
                 f"TIMESTEP {step} must end with the executed action ({', '.join(action_names)}), got {label!r}",
                 Position(str(path), label_line), excerpt=label)
@@ -86,13 +89,14 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
             raise BadInputError(f"{label} is not a ground action of the {domain.name} domain (arity or constants)",
                                 Position(str(path), label_line), excerpt=label)
         context = []
-        for number, atom in atoms[:-1]:
-            if _predicate(atom) in action_names:
+        for number, fluent in atoms[:-1]:
+            atom = str(fluent)
+            if fluent.name in action_names:
                 raise BadInputError(f"action {atom!r} inside TIMESTEP {step}: only the last line is the action",
                                     Position(str(path), number), excerpt=atom)
-            if _predicate(atom) in dropped:
+            if fluent.name in dropped:
                 continue
-            if not _known(atom, domain.fluents):
+            if fluent not in domain.fluents:
                 raise BadInputError(f"{atom} is not a fluent of the {domain.name} domain",
                                     Position(str(path), number), excerpt=atom)
             context.append(atom)
@@ -116,8 +120,8 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
         if current is None:
             raise BadInputError("expected 'TIMESTEP k' before the first atom", Position(str(path), number),
                                 excerpt=text)
-        atom = text.replace(" ", "").rstrip(".")
-        if not _ATOM.match(atom):
+        atom = _ground_atom(text.replace(" ", "").rstrip("."))
+        if atom is None:
             raise BadInputError("not a ground atom", Position(str(path), number), excerpt=text)
         atoms.append((number, atom))
     close()
