@@ -30,6 +30,7 @@ COMMANDS = {
     "bench offline": ["bench", "offline"],
     "bench relearn": ["bench", "relearn", "--offline-run", "RUN"],
     "bench guards": ["bench", "guards"],
+    "data fetch": ["data", "fetch"],
 }
 
 
@@ -129,3 +130,10 @@ def test_offline_learning_and_refinement_in_a_copied_blocks_folder(blocks_copy: 
     assert summary["scenarios"][0]["scenario"] == "tower" and summary["actions"] == 4
     shown = runner.invoke(app, ["session", "show", str(session), "--json"])
     assert shown.exit_code == 0 and all("arm1" in a for a in json.loads(shown.stdout)["scenarios"][0]["actions"])
+
+
+def test_fetching_a_domain_without_published_recordings_is_bad_input(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["data", "fetch", "--domain", "blocks", "--dest", str(tmp_path / "cache"), "--json"])
+    assert result.exit_code == 2
+    assert "the blocks domain names no published recordings" in json.loads(result.stdout)["error"]
+    assert not (tmp_path / "cache").exists()

@@ -11,7 +11,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stderr
+from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stderr
 
 __all__ = ["register", "fetch_command"]
 
@@ -22,6 +22,7 @@ def fetch_command(
     dest: Annotated[Optional[Path], typer.Option("--dest", file_okay=False,
                                                  help="Cache folder (default: $XDG_CACHE_HOME/asp-workbench).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Replace files edited in the destination.")] = False,
+    domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Download the dVRK recordings and ILASP reference tasks into the cache, with a sha256 manifest."""
@@ -29,6 +30,8 @@ def fetch_command(
 
     from workbench.data.fetch import MANIFEST, default_base_url, fetch
 
+    domain = domain_of(domain_name)
+    base_url = base_url or default_base_url(domain)  # a domain without published recordings: exit 2
     console = stderr()
     with Progress(TextColumn("{task.description}"), BarColumn(), DownloadColumn(), console=console,
                   disable=json_output, transient=True) as progress:
@@ -40,7 +43,7 @@ def fetch_command(
         def on_bytes(count: int, total: int | None) -> None:
             progress.update(bar, advance=count, total=total)
 
-        root, fetched, missing = fetch(base_url or default_base_url(), dest, on_file, on_bytes, force=force)
+        root, fetched, missing = fetch(base_url, dest, on_file, on_bytes, force=force, domain=domain)
     if json_output:
         emit_json({"dest": str(root), "manifest": str(root / MANIFEST),
                    "files": [{"path": f.path, "sha256": f.sha256, "size": f.size} for f in fetched],

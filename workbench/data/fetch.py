@@ -68,10 +68,12 @@ class FetchedFile:
     size: int
 
 
-def cache_dir() -> Path:
-    """``$XDG_CACHE_HOME/asp-workbench`` (or ``~/.cache/asp-workbench``): where fetched data lives."""
+def cache_dir(domain: Domain | None = None) -> Path:
+    """``$XDG_CACHE_HOME/asp-workbench`` (or ``~/.cache/asp-workbench``): where fetched data lives;
+    another domain's under ``domains/NAME`` in it."""
     base = os.environ.get("XDG_CACHE_HOME")
-    return (Path(base) if base else Path.home() / ".cache") / "asp-workbench"
+    root = (Path(base) if base else Path.home() / ".cache") / "asp-workbench"
+    return root if domain is None or domain.is_default else root / "domains" / domain.name
 
 
 def _download(url: str, target: Path, on_bytes: Callable[[int, int | None], None]) -> tuple[str, int, Path]:
@@ -115,15 +117,17 @@ def _recorded(root: Path) -> dict[str, str]:
 def fetch(base_url: str | None = None, dest: str | Path | None = None,
           on_file: Callable[[str, int, int], None] | None = None,
           on_bytes: Callable[[int, int | None], None] | None = None,
-          optional_missing: bool = True, force: bool = False) -> tuple[Path, list[FetchedFile], list[str]]:
+          optional_missing: bool = True, force: bool = False,
+          domain: Domain | None = None) -> tuple[Path, list[FetchedFile], list[str]]:
     """Download every :func:`source_files` entry under ``dest`` (default :func:`cache_dir`).
 
     Returns the destination, the fetched files and the sources that were missing. The recordings
     are required (a missing one is an error); reference ILASP files are optional, because the
     public repository names some logs differently across its history.
     """
-    root = Path(dest) if dest is not None else cache_dir()
-    base_url = default_base_url() if base_url is None else base_url
+    domain = domain or load_domain()
+    root = Path(dest) if dest is not None else cache_dir(domain)
+    base_url = default_base_url(domain) if base_url is None else base_url
     base = base_url.rstrip("/")
     if "://" not in base:
         raise BadInputError(f"--base-url must be a URL (https://... or file://...), got {base_url!r}")
@@ -133,7 +137,7 @@ def fetch(base_url: str | None = None, dest: str | Path | None = None,
     downloads: list[tuple[Path, Path]] = []  # (temporary, target)
     conflicts: list[Path] = []
     try:
-        files = source_files()
+        files = source_files(domain)
         for number, (source, relative) in enumerate(files, start=1):
             if on_file:
                 on_file(source, number, len(files))

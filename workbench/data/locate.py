@@ -27,9 +27,13 @@ def shared_traces() -> Path:
 def default_data_dirs(domain: "Domain | None" = None) -> list[Path]:
     """The recording folders to use by default, or :class:`BadInputError` saying how to get some.
 
-    The cache and ``../shared`` hold the default domain's published recordings; another domain's
-    recordings are named with ``--data``."""
+    The cache and ``../shared`` hold the default domain's published recordings; another domain's are
+    in its cache folder (``wb data fetch --domain NAME``, when its domain.toml names published ones)
+    or named with ``--data``."""
     if domain is not None and not domain.is_default:
+        cached = cache_dir(domain) / "traces"
+        if cached.is_dir() and any((p / "fluents.txt").is_file() for p in cached.iterdir()):
+            return [cached]
         raise BadInputError(f"no default recordings of the {domain.name} domain: pass --data DIR "
                             f"(recordings of `wb sim record --domain {domain.name}`)")
     cached = cache_dir() / "traces"
