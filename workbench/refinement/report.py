@@ -75,31 +75,38 @@ def render_refine(payload: dict[str, Any], command: str, backend: str, paper: di
         f"(copied as `{payload['start_theory']}`); "
         f"final theory: `{payload['final_theory']}`; session folder: `{payload['session']}`. "
         f"Scores on {payload['contexts']} random legal contexts, seed {payload['seed']}, as `wb eval`; the metrics "
-        "are defined in [docs/evaluation.md](../evaluation.md). The paper's published theories "
-        "(`asp/reference/paper/a_sem.lp` before, `refined.lp` after) are scored by the same code on the same "
-        "contexts.",
+        "are defined in [docs/evaluation.md](../evaluation.md)." + (
+            " The paper's published theories (`asp/reference/paper/a_sem.lp` before, `refined.lp` after) are scored "
+            "by the same code on the same contexts." if paper else ""),
         "",
         section(SECTIONS[0]),
-        "| | printed in the paper | paper's published rules, scored here | ours |",
-        "|---|---|---|---|",
-        f"| actions over scenarios 1–3 | {_int(stats.get('actions'))} | – | {payload['actions']} |",
-        f"| learner runs | {_int(stats.get('relearn_calls'))} | – | {payload['relearn_calls']} |",
-        f"| median seconds per learner run | {num(stats.get('median_seconds'), 2)} | – | {num(spread['median'], 2)} |",
-        f"| IQR of seconds per run | {num(stats.get('iqr_seconds'), 2)} | – | {num(spread['iqr'], 2)} "
-        f"({num(spread['q1'], 2)}–{num(spread['q3'], 2)}) |",
-        f"| **micro F1, actions**, before → after | – | {paper_cell(a_sem, 'micro')} → {paper_cell(refined, 'micro')} | "
-        f"**{num(payload['micro_before'])} → {num(payload['micro_after'])}** |",
-        f"| micro F1, effects, before → after | – | {paper_cell(a_sem, 'effects')} → {paper_cell(refined, 'effects')} | "
-        f"{num(payload['micro_effects_before'])} → {num(payload['micro_effects_after'])} |",
-        f"| paper's protocol, mean F1 (11 rows), before → after | "
-        + (f"{a_sem.published.mean_f1:.2f} → " if a_sem else "– → ") + (f"{printed.mean_f1:.2f}" if printed else "–")
-        + f" | {paper_cell(a_sem, 'paper')} → {paper_cell(refined, 'paper')} | "
-        f"{num(payload['paper_before'])} → {num(payload['paper_after'])} |",
-        f"| mean of per-context medians (skip), before → after | – | – | "
-        f"{num(payload['f1_before'])} → {num(payload['f1_after'])} |",
-        f"| goals reached | 3/3 | – | {sum(payload['goal_reached'])}/{len(payload['goal_reached'])} |",
-        "",
     ]
+    # (row, printed in the paper, the paper's published rules scored here, ours); a domain without a
+    # published table (no paper rows) shows the last column only.
+    summary = [
+        ("actions over scenarios 1–3", _int(stats.get('actions')), "–", str(payload['actions'])),
+        ("learner runs", _int(stats.get('relearn_calls')), "–", str(payload['relearn_calls'])),
+        ("median seconds per learner run", num(stats.get('median_seconds'), 2), "–", num(spread['median'], 2)),
+        ("IQR of seconds per run", num(stats.get('iqr_seconds'), 2), "–",
+         f"{num(spread['iqr'], 2)} ({num(spread['q1'], 2)}–{num(spread['q3'], 2)})"),
+        ("**micro F1, actions**, before → after", "–", f"{paper_cell(a_sem, 'micro')} → {paper_cell(refined, 'micro')}",
+         f"**{num(payload['micro_before'])} → {num(payload['micro_after'])}**"),
+        ("micro F1, effects, before → after", "–", f"{paper_cell(a_sem, 'effects')} → {paper_cell(refined, 'effects')}",
+         f"{num(payload['micro_effects_before'])} → {num(payload['micro_effects_after'])}"),
+        ("paper's protocol, mean F1" + (" (11 rows)" if paper else "") + ", before → after",
+         (f"{a_sem.published.mean_f1:.2f} → " if a_sem else "– → ") + (f"{printed.mean_f1:.2f}" if printed else "–"),
+         f"{paper_cell(a_sem, 'paper')} → {paper_cell(refined, 'paper')}",
+         f"{num(payload['paper_before'])} → {num(payload['paper_after'])}"),
+        ("mean of per-context medians (skip), before → after", "–", "–",
+         f"{num(payload['f1_before'])} → {num(payload['f1_after'])}"),
+        ("goals reached", "3/3", "–", f"{sum(payload['goal_reached'])}/{len(payload['goal_reached'])}"),
+    ]
+    if paper:
+        lines += ["| | printed in the paper | paper's published rules, scored here | ours |", "|---|---|---|---|"]
+        lines += [f"| {row} | {printed_cell} | {theirs} | {ours} |" for row, printed_cell, theirs, ours in summary]
+    else:
+        lines += ["| | ours |", "|---|---|"] + [f"| {row} | {ours} |" for row, _, _, ours in summary]
+    lines.append("")
     if "learning_curve" in figures:
         lines += [f"![Micro F1 after each relearning call against the expert's answers]({figures['learning_curve']})",
                   ""]
@@ -116,11 +123,18 @@ def render_refine(payload: dict[str, Any], command: str, backend: str, paper: di
                      f"{'yes' if row['goal_reached'] else 'no'} |")
     lines += ["", section(SECTIONS[2]), "## Per head", "",
               "Micro F1 and the paper's protocol (median per-context F1, both sides empty = agreement), before and "
-              "after, ours and the paper's published rules.", "",
-              "| head | micro, ours before → after | micro, paper's A_sem → refined | paper's protocol, ours before → "
-              "after | paper's protocol, paper's A_sem → refined | printed in the paper (Table 3) |",
-              "|---|---|---|---|---|---|"]
+              "after" + (", ours and the paper's published rules." if paper else "."), ""]
+    if paper:
+        lines += ["| head | micro, ours before → after | micro, paper's A_sem → refined | paper's protocol, ours before → "
+                  "after | paper's protocol, paper's A_sem → refined | printed in the paper (Table 3) |",
+                  "|---|---|---|---|---|---|"]
+    else:
+        lines += ["| head | micro, before → after | paper's protocol, before → after |", "|---|---|---|"]
     for head, values in payload["per_head"].items():
+        if not paper:
+            lines.append(f"| `{head}` | {num(values['micro_before'], 2)} → {num(values['micro_after'], 2)} | "
+                         f"{num(values['paper_before'], 2)} → {num(values['paper_after'], 2)} |")
+            continue
         micro_paper = " → ".join(num(r.evaluation.micro["per_head"][head]["f1"], 2) if r else "–" for r in (a_sem, refined))
         protocol_paper = " → ".join(num(r.evaluation.paper["per_head"][head]["f1"][0], 2) if r else "–"
                                     for r in (a_sem, refined))
@@ -129,7 +143,8 @@ def render_refine(payload: dict[str, Any], command: str, backend: str, paper: di
                      f"{num(values['paper_before'], 2)} → {num(values['paper_after'], 2)} | {protocol_paper} | "
                      + (f"{table3[0]:.2f} ({table3[1]:.2f})" if table3 else "–") + " |")
     if "per_head" in figures:
-        lines += ["", f"![Micro F1 per head before and after, ours beside the paper's]({figures['per_head']})"]
+        beside = ", ours beside the paper's" if paper else ""
+        lines += ["", f"![Micro F1 per head before and after{beside}]({figures['per_head']})"]
     lines += ["", section(SECTIONS[3]), "## Reading the numbers", ""] + _findings(payload, paper)
     return "\n".join(lines) + "\n"
 
