@@ -282,6 +282,11 @@ def _micro_scores(evaluation: Evaluation) -> dict[str, float | None]:
     return {h: s["f1"] for h, s in {**micro["per_head"], **micro["effects"]}.items()}
 
 
+#: Small counts as words, as the report's prose writes them.
+_WORDS = {n: w for n, w in enumerate(("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
+                                      "ten", "eleven", "twelve"))}
+
+
 def _cell(summary: dict[str, Any], key: str = "f1") -> str:
     median, iqr = summary[key]
     return "–" if median is None else f"{median:.2f} ({iqr:.2f})"
@@ -294,9 +299,11 @@ def _micro_cell(scores: dict[str, Any]) -> str:
 def render_offline(payload: dict[str, Any], command: str, simulated: dict[str, Any] | None = None,
                    figures: dict[str, str] | None = None, simulated_figures: dict[str, str] | None = None) -> str:
     """The Markdown report (with a second Table 2 for a simulated dataset when given)."""
+    domain: Domain = payload.get("domain") or load_domain()
+    title = "our Table 2 beside the paper's" if payload["paper"] else f"Table 2's variants on the {domain.name} domain"
     lines = [
         MARKER,
-        "# Offline learning: our Table 2 beside the paper's",
+        f"# Offline learning: {title}",
         "",
         f"Generated on {payload['created']} by `{command}` (workbench {payload['version']}, Python "
         f"{payload['python']}); {payload['contexts']} random legal contexts, seed {payload['seed']}; rules of at "
@@ -322,6 +329,15 @@ def render_offline(payload: dict[str, Any], command: str, simulated: dict[str, A
 def _summary_table(payload: dict[str, Any]) -> list[str]:
     variants: list[VariantResult] = payload["variants"]
     paper: list[PaperRow] = payload["paper"]
+    if not paper:  # a domain without a published table: no column of printed numbers
+        lines = ["| theory | Φ accuracy | **micro F1, actions** | micro F1, effects | paper's protocol, mean F1 | "
+                 "mean of per-context medians (skip) | learning s | evaluation s |", "|---|---|---|---|---|---|---|---|"]
+        for v in variants:
+            accuracy = "– (no Φ)" if v.phi == "truth" else f"{v.phi_accuracy:.3f}"
+            e = v.evaluation
+            lines.append(f"| {v.name} | {accuracy} | **{num(e.micro['mean_f1'])}** | {num(e.micro['effects_mean_f1'])} "
+                         f"| {num(e.paper['mean_f1'])} | {num(e.mean_f1)} | {v.learn_seconds:.1f} | {v.eval_seconds:.1f} |")
+        return lines
     lines = [
         "| theory | Φ accuracy | **micro F1, actions** | micro F1, effects | paper's protocol, mean F1 (11 rows) | "
         "mean F1 printed in the paper | mean of per-context medians (skip) | learning s | evaluation s |",
@@ -345,15 +361,18 @@ def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: s
     paper: list[PaperRow] = payload["paper"]
     columns = [(v.name, v.evaluation) for v in variants] + [(p.name, p.evaluation) for p in paper]
     unscored = sorted({h for _, e in columns for h in e.micro["not_scored"]})
+    domain: Domain = payload.get("domain") or load_domain()
+    count = _WORDS.get(len(action_heads), str(len(action_heads)))
     lines = [
         "**Micro F1** (the headline) sums, per head, the true positives, false positives and false negatives over "
         "all contexts: ground actions feasible one step ahead under the theory against those under the ground truth "
-        "(`asp/domain/peg_transfer`: preconditions + constraints); effects the same per fluent over one feasible "
-        "(context, action) pair per context, initiated and terminated merged; the means are over the six action "
-        "heads and over the effect fluents. **The paper's protocol** (our reading) is per-context F1 with a context "
-        "where both sides are empty counted as agreement, and the mean of the medians over its Table 2's eleven rows. "
-        "The *paper's … (published rules)* rows are the theories printed in the paper's appendix "
-        "(`asp/reference/paper/`), scored by the same code on the same contexts."
+        f"(`{portable_path(domain.folder)}`: preconditions + constraints); effects the same per fluent over one "
+        "feasible (context, action) pair per context, initiated and terminated merged; the means are over the "
+        f"{count} action heads and over the effect fluents. **The paper's protocol** (our reading) is per-context F1 "
+        "with a context where both sides are empty counted as agreement, and the mean of the medians over "
+        + ("its Table 2's eleven rows. The *paper's … (published rules)* rows are the theories printed in the "
+           "paper's appendix (`asp/reference/paper/`), scored by the same code on the same contexts."
+           if paper else "the action heads.")
         + (" A head with no true and no predicted atom in any context is shown as – and left out of that "
            f"theory's means ({', '.join(f'`{h}`' for h in unscored)})." if unscored else ""),
         "",
@@ -369,17 +388,17 @@ def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: s
     for head in fluent_heads:
         lines.append(f"| `{head}` (effect) | " + " | ".join(_micro_cell(e.micro["effects"][head]) for _, e in columns)
                      + " |")
+    printed_columns = [f"printed in the paper: {p.name.split(' ')[1]}" for p in paper]
     lines += ["", "### The paper's protocol: F1 median (IQR) per row, both sides empty = agreement", "",
-              "| row | " + " | ".join(n for n, _ in columns) + " | " + " | ".join(f"printed in the paper: {p.name.split(' ')[1]}"
-                                                                              for p in paper) + " |",
+              "| row | " + " | ".join([n for n, _ in columns] + printed_columns) + " |",
               "|---|" + "---|" * (len(columns) + len(paper))]
     for head in (*action_heads, *paper_fluents):
         cells = [_cell(e.paper["per_head"][head] if head in e.paper["per_head"] else e.paper["effects"][head])
                  for _, e in columns]
         printed = [f"{p.published.rows[head][0]:.2f} ({p.published.rows[head][1]:.2f})" for p in paper]
         lines.append(f"| `{head}` | " + " | ".join(cells + printed) + " |")
-    lines.append("| mean of the medians | " + " | ".join(num(e.paper["mean_f1"]) for _, e in columns) + " | "
-                 + " | ".join(f"{p.published.mean_f1:.2f}" for p in paper) + " |")
+    lines.append("| mean of the medians | " + " | ".join([num(e.paper["mean_f1"]) for _, e in columns]
+                                                     + [f"{p.published.mean_f1:.2f}" for p in paper]) + " |")
     lines += ["", "### What the numbers show", ""] + _findings(payload, source)
     lines += ["", "The rules learned per variant:", ""]
     for v in variants:
@@ -419,8 +438,9 @@ def _findings(payload: dict[str, Any], source: str) -> list[str]:
             f"{total - skipped} ({(total - skipped) / total:.0%}) have no feasible action of the head on either side; "
             f"the paper's protocol scores each of them 1. Its mean, {num(e.paper['mean_f1'])}, is "
             f"{compare(e.paper['mean_f1'], e.micro['mean_f1'])} the micro F1 {num(e.micro['mean_f1'])}; without "
-            f"those comparisons (convention *skip*) the mean of the medians is {num(e.mean_f1)}. Compared by head and "
-            f"arm only (the paper's ILASP heads name only the arm), that mean is {num(e.mean_f1_arm)}.")
+            f"those comparisons (convention *skip*) the mean of the medians is {num(e.mean_f1)}."
+            + (f" Compared by head and arm only (the paper's ILASP heads name only the arm), that mean is "
+               f"{num(e.mean_f1_arm)}." if payload["paper"] else ""))
     truth = [v for v in variants if v.phi == "truth"]
     oracle = [v for v in variants if v.phi == "oracle"]
     if truth:
