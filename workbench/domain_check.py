@@ -382,6 +382,12 @@ def legal_state_problem(state: Iterable[str], domain: Domain, valid_state: Path)
     Legal means exact: an answer set of the generator shows precisely these fluents.  Otherwise the
     nearest legal state (fewest fluents added or removed) names what is wrong.
     """
+    found = _legal_state_problem(state, domain, valid_state)
+    return None if found is None else found[0]
+
+
+def _legal_state_problem(state: Iterable[str], domain: Domain, valid_state: Path) -> tuple[str, str | None] | None:
+    """:func:`legal_state_problem` and the first fluent it names (``None``: none), to locate its line."""
     given = {clingo.parse_term(f) for f in state}
     solver = Solver(["--opt-mode=opt"])
     solver.load(domain.signature_file)
@@ -390,7 +396,7 @@ def legal_state_problem(state: Iterable[str], domain: Domain, valid_state: Path)
     atoms = solver.control.symbolic_atoms
     underivable = sorted(str(f) for f in given if atoms[f] is None)
     if underivable:
-        return f"{underivable[0]} cannot hold in any legal state ({valid_state.name} never derives it)"
+        return f"{underivable[0]} cannot hold in any legal state ({valid_state.name} never derives it)", underivable[0]
     mismatches: list[tuple[int, int]] = []
     for fluent in domain.fluents:
         atom = atoms[fluent]
@@ -405,13 +411,14 @@ def legal_state_problem(state: Iterable[str], domain: Domain, valid_state: Path)
 
     solver.solve(on_model=on_model)
     if not best:
-        return f"{valid_state.name} has no legal state at all"
+        return f"{valid_state.name} has no legal state at all", None
     text = {str(f) for f in given}
     if best[0] == text:
         return None
-    changes = [f"+{f}" for f in sorted(best[0] - text)] + [f"-{f}" for f in sorted(text - best[0])]
+    added, removed = sorted(best[0] - text), sorted(text - best[0])
+    changes = [f"+{f}" for f in added] + [f"-{f}" for f in removed]
     return (f"not a legal state ({valid_state.name} yields no state with exactly these fluents); the nearest "
-            f"legal state differs by {' '.join(changes)}")
+            f"legal state differs by {' '.join(changes)}", (added + removed)[0])
 
 
 def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector, planning: bool) -> dict[str, Plan]:
@@ -427,12 +434,10 @@ def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector, plannin
         state = out.guard(path, lambda: read_state(path, domain, legal=False))
         if state is None:
             continue
-        problem = out.guard(valid_state, lambda: legal_state_problem(state, domain, valid_state))
-        if problem is not None:
-            lines = _fact_lines(path)
-            named = re.search(r"[-+]?(\S+\(.*?\))", problem.split("differs by")[-1])
-            line = lines.get(named.group(1), 1) if named else 1
-            out.add(path, line, problem)
+        found = out.guard(valid_state, lambda: _legal_state_problem(state, domain, valid_state))
+        if found is not None:
+            problem, fluent = found
+            out.add(path, _fact_lines(path).get(fluent, 1) if fluent is not None else 1, problem)
             continue
         if not planning:
             continue
