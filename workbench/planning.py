@@ -252,13 +252,13 @@ class _Output(Observer):
     """Collects the atoms each grounding call outputs (facts only; the layer program is stratified)."""
 
     def __init__(self) -> None:
-        self.atoms: list[clingo.Symbol] = []
+        self.atoms: list[str] = []
         self.undetermined = False
 
     def output_atom(self, symbol: clingo.Symbol, atom: int) -> None:
         if atom != 0:
             self.undetermined = True
-        self.atoms.append(symbol)
+        self.atoms.append(str(symbol))
 
 
 def _event_calculus(domain: Domain) -> bool:
@@ -352,7 +352,7 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         facts: list[str] = []
         for i, current in enumerate(layer, first):
             facts.append(f"state({depth},{i}).")
-            facts.extend(f"holds({f},{i})." for f in current)
+            facts.extend(f"holds({f},{i})." for f in sorted(current))  # in order: the same plan in every process
         output.atoms.clear()
         name = f"layer_{depth}"
         try:
@@ -363,20 +363,22 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         if output.undetermined:
             return _Exploration(depth, None)
         feasible: list[list[str]] = [[] for _ in layer]
-        initiated: dict[int, list[tuple[str, str]]] = {}  # state -> (action, fluent) pairs
-        terminated: dict[int, list[tuple[str, str]]] = {}
+        initiated: dict[int, list[str]] = {}
+        terminated: dict[int, list[str]] = {}
         goal: int | None = None
-        for symbol in output.atoms:  # explore.lp's shown atoms, read by name and arguments
-            name, arguments = symbol.name, symbol.arguments
-            index = arguments[-1].number - first
-            if name == "goal":
+        for text in output.atoms:
+            if text.startswith("goal("):
+                index = int(text[5:-1]) - first
                 goal = index if goal is None else min(goal, index)
-            elif name == "feasible":
-                feasible[index].append(str(arguments[0]))
-            elif name == "init_by":
-                initiated.setdefault(index, []).append((str(arguments[0]), str(arguments[1])))
-            elif name == "term_by":
-                terminated.setdefault(index, []).append((str(arguments[0]), str(arguments[1])))
+                continue
+            head, _, tail = text.rpartition(",")
+            index = int(tail[:-1]) - first
+            if text.startswith("feasible("):
+                feasible[index].append(head[len("feasible("):])
+            elif text.startswith("init_by("):
+                initiated.setdefault(index, []).append(head[len("init_by("):])
+            elif text.startswith("term_by("):
+                terminated.setdefault(index, []).append(head[len("term_by("):])
         if goal is not None:  # layers 0..depth-1 have no goal state: this is a shortest plan
             actions: list[str] = []
             node = parent[layer[goal]]
@@ -390,8 +392,9 @@ def _explore(domain: Domain, theory: Theory, state: Sequence[str], max_steps: in
         for index, current in enumerate(layer):
             adds, dels = initiated.get(index, []), terminated.get(index, [])
             for action in feasible[index]:
-                added = {f for a, f in adds if a == action}
-                removed = {f for a, f in dels if a == action}
+                prefix = action + ","
+                added = {f[len(prefix):] for f in adds if f.startswith(prefix)}
+                removed = {f[len(prefix):] for f in dels if f.startswith(prefix)}
                 after = frozenset((current - removed) | added)
                 if after not in parent:
                     parent[after] = (current, action)
