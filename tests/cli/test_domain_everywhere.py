@@ -89,6 +89,22 @@ def test_another_domain_has_no_default_recordings() -> None:
     assert "no default recordings of the blocks domain: pass --data DIR" in json.loads(result.stdout)["error"]
 
 
+@pytest.fixture
+def no_default_domain(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Loading the default domain fails: a run in another domain that falls back to it anywhere (a
+    library call without the caller's domain) fails instead of quietly mixing the two."""
+    import workbench.domain as module
+
+    original = module._load
+    default = asp_path("domain", module.DEFAULT_DOMAIN).resolve()
+
+    def guarded(folder: Path) -> object:
+        assert Path(folder).resolve() != default, "the default domain was loaded during another domain's run"
+        return original(folder)
+
+    monkeypatch.setattr(module, "_load", guarded)
+
+
 @pytest.fixture(scope="module")
 def blocks_copy(tmp_path_factory: pytest.TempPathFactory) -> Path:
     folder = tmp_path_factory.mktemp("user") / "my_blocks"
@@ -96,7 +112,7 @@ def blocks_copy(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return folder
 
 
-def test_plan_in_a_copied_blocks_folder(blocks_copy: Path) -> None:
+def test_plan_in_a_copied_blocks_folder(blocks_copy: Path, no_default_domain: None) -> None:
     shipped = runner.invoke(app, ["plan", "--scenario", "1", "--domain", "blocks", "--json"])
     copied = runner.invoke(app, ["plan", "--scenario", "1", "--domain", str(blocks_copy), "--json"])
     assert shipped.exit_code == 0 and copied.exit_code == 0, copied.output
@@ -105,7 +121,8 @@ def test_plan_in_a_copied_blocks_folder(blocks_copy: Path) -> None:
     assert plan["scenario"] == "tower" and all(a.endswith(")") and "arm1" in a for a in plan["plan"])
 
 
-def test_offline_learning_and_refinement_in_a_copied_blocks_folder(blocks_copy: Path, tmp_path: Path) -> None:
+def test_offline_learning_and_refinement_in_a_copied_blocks_folder(blocks_copy: Path, tmp_path: Path,
+                                                                   no_default_domain: None) -> None:
     """Truth-labelled learning reads the copy's biases (preconditions and effects), and a symbolic
     oracle session from the learned theory records the folder, so that it resumes in the same domain."""
     runs = tmp_path / "runs"
@@ -128,7 +145,7 @@ def test_offline_learning_and_refinement_in_a_copied_blocks_folder(blocks_copy: 
     assert json.loads((session / "config.json").read_text(encoding="utf-8"))["domain"] == str(blocks_copy)
     summary = json.loads(refined.stdout)
     assert summary["scenarios"][0]["scenario"] == "tower" and summary["actions"] == 4
-    shown = runner.invoke(app, ["session", "show", str(session), "--json"])
+    shown = runner.invoke(app, ["session", "show", str(session), "--f1-contexts", "5", "--json"])
     assert shown.exit_code == 0 and all("arm1" in a for a in json.loads(shown.stdout)["scenarios"][0]["actions"])
 
 
