@@ -154,3 +154,20 @@ def test_fetching_a_domain_without_published_recordings_is_bad_input(tmp_path: P
     assert result.exit_code == 2
     assert "the blocks domain names no published recordings" in json.loads(result.stdout)["error"]
     assert not (tmp_path / "cache").exists()
+
+
+def test_refine_refusals_name_the_domain(tmp_path: Path) -> None:
+    """Resuming takes the session's own domain; the simulator backend serves the default domain only,
+    refused before any session folder is made."""
+    resumed = runner.invoke(app, ["refine", "--resume", str(tmp_path), "--expert", "oracle", "--domain", "blocks",
+                                  "--json"])
+    assert resumed.exit_code == 2 and "--domain" in json.loads(resumed.stdout)["error"]
+    theory = tmp_path / "truth.lp"
+    theory.write_text("\n".join(p.read_text(encoding="utf-8") for p in load_domain("blocks").theory_files()),
+                      encoding="utf-8")
+    session = tmp_path / "session"
+    simulated = runner.invoke(app, ["refine", "--domain", "blocks", "--scenario", "1", "--expert", "oracle",
+                                    "--backend", "sim", "--theory", str(theory), "--session", str(session), "--json"])
+    assert simulated.exit_code == 2
+    assert "use --backend symbolic for the blocks domain" in json.loads(simulated.stdout)["error"]
+    assert not session.exists()

@@ -81,6 +81,9 @@ class SimBackend:
     name = "sim"
 
     def __init__(self, noise: float = 0.0, seed: int = 0, domain: Domain | None = None) -> None:
+        if domain is not None and not domain.is_default:
+            raise BadInputError(f"the sim backend's stepper runs the {DEFAULT_DOMAIN} scene; use --backend "
+                                f"symbolic for the {domain.name} domain")
         self.noise = noise
         self.seed = seed
         self.domain = domain
@@ -90,9 +93,6 @@ class SimBackend:
     def reset(self, state: Sequence[str]) -> tuple[str, ...]:
         from sim.stepper import Stepper  # pybullet only when the simulator is used
 
-        if self.domain is not None and not self.domain.is_default:
-            raise BadInputError(f"the sim backend's stepper runs the {DEFAULT_DOMAIN} scene; use --backend "
-                                f"symbolic for the {self.domain.name} domain")
         self.close()
         self.stepper = Stepper(state, self.noise, self.seed)
         return tuple(self.stepper.perceive())

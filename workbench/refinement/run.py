@@ -52,9 +52,10 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
     run = offline_run_of(start)
     config = SessionConfig(names, live.name, backend, str(start), str(run) if run else None, ONLINE_PENALTY,
                            max_actions, created, domain=None if domain.reference == DEFAULT_DOMAIN else domain.reference)
+    world = make_backend(backend, domain)  # a backend that cannot serve the domain: before the folder is made
     folder = session or default_session_dir(root)
     handle = create_session(folder, config)
-    return RefinementLoop(handle, live, make_backend(backend, domain), progress, observer).run()
+    return RefinementLoop(handle, live, world, progress, observer).run()
 
 
 def resume_session(folder: Path, expert: str | Expert | None = None,
