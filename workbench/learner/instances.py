@@ -17,7 +17,7 @@ import clingo.ast as cast
 
 from workbench.errors import AspError, BadInputError, Position
 from workbench.learner.syntax import SyntaxProblem, Term, parse_atom, split_top, term_vars
-from workbench.learner.task import LearningTask
+from workbench.learner.task import Example, LearningTask
 from workbench.solving import Solver
 
 __all__ = [
@@ -214,6 +214,9 @@ def compute_instances(task: LearningTask, learned: set[tuple[str, int]],
     if task.background.strip():
         _inspect(task.background, task.source, learned, "background", background_position)
     instances: list[Instance] = []
+    # B ∪ C's answer sets depend on the context text alone (B is the task's): examples that share a
+    # context (one state seen with several inclusions and exclusions) are solved once.
+    answer_sets: dict[str, list[frozenset[Term]]] = {}
     for index, example in enumerate(task.examples):
         if check is not None:
             check()
@@ -224,39 +227,46 @@ def compute_instances(task: LearningTask, learned: set[tuple[str, int]],
         except SyntaxProblem as problem:
             raise BadInputError(f"example {example.id}: bad inclusion/exclusion atom: {problem.message}", where) \
                 from None
-        known = None if task.background.strip() else _facts_only(example.context)
-        if known is not None:
-            # Plain facts and no background: the one answer set is the facts (no clingo needed).
-            instances.append(_instance(index, known, inclusions, exclusions))
-            continue
-        facts: list[str] | None = []
-        if example.context.strip():
-            facts = _inspect(example.context, task.source, learned, f"context of example {example.id}", where)
-        known = _ground_facts(facts) if facts is not None and not task.background.strip() else None
-        if known is not None:
-            instances.append(_instance(index, known, inclusions, exclusions))
-            continue
-        solver = Solver(["--models", str(MAX_ANSWER_SETS + 1), "--warn=none"])
-        if task.background.strip():
-            solver.add(task.background, origin=task.source)
-        if example.context.strip():
-            try:
-                solver.add(example.context, name="base", origin=task.source)
-            except AspError:
-                raise_clingo(example.context, task.source, where)
-        solver.ground()
-        models: list[frozenset[Term]] = []
-
-        def on_model(model: clingo.Model) -> None:
-            models.append(frozenset(symbol_term(s) for s in model.symbols(atoms=True)))
-
-        solver.solve(on_model=on_model)
-        if len(models) > MAX_ANSWER_SETS:
-            raise UnsupportedTaskError(
-                f"example {example.id}: B ∪ C has more than {MAX_ANSWER_SETS} answer sets", where)
+        models = answer_sets.get(example.context)
+        if models is None:
+            models = _answer_sets(task, example, learned, where)
+            answer_sets[example.context] = models
         for atoms in models:
             instances.append(_instance(index, atoms, inclusions, exclusions))
     return instances
+
+
+def _answer_sets(task: LearningTask, example: Example, learned: set[tuple[str, int]],
+                 where: Position | None) -> list[frozenset[Term]]:
+    """The answer sets of B ∪ C for ``example``'s context (plain facts need no clingo)."""
+    known = None if task.background.strip() else _facts_only(example.context)
+    if known is not None:
+        return [known]
+    facts: list[str] | None = []
+    if example.context.strip():
+        facts = _inspect(example.context, task.source, learned, f"context of example {example.id}", where)
+    known = _ground_facts(facts) if facts is not None and not task.background.strip() else None
+    if known is not None:
+        return [known]
+    solver = Solver(["--models", str(MAX_ANSWER_SETS + 1), "--warn=none"])
+    if task.background.strip():
+        solver.add(task.background, origin=task.source)
+    if example.context.strip():
+        try:
+            solver.add(example.context, name="base", origin=task.source)
+        except AspError:
+            raise_clingo(example.context, task.source, where)
+    solver.ground()
+    models: list[frozenset[Term]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        models.append(frozenset(symbol_term(s) for s in model.symbols(atoms=True)))
+
+    solver.solve(on_model=on_model)
+    if len(models) > MAX_ANSWER_SETS:
+        raise UnsupportedTaskError(
+            f"example {example.id}: B ∪ C has more than {MAX_ANSWER_SETS} answer sets", where)
+    return models
 
 
 def _instance(example: int, atoms: frozenset[Term], inclusions: tuple[Term, ...],
