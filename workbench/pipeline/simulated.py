@@ -1,8 +1,8 @@
 """More evidence than three executions: simulated executions from random legal initial states.
 
 Each execution starts from a random legal state of the evaluation's generator (drawn from the
-training stream, so never one of the evaluation's contexts: ``evaluation.context_purpose``) in which both arms are free and at nothing
-(how a task starts) and which is not a held-out scenario (``scenarios/heldout*.lp``), is planned by the ground truth, and is recorded in the pybullet scene with
+training stream, so never one of the evaluation's contexts: ``evaluation.context_purpose``) that satisfies the
+domain's ``initial_state.lp`` (how a task starts; for peg transfer both arms free and at nothing) and which is not a held-out scenario (``scenarios/heldout*.lp``), is planned by the ground truth, and is recorded in the pybullet scene with
 noise and segmented from jaw and speed events only, exactly as ``wb sim record`` records a
 scenario. The recordings are in the real layout, so Φ identifies their segments as it does the
 real ones: the simulator's labels stay in the dataset for evaluation and never reach the learner.

@@ -51,7 +51,8 @@ class HumanExpert:
         from rich.console import Console
 
         self.console = console or Console()
-        self.actions = [str(a) for a in (domain or load_domain()).sorted_actions()]
+        self.domain = domain or load_domain()
+        self.actions = [str(a) for a in self.domain.sorted_actions()]
 
     def _context(self, state: Sequence[str]) -> Any:
         from rich.columns import Columns
@@ -88,7 +89,7 @@ class HumanExpert:
 
         if reason == "no_plan":
             used = self._show(self._context(state))
-            missing = ", ".join(unreached_goal(state)) or "(none)"
+            missing = ", ".join(unreached_goal(state, self.domain)) or "(none)"
             used += self._show(Text.assemble(("no plan under the current theory", "bold"),
                                              f" within {DEFAULT_MAX_STEPS} actions; goal not reached: {missing}"))
         else:
