@@ -247,7 +247,7 @@ def record_simulated(out: str | Path, executions: int, noise: float = 0.5, seed:
         found = plan(scenario.state, domain=domain)
         jobs.append(Job(scenario.name, tuple(scenario.state), tuple(found.actions),
                         tuple(tuple(s) for s in found.states)))
-    manifest = record_dataset(jobs, executions, noise, seed, Path(out), progress=progress)
+    manifest = record_dataset(jobs, executions, noise, seed, Path(out), progress=progress, domain=domain)
     return {"out": portable_path(out), "executions": executions, "noise": noise, "seed": seed,
             "scenarios": list(scenarios), "traces": len(manifest["traces"]),
             "segments": sum(t["segments"] for t in manifest["traces"])}

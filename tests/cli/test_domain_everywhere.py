@@ -157,17 +157,39 @@ def test_fetching_a_domain_without_published_recordings_is_bad_input(tmp_path: P
 
 
 def test_refine_refusals_name_the_domain(tmp_path: Path) -> None:
-    """Resuming takes the session's own domain; the simulator backend serves the default domain only,
-    refused before any session folder is made."""
+    """Resuming takes the session's own domain; the simulator backend refuses a domain without a
+    scene before any session folder is made."""
     resumed = runner.invoke(app, ["refine", "--resume", str(tmp_path), "--expert", "oracle", "--domain", "blocks",
                                   "--json"])
     assert resumed.exit_code == 2 and "--domain" in json.loads(resumed.stdout)["error"]
     theory = tmp_path / "truth.lp"
     theory.write_text("\n".join(p.read_text(encoding="utf-8") for p in load_domain("blocks").theory_files()),
                       encoding="utf-8")
+    sceneless = tmp_path / "sceneless"
+    shutil.copytree(asp_path("domain", "blocks"), sceneless)
+    description = sceneless / "domain.toml"
+    description.write_text(description.read_text(encoding="utf-8").replace('scene = "scene.py"', ""),
+                           encoding="utf-8")
     session = tmp_path / "session"
-    simulated = runner.invoke(app, ["refine", "--domain", "blocks", "--scenario", "1", "--expert", "oracle",
+    simulated = runner.invoke(app, ["refine", "--domain", str(sceneless), "--scenario", "1", "--expert", "oracle",
                                     "--backend", "sim", "--theory", str(theory), "--session", str(session), "--json"])
     assert simulated.exit_code == 2
-    assert "use --backend symbolic for the blocks domain" in json.loads(simulated.stdout)["error"]
+    assert "the domain has no pybullet scene" in json.loads(simulated.stdout)["error"]
     assert not session.exists()
+
+
+def test_refine_blocks_in_the_simulator_by_default(tmp_path: Path) -> None:
+    """`wb refine --domain blocks --expert oracle` runs in the blocks scene (the default backend),
+    perceived by its camera: the session reaches the goal and keeps the camera images."""
+    theory = tmp_path / "truth.lp"
+    theory.write_text("\n".join(p.read_text(encoding="utf-8") for p in load_domain("blocks").theory_files()),
+                      encoding="utf-8")
+    session = tmp_path / "session"
+    result = runner.invoke(app, ["refine", "--domain", "blocks", "--scenario", "1", "--expert", "oracle",
+                                 "--theory", str(theory), "--session", str(session), "--json"])
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.stdout)
+    assert summary["scenarios"][0]["goal_reached"] is True
+    assert summary["scenarios"][0]["executed"][-1] == "release(arm1)"
+    assert json.loads((session / "config.json").read_text(encoding="utf-8"))["backend"] == "sim"
+    assert (session / "images" / "tower-000.png").is_file()

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from workbench.planning import successor
+from workbench.domain import load_domain
+from workbench.planning import ground_truth, successor
 from workbench.refinement.backends import SimBackend
 from workbench.scenarios import load_scenario
 
@@ -17,5 +18,22 @@ def test_sim_backend_perceives_the_ground_truth_successors() -> None:
             expected = successor(state, action)
             state = backend.execute(action)
             assert set(state) == set(expected)
+    finally:
+        backend.close()
+
+
+def test_the_sim_backend_runs_the_blocks_scene() -> None:
+    """The backend executes in its domain's scene (one arm, cubes): the camera sees the ground truth's successors."""
+    domain = load_domain("blocks")
+    state = load_scenario("tower", domain).state
+    backend = SimBackend(domain=domain)
+    try:
+        assert set(backend.reset(state)) == set(state)
+        truth = ground_truth(domain)
+        for action in ("move(arm1,block,green)", "grasp(arm1,block,green)", "lift(arm1,block,green)"):
+            expected = successor(state, action, truth)
+            state = backend.execute(action)
+            assert set(state) == set(expected)
+        assert backend.image() is not None
     finally:
         backend.close()

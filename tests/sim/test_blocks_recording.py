@@ -130,3 +130,15 @@ def test_random_executions_are_recorded_in_their_domains_scene(tmp_path: Path) -
     sidecar = json.loads((tmp_path / "rec" / "streams" / "random001_001.json").read_text(encoding="utf-8"))
     assert sidecar["arms"] == list(domain.agents)
     assert len(load_dataset([tmp_path / "rec" / "traces"], domain)) == summary["segments"]
+
+
+def test_the_reports_simulated_recordings_are_made_in_the_domains_scene(tmp_path: Path) -> None:
+    from workbench.reporting import record_simulated
+
+    domain = load_domain("blocks")
+    summary = record_simulated(tmp_path / "rec", 1, noise=0.0, scenarios=["tower"], domain=domain)
+    assert summary["traces"] == 1 and summary["scenarios"] == ["tower"]
+    sidecar = json.loads((tmp_path / "rec" / "streams" / "tower_001.json").read_text(encoding="utf-8"))
+    assert sidecar["arms"] == list(domain.agents) and sidecar["goal_reached"] is True
+    labels = (tmp_path / "rec" / "traces" / "tower_001" / "labels.txt").read_text(encoding="utf-8").split()
+    assert labels == list(plan(load_scenario("tower", domain).state, domain=domain).actions)

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any, Protocol
 
-from workbench.domain import DEFAULT_DOMAIN, Domain
+from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, NoResultError
 from workbench.planning import feasible_actions, ground_truth, successor
 from workbench.refinement.choices import BACKENDS
@@ -76,17 +76,18 @@ class SymbolicBackend:
 
 
 class SimBackend:
-    """The pybullet simulation, perceived by the camera after every action."""
+    """The pybullet simulation of the domain's scene (``[sim] scene``), perceived by the camera after
+    every action; a domain without a scene is bad input when the backend is made."""
 
     name = "sim"
 
     def __init__(self, noise: float = 0.0, seed: int = 0, domain: Domain | None = None) -> None:
-        if domain is not None and not domain.is_default:
-            raise BadInputError(f"the sim backend's stepper runs the {DEFAULT_DOMAIN} scene; use --backend "
-                                f"symbolic for the {domain.name} domain")
+        from sim.domain_scene import scene_file
+
+        self.domain = domain or load_domain()
+        scene_file(self.domain.folder)  # a domain without a scene is refused here, before any session folder
         self.noise = noise
         self.seed = seed
-        self.domain = domain
         self.stepper: Any = None
         self.truth: Theory | None = None
 
@@ -94,7 +95,7 @@ class SimBackend:
         from sim.stepper import Stepper  # pybullet only when the simulator is used
 
         self.close()
-        self.stepper = Stepper(state, self.noise, self.seed)
+        self.stepper = Stepper(state, self.noise, self.seed, domain=self.domain)
         return tuple(self.stepper.perceive())
 
     def can_execute(self, state: Sequence[str], action: str) -> bool:
