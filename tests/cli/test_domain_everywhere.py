@@ -83,10 +83,35 @@ def test_report_commands_write_the_prefixed_file(report: str, tmp_path: Path, mo
     assert not (tmp_path / "docs" / "results" / f"{report}.md").exists()
 
 
-def test_another_domain_has_no_default_recordings() -> None:
-    result = runner.invoke(app, ["offline", "--domain", "blocks", "--json"])
+def test_offline_without_data_reads_the_shipped_recordings(tmp_path: Path) -> None:
+    """`wb offline --domain blocks` with no --data learns from the folder its domain.toml ships
+    (here with the oracle Φ; A_sem and A_kin on it: tests/offline/test_identification.py)."""
+    runs = tmp_path / "runs"
+    result = runner.invoke(app, ["offline", "--domain", "blocks", "--phi", "oracle", "--out", str(runs),
+                                 "--workers", "1", "--json"])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    assert payload["segments"] == 147 and list(payload["actions"]) == list(load_domain("blocks").kind_names)
+
+
+def test_a_domain_with_neither_shipped_nor_fetched_recordings_is_one_line(tmp_path: Path) -> None:
+    folder = tmp_path / "bare"
+    shutil.copytree(asp_path("domain", "blocks"), folder)
+    description = folder / "domain.toml"
+    description.write_text(description.read_text(encoding="utf-8").replace(
+        'shipped = "recordings/traces"', ""), encoding="utf-8")
+    result = runner.invoke(app, ["offline", "--domain", str(folder)])
     assert result.exit_code == 2
-    assert "no default recordings of the blocks domain: pass --data DIR" in json.loads(result.stdout)["error"]
+    assert result.stderr.strip().splitlines() == [
+        "error: no default recordings of the blocks domain (no [recordings] shipped in its domain.toml, none "
+        "fetched): pass --data DIR (recordings of `wb sim record --domain blocks`)"]
+    description.write_text(description.read_text(encoding="utf-8").replace(
+        "[recordings]\n", '[recordings]\nshipped = "scenarios"\n'), encoding="utf-8")
+    empty = runner.invoke(app, ["offline", "--domain", str(folder)])
+    assert empty.exit_code == 2
+    assert empty.stderr.strip().splitlines() == [
+        f"error: {description}: [recordings] shipped names scenarios, which holds no recordings (fluents.txt "
+        "per trace folder)"]
 
 
 @pytest.fixture

@@ -51,7 +51,8 @@ def offline_command(
     phi: Annotated[Phi, typer.Option("--phi", help="Action identification: sem (A_sem), kin (A_kin), oracle.")]
     = Phi.sem,
     baseline: Annotated[bool, typer.Option("--baseline", help="Omit the exclusions of the CDPIs.")] = False,
-    data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s); default: the cache of "
+    data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s); default: the domain's "
+                                                       "shipped recordings ([recordings] shipped), else the cache of "
                                                        "`wb data fetch`, else ../shared beside the checkout.")] = None,
     out: Annotated[Optional[Path], typer.Option("--out", file_okay=False,
                                                 help="Folder of runs (default runs/offline).")] = None,
@@ -93,9 +94,12 @@ def offline_command(
 
     max_rule_length = RULE_LENGTH if max_rule_length is None else max_rule_length
     domain = domain_of(domain_name)
-    # Another domain's simulated executions may be its only data (it has no default recordings).
-    only_simulated = not data and sim_executions > 0 and not domain.is_default
-    dirs = _data_dirs(data, domain) if truth_contexts is None and not only_simulated else []
+    try:
+        dirs = _data_dirs(data, domain) if truth_contexts is None else []
+    except BadInputError:
+        if not sim_executions or domain.is_default:
+            raise
+        dirs = []  # another domain's simulated executions may be its only data (it has no default recordings)
     source = phi.value if truth_contexts is None else f"{truth_contexts} truth-labelled contexts"
     console = stderr()
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
