@@ -120,3 +120,30 @@ def test_one_agent_acts_in_every_segment() -> None:
     views = [SegmentView(n, "e", n, (), None, both * n) for n in range(3)]
     assert acting_arms(views, ("arm1",)) == (("arm1",),) * 3
     assert acting_arms(views[1:], ("psm1", "psm2")) == (("psm1", "psm2"),) * 2
+
+
+def test_blocks_features_and_accuracy_on_the_shipped_recordings() -> None:
+    """The blocks features.lp gives each kind its own change (grasp closes, lift unsettles the block
+    at the tip, a carry is over a block or a spot, ...); A_sem ≈ 0.92 and A_kin ≈ 0.59 on the shipped
+    recordings (measured), and the segments.lp naming, which sees no label, names as the labels do."""
+    from workbench.identification.features import semantic_matrix
+    from workbench.pipeline.offline import prepare
+
+    domain = load_domain("blocks")
+    folder = domain.folder / domain.settings["recordings"]["shipped"]
+    dataset = load_dataset([folder], domain)
+    encodings = semantic_matrix(dataset.views(), domain)
+    names = list(domain.settings["identification"]["features"])
+    changes: dict[str, set[tuple[int, ...]]] = {}
+    for segment, row in zip(dataset, encodings[:, 0, :]):
+        if row[len(names):].any():
+            changes.setdefault(segment.kind, set()).add(tuple(row[len(names):]))
+    width = len(names)
+    up = {kind: {names[i] for c in found for i in range(width) if c[i]} for kind, found in changes.items()}
+    down = {kind: {names[i] for c in found for i in range(width) if c[width + i]} for kind, found in changes.items()}
+    assert up["grasp"] == {"closed"} and down["release"] == {"closed", "at_block"}
+    assert down["lift"] == {"standing"} and up["place"] == {"standing"}
+    assert up["move_over"] == {"over_block"} and up["move_spot"] == {"over_spot"}
+    scores = {phi: prepare([folder], phi, domain=domain) for phi in ("sem", "kin")}
+    assert scores["sem"].phi_accuracy >= 0.9 and 0.45 <= scores["kin"].phi_accuracy <= 0.7
+    assert all(p.naming_agreement == 1.0 for p in scores.values())
