@@ -261,14 +261,18 @@ def _pairs(payload: dict[str, Any]) -> list[tuple[VariantResult, PaperRow]]:
 
 
 def write_offline_figures(payload: dict[str, Any], out: Path, suffix: str = "") -> dict[str, str]:
-    """The per-head figure (micro F1, ours beside the paper's for each variant), next to ``out``.
+    """The per-head figure (micro F1, ours beside the paper's for each variant; for a domain without the
+    paper's published theories, ours alone per variant), next to ``out``.
 
     Returns the figure names as the Markdown links them (relative to the report)."""
     from workbench.figures import head_labels, per_head_figure
 
-    panels = [(v.name,
-               {"ours": _micro_scores(v.evaluation), "paper's published rules": _micro_scores(p.evaluation)})
-              for v, p in _pairs(payload)]
+    if payload["paper"]:
+        panels = [(v.name,
+                   {"ours": _micro_scores(v.evaluation), "paper's published rules": _micro_scores(p.evaluation)})
+                  for v, p in _pairs(payload)]
+    else:
+        panels = [(v.name, {"ours": _micro_scores(v.evaluation)}) for v in payload["variants"]]
     if not panels:
         return {}
     path = out.with_name(f"{out.stem}{suffix}-per-head.png")
@@ -379,8 +383,8 @@ def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: s
     ]
     lines += _summary_table(payload)
     if "per_head" in figures:
-        lines += ["", f"![Micro F1 per head: our learned theory beside the paper's published rules, per variant]"
-                      f"({figures['per_head']})"]
+        described = "our learned theory beside the paper's published rules" if paper else "our learned theory"
+        lines += ["", f"![Micro F1 per head: {described}, per variant]({figures['per_head']})"]
     lines += ["", "### Micro F1 per head", "", "| head | " + " | ".join(n for n, _ in columns) + " |",
               "|---|" + "---|" * len(columns)]
     for head in action_heads:
