@@ -32,7 +32,7 @@ from workbench.theory import load_theory
 
 __all__ = ["VARIANTS", "VariantResult", "PaperRow", "offline_report", "paper_rows", "render_offline",
            "record_simulated", "write_offline_figures", "section", "sections", "check_sections", "offline_sections", "num",
-           "compare", "truth_name", "MARKER", "heads", "report_path", "RESULTS"]
+           "compare", "truth_name", "in_words", "MARKER", "heads", "report_path", "RESULTS"]
 
 #: Where the generated reports live (relative to the repository root).
 RESULTS = Path("docs/results")
@@ -291,6 +291,11 @@ _WORDS = {n: w for n, w in enumerate(("no", "one", "two", "three", "four", "five
                                       "ten", "eleven", "twelve"))}
 
 
+def in_words(count: int) -> str:
+    """A small count as the reports' prose writes it (``eleven``); larger ones as digits."""
+    return _WORDS.get(count, str(count))
+
+
 def _cell(summary: dict[str, Any], key: str = "f1") -> str:
     median, iqr = summary[key]
     return "–" if median is None else f"{median:.2f} ({iqr:.2f})"
@@ -366,7 +371,7 @@ def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: s
     columns = [(v.name, v.evaluation) for v in variants] + [(p.name, p.evaluation) for p in paper]
     unscored = sorted({h for _, e in columns for h in e.micro["not_scored"]})
     domain: Domain = payload.get("domain") or load_domain()
-    count = _WORDS.get(len(action_heads), str(len(action_heads)))
+    count = in_words(len(action_heads))
     lines = [
         "**Micro F1** (the headline) sums, per head, the true positives, false positives and false negatives over "
         "all contexts: ground actions feasible one step ahead under the theory against those under the ground truth "

@@ -63,3 +63,15 @@ def test_eval_csv_has_micro_columns(loose: Path, tmp_path: Path) -> None:
     header, *rows = target.read_text(encoding="utf-8").splitlines()
     assert header.endswith("micro_precision,micro_recall,micro_f1,tp,fp,fn")
     assert len(rows) == len(ACTION_HEADS) + len(FLUENT_HEADS)
+
+
+def test_eval_counts_the_domains_rows() -> None:
+    """The paper's protocol line counts the rows it averages: peg transfer's eleven, the blocks domain's
+    seven action heads (it has no published effect rows)."""
+    peg = runner.invoke(app, ["eval", str(load_domain().folder / "preconditions.lp"), "--contexts", "20"])
+    assert "paper protocol: mean F1 of the eleven medians:" in peg.stdout
+    blocks = load_domain("blocks")
+    result = runner.invoke(app, ["eval", str(blocks.folder / "preconditions.lp"), "--domain", "blocks",
+                                 "--contexts", "20"])
+    assert result.exit_code == 0, result.output
+    assert "paper protocol: mean F1 of the seven medians:" in result.stdout

@@ -74,6 +74,7 @@ def eval_command(
     from workbench.errors import BadInputError
     from workbench.evaluation import evaluate
     from workbench.io import write_text_atomic
+    from workbench.reporting import in_words
     from workbench.planning import ground_truth
     from workbench.theory import load_theory
 
@@ -108,7 +109,8 @@ def eval_command(
                       + ", ".join(micro["not_scored"]))
     console.print(_table("The paper's protocol as we read it (both sides empty = agreement)",
                          {**paper["per_head"], **paper["effects"]}, "row"))
-    console.print(f"paper protocol: mean F1 of the eleven medians: {paper['mean_f1']}")
+    count = in_words(len(paper["per_head"]) + len(paper["effects"]))  # peg transfer: the paper's eleven rows
+    console.print(f"paper protocol: mean F1 of the {count} medians: {paper['mean_f1']}")
     console.print(_table(f"Per-context scores, convention {both_empty}", result.per_head, "action"))
     console.print(f"mean F1 (of the per-head medians): {result.mean_f1}")
     console.print(_table("Effects (initiated and terminated merged)", result.effects, "fluent"))
