@@ -230,17 +230,18 @@ def record_simulated(out: str | Path, executions: int, noise: float = 0.5, seed:
                      progress: Callable[[str], None] | None = None, domain: Domain | None = None) -> dict[str, Any]:
     """Record ``executions`` noisy executions of each scenario's ground-truth plan in the simulator.
 
-    ``scenarios`` default to the recorded executions of the domain (``[recordings.fetch] executions``)."""
+    ``scenarios`` default to the recorded executions of the domain (``[recordings.fetch] executions``),
+    else its scenarios that are not held out (what the blocks domain's shipped recordings execute)."""
     from sim.dataset import Job, record_dataset
     from workbench.planning import plan
-    from workbench.scenarios import load_scenario
+    from workbench.scenarios import list_scenarios, load_scenario
 
     domain = domain or load_domain()
     if scenarios is None:
-        scenarios = tuple(domain.settings.get("recordings", {}).get("fetch", {}).get("executions", ()))
+        scenarios = tuple(domain.settings.get("recordings", {}).get("fetch", {}).get("executions", ())) \
+            or tuple(s.name for s in list_scenarios(domain))
     if not scenarios:
-        raise BadInputError(f"the {domain.name} domain names no recorded executions to simulate "
-                            "([recordings.fetch] executions of its domain.toml); use --sim-executions 0")
+        raise BadInputError(f"the {domain.name} domain has no scenario to simulate; use --sim-executions 0")
     jobs = []
     for name in scenarios:
         scenario = load_scenario(name, domain)

@@ -136,8 +136,9 @@ def test_the_reports_simulated_recordings_are_made_in_the_domains_scene(tmp_path
     from workbench.reporting import record_simulated
 
     domain = load_domain("blocks")
-    summary = record_simulated(tmp_path / "rec", 1, noise=0.0, scenarios=["tower"], domain=domain)
-    assert summary["traces"] == 1 and summary["scenarios"] == ["tower"]
+    # No published recordings: the scenarios that are not held out, as the shipped recordings.
+    summary = record_simulated(tmp_path / "rec", 1, noise=0.0, domain=domain)
+    assert summary["traces"] == 3 and summary["scenarios"] == ["tower", "reverse", "two_towers"]
     sidecar = json.loads((tmp_path / "rec" / "streams" / "tower_001.json").read_text(encoding="utf-8"))
     assert sidecar["arms"] == list(domain.agents) and sidecar["goal_reached"] is True
     labels = (tmp_path / "rec" / "traces" / "tower_001" / "labels.txt").read_text(encoding="utf-8").split()

@@ -33,9 +33,9 @@ def offline_report_command(
         "The Markdown report (figures go beside it); default docs/results/offline.md, for another domain "
         "docs/results/NAME-offline.md."))] = None,
     sim_executions: Annotated[Optional[int], typer.Option(
-        "--sim-executions", min=0, help="Also record this many noisy executions of each recorded scenario in the "
-        f"simulator and report Table 2 on them (0: no simulated section; default {SIM_EXECUTIONS} for a domain "
-        "with recorded executions, else 0).")] = None,
+        "--sim-executions", min=0, help="Also record this many noisy executions of each recorded scenario (a domain "
+        "without published recordings: each scenario not held out) in the simulator and report Table 2 on them "
+        f"(0: no simulated section; default {SIM_EXECUTIONS} for a domain with published recordings, else 0).")] = None,
     sim_noise: Annotated[float, typer.Option("--sim-noise", min=0.0, max=1.0,
                                              help="Teleoperation-like noise of the simulated executions.")] = 0.5,
     truth_contexts: Annotated[Optional[int], typer.Option(
