@@ -143,3 +143,11 @@ def test_the_reports_simulated_recordings_are_made_in_the_domains_scene(tmp_path
     assert sidecar["arms"] == list(domain.agents) and sidecar["goal_reached"] is True
     labels = (tmp_path / "rec" / "traces" / "tower_001" / "labels.txt").read_text(encoding="utf-8").split()
     assert labels == list(plan(load_scenario("tower", domain).state, domain=domain).actions)
+
+
+def test_wb_sim_run_domain_blocks_reaches_the_goal_as_predicted() -> None:
+    result = runner.invoke(app, ["sim", "run", "--domain", "blocks", "--scenario", "1", "--noise", "0.5", "--json"])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    assert payload["scenario"] == "tower" and payload["goal_reached"] is True
+    assert payload["states_matching_theory"] == "13/13" and payload["perception_agreement"] == 1.0
