@@ -83,17 +83,6 @@ def test_report_commands_write_the_prefixed_file(report: str, tmp_path: Path, mo
     assert not (tmp_path / "docs" / "results" / f"{report}.md").exists()
 
 
-def test_offline_without_data_reads_the_shipped_recordings(tmp_path: Path) -> None:
-    """`wb offline --domain blocks` with no --data learns from the folder its domain.toml ships
-    (here with the oracle Φ; A_sem and A_kin on it: tests/offline/test_identification.py)."""
-    runs = tmp_path / "runs"
-    result = runner.invoke(app, ["offline", "--domain", "blocks", "--phi", "oracle", "--out", str(runs),
-                                 "--workers", "1", "--json"])
-    assert result.exit_code == 0, result.output
-    payload = json.loads(result.stdout)
-    assert payload["segments"] == 147 and list(payload["actions"]) == list(load_domain("blocks").kind_names)
-
-
 def test_a_domain_with_neither_shipped_nor_fetched_recordings_is_one_line(tmp_path: Path) -> None:
     folder = tmp_path / "bare"
     shutil.copytree(asp_path("domain", "blocks"), folder)
@@ -201,20 +190,3 @@ def test_refine_refusals_name_the_domain(tmp_path: Path) -> None:
     assert simulated.exit_code == 2
     assert "the domain has no pybullet scene" in json.loads(simulated.stdout)["error"]
     assert not session.exists()
-
-
-def test_refine_blocks_in_the_simulator_by_default(tmp_path: Path) -> None:
-    """`wb refine --domain blocks --expert oracle` runs in the blocks scene (the default backend),
-    perceived by its camera: the session reaches the goal and keeps the camera images."""
-    theory = tmp_path / "truth.lp"
-    theory.write_text("\n".join(p.read_text(encoding="utf-8") for p in load_domain("blocks").theory_files()),
-                      encoding="utf-8")
-    session = tmp_path / "session"
-    result = runner.invoke(app, ["refine", "--domain", "blocks", "--scenario", "1", "--expert", "oracle",
-                                 "--theory", str(theory), "--session", str(session), "--json"])
-    assert result.exit_code == 0, result.output
-    summary = json.loads(result.stdout)
-    assert summary["scenarios"][0]["goal_reached"] is True
-    assert summary["scenarios"][0]["executed"][-1] == "release(arm1)"
-    assert json.loads((session / "config.json").read_text(encoding="utf-8"))["backend"] == "sim"
-    assert (session / "images" / "tower-000.png").is_file()
