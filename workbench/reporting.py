@@ -32,7 +32,7 @@ from workbench.theory import load_theory
 
 __all__ = ["VARIANTS", "VariantResult", "PaperRow", "offline_report", "paper_rows", "render_offline",
            "record_simulated", "write_offline_figures", "section", "sections", "check_sections", "offline_sections", "num",
-           "compare", "truth_name", "MARKER", "heads", "report_path", "RESULTS"]
+           "compare", "truth_name", "in_words", "MARKER", "heads", "report_path", "RESULTS"]
 
 #: Where the generated reports live (relative to the repository root).
 RESULTS = Path("docs/results")
@@ -230,24 +230,25 @@ def record_simulated(out: str | Path, executions: int, noise: float = 0.5, seed:
                      progress: Callable[[str], None] | None = None, domain: Domain | None = None) -> dict[str, Any]:
     """Record ``executions`` noisy executions of each scenario's ground-truth plan in the simulator.
 
-    ``scenarios`` default to the recorded executions of the domain (``[recordings.fetch] executions``)."""
+    ``scenarios`` default to the recorded executions of the domain (``[recordings.fetch] executions``),
+    else its scenarios that are not held out (what the blocks domain's shipped recordings execute)."""
     from sim.dataset import Job, record_dataset
     from workbench.planning import plan
-    from workbench.scenarios import load_scenario
+    from workbench.scenarios import list_scenarios, load_scenario
 
     domain = domain or load_domain()
     if scenarios is None:
-        scenarios = tuple(domain.settings.get("recordings", {}).get("fetch", {}).get("executions", ()))
+        scenarios = tuple(domain.settings.get("recordings", {}).get("fetch", {}).get("executions", ())) \
+            or tuple(s.name for s in list_scenarios(domain))
     if not scenarios:
-        raise BadInputError(f"the {domain.name} domain names no recorded executions to simulate "
-                            "([recordings.fetch] executions of its domain.toml); use --sim-executions 0")
+        raise BadInputError(f"the {domain.name} domain has no scenario to simulate; use --sim-executions 0")
     jobs = []
     for name in scenarios:
         scenario = load_scenario(name, domain)
         found = plan(scenario.state, domain=domain)
         jobs.append(Job(scenario.name, tuple(scenario.state), tuple(found.actions),
                         tuple(tuple(s) for s in found.states)))
-    manifest = record_dataset(jobs, executions, noise, seed, Path(out), progress=progress)
+    manifest = record_dataset(jobs, executions, noise, seed, Path(out), progress=progress, domain=domain)
     return {"out": portable_path(out), "executions": executions, "noise": noise, "seed": seed,
             "scenarios": list(scenarios), "traces": len(manifest["traces"]),
             "segments": sum(t["segments"] for t in manifest["traces"])}
@@ -261,14 +262,18 @@ def _pairs(payload: dict[str, Any]) -> list[tuple[VariantResult, PaperRow]]:
 
 
 def write_offline_figures(payload: dict[str, Any], out: Path, suffix: str = "") -> dict[str, str]:
-    """The per-head figure (micro F1, ours beside the paper's for each variant), next to ``out``.
+    """The per-head figure (micro F1, ours beside the paper's for each variant; for a domain without the
+    paper's published theories, ours alone per variant), next to ``out``.
 
     Returns the figure names as the Markdown links them (relative to the report)."""
     from workbench.figures import head_labels, per_head_figure
 
-    panels = [(v.name,
-               {"ours": _micro_scores(v.evaluation), "paper's published rules": _micro_scores(p.evaluation)})
-              for v, p in _pairs(payload)]
+    if payload["paper"]:
+        panels = [(v.name,
+                   {"ours": _micro_scores(v.evaluation), "paper's published rules": _micro_scores(p.evaluation)})
+                  for v, p in _pairs(payload)]
+    else:
+        panels = [(v.name, {"ours": _micro_scores(v.evaluation)}) for v in payload["variants"]]
     if not panels:
         return {}
     path = out.with_name(f"{out.stem}{suffix}-per-head.png")
@@ -285,6 +290,11 @@ def _micro_scores(evaluation: Evaluation) -> dict[str, float | None]:
 #: Small counts as words, as the report's prose writes them.
 _WORDS = {n: w for n, w in enumerate(("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
                                       "ten", "eleven", "twelve"))}
+
+
+def in_words(count: int) -> str:
+    """A small count as the reports' prose writes it (``eleven``); larger ones as digits."""
+    return _WORDS.get(count, str(count))
 
 
 def _cell(summary: dict[str, Any], key: str = "f1") -> str:
@@ -362,7 +372,7 @@ def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: s
     columns = [(v.name, v.evaluation) for v in variants] + [(p.name, p.evaluation) for p in paper]
     unscored = sorted({h for _, e in columns for h in e.micro["not_scored"]})
     domain: Domain = payload.get("domain") or load_domain()
-    count = _WORDS.get(len(action_heads), str(len(action_heads)))
+    count = in_words(len(action_heads))
     lines = [
         "**Micro F1** (the headline) sums, per head, the true positives, false positives and false negatives over "
         "all contexts: ground actions feasible one step ahead under the theory against those under the ground truth "
@@ -379,8 +389,8 @@ def _render_variants(payload: dict[str, Any], figures: dict[str, str], source: s
     ]
     lines += _summary_table(payload)
     if "per_head" in figures:
-        lines += ["", f"![Micro F1 per head: our learned theory beside the paper's published rules, per variant]"
-                      f"({figures['per_head']})"]
+        described = "our learned theory beside the paper's published rules" if paper else "our learned theory"
+        lines += ["", f"![Micro F1 per head: {described}, per variant]({figures['per_head']})"]
     lines += ["", "### Micro F1 per head", "", "| head | " + " | ".join(n for n, _ in columns) + " |",
               "|---|" + "---|" * len(columns)]
     for head in action_heads:

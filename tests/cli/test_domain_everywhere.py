@@ -83,10 +83,24 @@ def test_report_commands_write_the_prefixed_file(report: str, tmp_path: Path, mo
     assert not (tmp_path / "docs" / "results" / f"{report}.md").exists()
 
 
-def test_another_domain_has_no_default_recordings() -> None:
-    result = runner.invoke(app, ["offline", "--domain", "blocks", "--json"])
+def test_a_domain_with_neither_shipped_nor_fetched_recordings_is_one_line(tmp_path: Path) -> None:
+    folder = tmp_path / "bare"
+    shutil.copytree(asp_path("domain", "blocks"), folder)
+    description = folder / "domain.toml"
+    description.write_text(description.read_text(encoding="utf-8").replace(
+        'shipped = "recordings/traces"', ""), encoding="utf-8")
+    result = runner.invoke(app, ["offline", "--domain", str(folder)])
     assert result.exit_code == 2
-    assert "no default recordings of the blocks domain: pass --data DIR" in json.loads(result.stdout)["error"]
+    assert result.stderr.strip().splitlines() == [
+        "error: no default recordings of the blocks domain (no [recordings] shipped in its domain.toml, none "
+        "fetched): pass --data DIR (recordings of `wb sim record --domain blocks`)"]
+    description.write_text(description.read_text(encoding="utf-8").replace(
+        "[recordings]\n", '[recordings]\nshipped = "scenarios"\n'), encoding="utf-8")
+    empty = runner.invoke(app, ["offline", "--domain", str(folder)])
+    assert empty.exit_code == 2
+    assert empty.stderr.strip().splitlines() == [
+        f"error: {description}: [recordings] shipped names scenarios, which holds no recordings (fluents.txt "
+        "per trace folder)"]
 
 
 @pytest.fixture
@@ -157,17 +171,22 @@ def test_fetching_a_domain_without_published_recordings_is_bad_input(tmp_path: P
 
 
 def test_refine_refusals_name_the_domain(tmp_path: Path) -> None:
-    """Resuming takes the session's own domain; the simulator backend serves the default domain only,
-    refused before any session folder is made."""
+    """Resuming takes the session's own domain; the simulator backend refuses a domain without a
+    scene before any session folder is made."""
     resumed = runner.invoke(app, ["refine", "--resume", str(tmp_path), "--expert", "oracle", "--domain", "blocks",
                                   "--json"])
     assert resumed.exit_code == 2 and "--domain" in json.loads(resumed.stdout)["error"]
     theory = tmp_path / "truth.lp"
     theory.write_text("\n".join(p.read_text(encoding="utf-8") for p in load_domain("blocks").theory_files()),
                       encoding="utf-8")
+    sceneless = tmp_path / "sceneless"
+    shutil.copytree(asp_path("domain", "blocks"), sceneless)
+    description = sceneless / "domain.toml"
+    description.write_text(description.read_text(encoding="utf-8").replace('scene = "scene.py"', ""),
+                           encoding="utf-8")
     session = tmp_path / "session"
-    simulated = runner.invoke(app, ["refine", "--domain", "blocks", "--scenario", "1", "--expert", "oracle",
+    simulated = runner.invoke(app, ["refine", "--domain", str(sceneless), "--scenario", "1", "--expert", "oracle",
                                     "--backend", "sim", "--theory", str(theory), "--session", str(session), "--json"])
     assert simulated.exit_code == 2
-    assert "use --backend symbolic for the blocks domain" in json.loads(simulated.stdout)["error"]
+    assert "the domain has no pybullet scene" in json.loads(simulated.stdout)["error"]
     assert not session.exists()

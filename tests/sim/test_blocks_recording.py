@@ -130,3 +130,24 @@ def test_random_executions_are_recorded_in_their_domains_scene(tmp_path: Path) -
     sidecar = json.loads((tmp_path / "rec" / "streams" / "random001_001.json").read_text(encoding="utf-8"))
     assert sidecar["arms"] == list(domain.agents)
     assert len(load_dataset([tmp_path / "rec" / "traces"], domain)) == summary["segments"]
+
+
+def test_the_reports_simulated_recordings_are_made_in_the_domains_scene(tmp_path: Path) -> None:
+    from workbench.reporting import record_simulated
+
+    domain = load_domain("blocks")
+    # No published recordings: the scenarios that are not held out, as the shipped recordings.
+    summary = record_simulated(tmp_path / "rec", 1, noise=0.0, domain=domain)
+    assert summary["traces"] == 3 and summary["scenarios"] == ["tower", "reverse", "two_towers"]
+    sidecar = json.loads((tmp_path / "rec" / "streams" / "tower_001.json").read_text(encoding="utf-8"))
+    assert sidecar["arms"] == list(domain.agents) and sidecar["goal_reached"] is True
+    labels = (tmp_path / "rec" / "traces" / "tower_001" / "labels.txt").read_text(encoding="utf-8").split()
+    assert labels == list(plan(load_scenario("tower", domain).state, domain=domain).actions)
+
+
+def test_wb_sim_run_domain_blocks_reaches_the_goal_as_predicted() -> None:
+    result = runner.invoke(app, ["sim", "run", "--domain", "blocks", "--scenario", "1", "--noise", "0.5", "--json"])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    assert payload["scenario"] == "tower" and payload["goal_reached"] is True
+    assert payload["states_matching_theory"] == "13/13" and payload["perception_agreement"] == 1.0
