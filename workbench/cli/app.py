@@ -75,4 +75,24 @@ _register()
 
 
 def main() -> None:
-    app()
+    """The ``wb`` entry point. With ``--json`` a usage error (an unknown option, a missing or extra
+    argument) is a JSON error object too, as every other error is, so a script can read it."""
+    import sys
+
+    if "--json" not in sys.argv[1:]:
+        app()
+        return
+    from typer._click.exceptions import UsageError  # typer vendors click
+
+    from workbench.cli.common import emit_json
+
+    try:
+        code = app(standalone_mode=False)
+    except UsageError as error:
+        emit_json({"error": error.format_message(), "exit_code": 2})
+        sys.stderr.write(f"error: {error.format_message()}\n")
+        sys.exit(2)
+    except typer.Abort:
+        sys.stderr.write("aborted\n")
+        sys.exit(1)
+    sys.exit(code if isinstance(code, int) else 0)

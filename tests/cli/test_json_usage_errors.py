@@ -1,0 +1,44 @@
+"""With ``--json`` a usage error (unknown option, missing argument) is a JSON error object on
+stdout with exit code 2, as every other error is; without ``--json`` Click's usage text stays."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from workbench.cli.app import main
+
+
+def run(argv: list[str], monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
+    monkeypatch.setattr("sys.argv", ["wb", *argv])
+    with pytest.raises(SystemExit) as exit_info:
+        main()
+    captured = capsys.readouterr()
+    code = exit_info.value.code
+    return (code if isinstance(code, int) else 0), captured.out, captured.err
+
+
+def test_unknown_option_is_a_json_error(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(["plan", "--bogus", "--json"], monkeypatch, capsys)
+    assert code == 2
+    assert json.loads(out) == {"error": "No such option: --bogus", "exit_code": 2}
+    assert err.strip() == "error: No such option: --bogus"
+
+
+def test_missing_argument_is_a_json_error(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(["eval", "--json"], monkeypatch, capsys)
+    assert code == 2
+    assert json.loads(out)["error"] == "Missing argument 'theory'."
+
+
+def test_no_result_keeps_exit_code_one(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(["plan", "-s", "1", "--max-steps", "1", "--json"], monkeypatch, capsys)
+    assert code == 1
+    assert json.loads(out)["exit_code"] == 1
+
+
+def test_without_json_the_usage_text_stays(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(["plan", "--bogus"], monkeypatch, capsys)
+    assert code == 2
+    assert out == "" and "No such option: --bogus" in err
