@@ -23,6 +23,7 @@ def test_report_on_the_example_recording(repo_root: Path, tmp_path: Path) -> Non
     assert result.exit_code == 0, result.output
     summary = json.loads(result.stdout)
     assert [v["name"] for v in summary["variants"]] == ["A_sem", "A_kin", "baseline (A_sem, no exclusions)", "oracle",
+                                                       "A_sem, clusters named by the labels",
                                                        "ground-truth labels (12 random training contexts)"]
     assert [p["name"] for p in summary["paper"]] == ["paper's A_sem (published rules)", "paper's A_kin (published rules)",
                                                      "paper's baseline (published rules)"]
@@ -43,7 +44,7 @@ def test_report_on_the_example_recording(repo_root: Path, tmp_path: Path) -> Non
     assert figure.parent == out.parent and figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert f"]({figure.name})" in text
     assert not list(out.parent.glob(".*.tmp"))
-    assert len(list((tmp_path / "runs").glob("*/theory-*.lp"))) == 5  # one new versioned theory per variant
+    assert len(list((tmp_path / "runs").glob("*/theory-*.lp"))) == 6  # one new versioned theory per variant
     assert len(list((tmp_path / "runs").glob("*-truth/theory-*.lp"))) == 1
     assert sections(text) == ["recordings"]
     assert re.search(r"^\d\. \*\*What the bias can express\.\*\*", text, re.MULTILINE)

@@ -46,8 +46,9 @@ def offline_report_command(
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Table 2: learn with A_sem, A_kin, the baseline and the oracle, evaluate them and the paper's
-    published theories with both metrics, write Markdown and PNG figures."""
+    """Table 2: learn with A_sem, A_kin, the baseline and the oracle (and A_sem with its clusters named
+    by the labels), evaluate them and the paper's published theories with both metrics, write Markdown
+    and PNG figures."""
     from rich.console import Console
 
     from workbench.data.locate import default_data_dirs
