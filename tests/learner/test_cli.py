@@ -147,3 +147,23 @@ def test_bench_learner_json(app: typer.Typer, tmp_path: Path) -> None:
     assert code == 0
     row = json.loads(out)["tasks"][0]
     assert row["task"] == "tiny" and row["status"] == "optimal" and row["total_s"] >= 0 and row["peak_mib"] >= 0
+
+
+def test_bench_learner_planner_semantics_learns_a_constraint(app: typer.Typer, tmp_path: Path) -> None:
+    # h(b) must not hold where q(b): ILASP's semantics cannot block one grounding; the planner's can.
+    (tmp_path / "block.las").write_text(
+        "#modeh(h(var(t))).\n#modeb(p(var(t))).\n#modeb(1, q(var(t)), (positive)).\n"
+        "#pos(e1, {h(a)}, {h(b)}, {p(a). p(b). q(b).}).\n")
+    rows = {}
+    for semantics in ("ilasp", "planner"):
+        code, out, _ = _run(app, "bench", "learner", "--data", str(tmp_path), "--repeat", "1", "--json",
+                            "--semantics", semantics, "--max-rule-length", "3")
+        assert code == 0
+        payload = json.loads(out)
+        assert payload["semantics"] == semantics
+        rows[semantics] = payload["tasks"][0]
+    assert rows["ilasp"]["status"] == "unsatisfiable"  # no "not q": no precondition separates a from b
+    assert rows["planner"]["status"] == "optimal" and rows["planner"]["space"] > 0
+    assert rows["planner"]["cost"] == 4  # h(V1) :- p(V1).  :- h(V1), q(V1).
+    code, _, err = _run(app, "bench", "learner", "--data", str(tmp_path), "--semantics", "other")
+    assert code == 2 and "unknown --semantics 'other'" in err

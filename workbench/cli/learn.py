@@ -150,19 +150,29 @@ def default_reference_dir() -> Path | None:
     return folder if folder.is_dir() else None
 
 
-def _measure(path: Path) -> dict[str, float]:
+#: ``--semantics``: ILASP's (``learn``) or the planner's (``learn_feasibility``: preconditions and
+#: constraints together, what ``wb offline`` learns with the builtin engine).
+SEMANTICS = ("ilasp", "planner")
+
+
+def _measure(path: Path, semantics: str = "ilasp", max_rule_length: int | None = None) -> dict[str, float]:
     from workbench.learner import learn, read_task
+    from workbench.learner.feasibility import learn_feasibility
     from workbench.learner.syntax import clear_caches
+    from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH
 
     clear_caches()
     started, cpu = time.perf_counter(), time.process_time()
     task = read_task(path)
     parsed = time.perf_counter()
-    result = learn(task)
+    length = max_rule_length or DEFAULT_MAX_RULE_LENGTH
+    result = (learn_feasibility(task, max_rule_length=length) if semantics == "planner"
+              else learn(task, max_rule_length=length))
     total = time.perf_counter() - started
     return {"parse": parsed - started, "coverage": result.timings.get("coverage", 0.0),
             "search": result.timings.get("search", 0.0), "total": total, "cpu": time.process_time() - cpu,
-            "status": 0.0 if result.status == "optimal" else 1.0, "cost": float(result.cost)}
+            "status": 0.0 if result.status == "optimal" else 1.0, "cost": float(result.cost),
+            "space": float(result.space_size)}
 
 
 def bench_learner_command(
@@ -177,10 +187,19 @@ def bench_learner_command(
                                                         "beside ours when on PATH.")] = None,
     time_limit: Annotated[float, typer.Option("--time-limit", min=0.0,
                                               help="Seconds per task and engine in --corpus mode.")] = 300.0,
+    semantics: Annotated[str, typer.Option("--semantics", metavar="ilasp|planner",
+                                           help="ILASP's semantics (learn) or the planner's: preconditions and "
+                                                "constraints together, as wb offline learns.")] = "ilasp",
+    max_rule_length: Annotated[Optional[int], typer.Option("--max-rule-length", min=2,
+                                                           help="Literals per rule (default: the learner's).")]
+    = None,
 ) -> None:
-    """Seconds (parse / coverage / search / total, best of N; CPU time too) and peak memory per task."""
+    """Seconds (parse / coverage / search / total, best of N; CPU time too), the hypothesis space's
+    size and peak memory per task."""
     import tracemalloc
 
+    if semantics not in SEMANTICS:
+        raise BadInputError(f"unknown --semantics {semantics!r} (choose one of {', '.join(SEMANTICS)})")
     if corpus is not None:
         _bench_corpus(corpus, repeat, time_limit, json_output)
         return
@@ -192,25 +211,26 @@ def bench_learner_command(
         raise BadInputError(f"no .las files in {folder}")
     rows: list[dict[str, Any]] = []
     for path in tasks:
-        runs = [_measure(path) for _ in range(repeat)]
+        runs = [_measure(path, semantics, max_rule_length) for _ in range(repeat)]
         best = min(runs, key=lambda r: r["total"])
         tracemalloc.start()
-        _measure(path)
+        _measure(path, semantics, max_rule_length)
         _, peak = tracemalloc.get_traced_memory()
         tracemalloc.stop()
         rows.append({"task": path.stem, "status": "optimal" if best["status"] == 0.0 else "unsatisfiable",
-                     "cost": int(best["cost"]), "parse_s": round(best["parse"], 4),
+                     "cost": int(best["cost"]), "space": int(best["space"]), "parse_s": round(best["parse"], 4),
                      "coverage_s": round(best["coverage"], 4), "search_s": round(best["search"], 4),
                      "total_s": round(best["total"], 4), "cpu_s": round(min(r["cpu"] for r in runs), 4),
                      "peak_mib": round(peak / 2**20, 1)})
     if json_output:
-        emit_json({"repeat": repeat, "data": str(folder), "tasks": rows})
+        emit_json({"repeat": repeat, "data": str(folder), "semantics": semantics, "tasks": rows})
         return
     from rich.table import Table
 
-    columns = {"task": "task", "status": "status", "cost": "cost", "parse_s": "parse", "coverage_s": "coverage",
+    columns = {"task": "task", "status": "status", "cost": "cost", "space": "space", "parse_s": "parse",
+               "coverage_s": "coverage",
                "search_s": "search", "total_s": "total", "cpu_s": "cpu", "peak_mib": "MiB"}
-    table = Table(title=f"wb bench learner: best of {repeat}; seconds (cpu = process time), "
+    table = Table(title=f"wb bench learner ({semantics} semantics): best of {repeat}; seconds (cpu = process time), "
                         "peak MiB of Python allocations (tracemalloc)")
     for key, title in columns.items():
         table.add_column(title, justify="left" if key in ("task", "status") else "right", no_wrap=True)
