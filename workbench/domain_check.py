@@ -37,9 +37,7 @@ __all__ = [
     "Problem",
     "DomainReport",
     "check_domain",
-    "load_folder",
     "legal_state_problem",
-    "generate_states",
     "segment_groundings",
     "new_domain",
     "REQUIRED_FILES",
@@ -88,12 +86,6 @@ class DomainReport:
     def as_dict(self) -> dict[str, object]:
         return {"domain": self.name, "folder": str(self.folder), "ok": self.ok, "checked": self.checked,
                 "problems": [p.as_dict() for p in self.problems]}
-
-
-def load_folder(folder: Path, name: str | None = None) -> Domain:
-    """The signature-only domain of ``folder`` (:func:`workbench.domain.read_signature`); its
-    bias folder and legal-state files are the :class:`Domain`'s paths."""
-    return read_signature(folder, name)
 
 
 # --- located problems ---------------------------------------------------------------------------
@@ -460,16 +452,9 @@ def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector, plannin
 # --- the legal-state generator ------------------------------------------------------------------------
 
 
-def generate_states(domain: Domain, count: int, seed: int = 0,
-                    extra: Sequence[Path] = ()) -> list[tuple[str, ...]]:
-    """``count`` draws from the domain's legal-state generator, of either purpose
-    (:func:`workbench.evaluation.random_contexts` with ``purpose=None``)."""
-    return random_contexts(count, seed, domain, purpose=None, extra=extra)
-
-
 def _check_generator(domain: Domain, out: _Collector) -> int:
     valid_state, initial_state = domain.valid_state_file, domain.initial_state_file
-    states = out.guard(valid_state, lambda: generate_states(domain, GENERATED_STATES))
+    states = out.guard(valid_state, lambda: random_contexts(GENERATED_STATES, 0, domain, purpose=None))
     if states is None:  # no answer set (a located problem already) or a broken program
         return 0
     for state in states:
@@ -485,7 +470,7 @@ def _check_generator(domain: Domain, out: _Collector) -> int:
         out.add(valid_state, 1, f"the generator yields one state only in {len(states)} random draws")
     if initial_state.is_file():
         try:
-            generate_states(domain, 1, extra=[initial_state])
+            random_contexts(1, 0, domain, purpose=None, extra=[initial_state])
         except NoResultError:
             out.add(initial_state, 1, "no legal state satisfies the initial-state restriction")
         except WorkbenchError as error:
@@ -671,7 +656,7 @@ def check_domain(name_or_dir: str | Path) -> DomainReport:
     if not (folder / "signature.lp").is_file():
         report.problems = out.problems
         return report
-    domain = out.guard(folder / "signature.lp", lambda: load_folder(folder, report.name))
+    domain = out.guard(folder / "signature.lp", lambda: read_signature(folder, report.name))
     if domain is None or out.problems:
         report.problems = out.problems  # nothing else can be read reliably
         return report

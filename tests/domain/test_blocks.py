@@ -15,8 +15,8 @@ import pytest
 
 from tests.asp import solve
 from workbench.domain import Domain, load_domain
-from workbench.domain_check import generate_states, legal_state_problem, segment_groundings
-from workbench.evaluation import batch_changes, batch_feasible
+from workbench.domain_check import legal_state_problem, segment_groundings
+from workbench.evaluation import batch_changes, batch_feasible, random_contexts
 from workbench.planning import Plan, effects_of, feasible_actions, goal_holds, ground_truth, plan, successor
 from workbench.states import read_state
 
@@ -165,14 +165,14 @@ def test_three_heldout_and_three_named_scenarios() -> None:
 
 
 def test_the_generator_yields_distinct_legal_states() -> None:
-    states = generate_states(blocks(), 10, seed=1)
+    states = random_contexts(10, 1, blocks(), purpose=None)
     assert len(states) == 10 and len(set(states)) >= 5
     for state in states:
         assert legal_answer_sets(state) == [sorted(state)]
 
 
 def test_generated_initial_states_start_a_task_the_planner_finishes() -> None:
-    states = generate_states(blocks(), 3, seed=2, extra=[FOLDER / "initial_state.lp"])
+    states = random_contexts(3, 2, blocks(), purpose=None, extra=[FOLDER / "initial_state.lp"])
     assert len(states) == 3
     for state in states:
         assert not any(f.startswith(("closed_gripper(", "at(")) for f in state)

@@ -41,6 +41,7 @@ from sim.execution import MotionExecutor
 from sim.interface import ActionRecord, Kinematics, LabelPoint
 from sim.motion import Trajectory, plan_jaw, plan_move
 from sim.perception import classify
+from sim.world import World
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 
@@ -125,7 +126,7 @@ def _orientation(roll: float) -> np.ndarray:
     return np.array(p.getQuaternionFromEuler([0.0, 0.0, roll]))
 
 
-class BlocksScene:
+class BlocksScene(World):
     """A headless pybullet world with the table, the cubes of a state and the gripper; close() it."""
 
     agents: tuple[str, ...] = (ARM,)
@@ -133,7 +134,7 @@ class BlocksScene:
     camera: Camera = CAMERA
 
     def __init__(self, physics_hz: int = 240) -> None:
-        self.client = p.connect(p.DIRECT)
+        self.connect()
         self.physics_hz = physics_hz
         self.time = 0.0
         self.roll = 0.0
@@ -321,16 +322,6 @@ class BlocksScene:
         points[ARM] = (self.arm.tip.copy(), "agent")
         return points
 
-    def close(self) -> None:
-        if self.client >= 0 and p.isConnected(self.client):
-            p.disconnect(self.client)
-        self.client = -1
-
-    def __enter__(self) -> "BlocksScene":
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
 
 class BlocksExecutor(MotionExecutor):

@@ -18,6 +18,7 @@ from sim.atoms import parse_atom
 from sim.camera import Camera, Frame
 from sim.interface import Kinematics, LabelPoint
 from sim.meshes import cylinder_mesh, torus_mesh
+from sim.world import World
 from workbench.errors import BadInputError
 
 from .actions import Executor
@@ -77,7 +78,7 @@ def _check_fluent(name: str, args: tuple[str, ...]) -> None:
         raise BadInputError(f"not a fluent of the peg-transfer scene: {name}({','.join(args)})")
 
 
-class Scene:
+class Scene(World):
     """A headless pybullet world holding one peg-transfer board; close() it (or use ``with``).
 
     It is the domain's :class:`sim.interface.DomainScene`: the rings are its objects, the arms its agents."""
@@ -87,7 +88,7 @@ class Scene:
     camera: Camera = CAMERA
 
     def __init__(self, physics_hz: int = 240) -> None:
-        self.client = p.connect(p.DIRECT)
+        self.connect()
         self.physics_hz = physics_hz
         self._percept: tuple[Frame, Percept] | None = None
         c = self.client
@@ -284,13 +285,3 @@ class Scene:
     def labels(self) -> dict[str, LabelPoint]:
         return label_points({arm: tool.tip.copy() for arm, tool in self.tools.items()})
 
-    def close(self) -> None:
-        if self.client >= 0 and p.isConnected(self.client):
-            p.disconnect(self.client)
-        self.client = -1
-
-    def __enter__(self) -> "Scene":
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
