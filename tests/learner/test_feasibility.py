@@ -138,3 +138,25 @@ def test_a_constraint_removes_one_grounding_and_keeps_the_others() -> None:
     result = learn_feasibility(LearningTask("", examples, Modes(), space), max_rule_length=5)
     assert (result.status, sorted(result.hypothesis), result.cost) == \
         ("optimal", [":- h(X), q(X).", "h(X) :- p(X)."], 4)
+
+
+@settings(max_examples=40, deadline=None)
+@given(tasks(), st.integers(0, 5), st.data())
+def test_the_incremental_learner_gives_learn_feasibilitys_answer(task: LearningTask, split: int,
+                                                                  data: st.DataObject) -> None:
+    """FeasibilityLearner(base).learn(extra), call after call on a growing extra, is learn_feasibility
+    on base + extra (the base's contexts are solved once; relearning in wb refine rests on this)."""
+    from dataclasses import replace
+
+    from workbench.learner.feasibility import FeasibilityLearner
+
+    base, extra = task.examples[:split], task.examples[split:]
+    learner = FeasibilityLearner(replace(task, examples=base), max_rule_length=5)
+    cut = data.draw(st.integers(0, len(extra)))
+    for appended in (extra[:cut], extra):
+        if not base + appended:
+            continue
+        expected = learn_feasibility(replace(task, examples=base + appended), max_rule_length=5)
+        got = learner.learn(appended)
+        assert (got.status, got.hypothesis, got.cost, got.uncovered) == (
+            expected.status, expected.hypothesis, expected.cost, expected.uncovered)

@@ -1,10 +1,11 @@
-"""relearn_label's per-session incremental learners, and definitions in the edited knowledge."""
+"""relearn_label's per-session incremental learners (the planner's semantics), and the edited knowledge."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from workbench.learner import Example, IncrementalLearner, learn
+from workbench.learner import Example
+from workbench.learner.feasibility import FeasibilityLearner, learn_feasibility
 from workbench.refinement.examples import alternative_example, forbidden_example
 from workbench.refinement.relearning import Knowledge, Learners, precondition_task, relearn_label
 
@@ -45,6 +46,9 @@ def test_definitions_are_kept_apart_written_first_and_carried(tmp_path: Path) ->
     assert Knowledge.from_dict(knowledge.as_dict()) == knowledge
     old_record = {k: v for k, v in knowledge.as_dict().items() if k != "definitions"}
     assert Knowledge.from_dict(old_record).definitions == []
+    # A learned constraint naming one label's action is that label's rule (relearned with it).
+    assert knowledge.preconditions["move_peg"] == [":- move(A,peg,P), occupied(P)."]
+    assert knowledge.constraints == []
     # Without definitions the text has no such section (as before definitions existed).
     knowledge.definitions = []
     assert "% definitions" not in knowledge.text(["header"])
@@ -65,7 +69,7 @@ def test_relearn_label_reuses_one_learner_per_label_and_task(tmp_path: Path) -> 
         online.extend(batch)
         task, result = relearn_label("move_ring", tmp_path, online, learners)
         assert task == precondition_task("move_ring", tmp_path, online)
-        expected = learn(task)
+        expected = learn_feasibility(task)
         assert (result.status, result.hypothesis, result.cost, result.uncovered) == (
             expected.status, expected.hypothesis, expected.cost, expected.uncovered)
         assert result.seconds > 0
@@ -73,9 +77,12 @@ def test_relearn_label_reuses_one_learner_per_label_and_task(tmp_path: Path) -> 
         assert (fresh.hypothesis, fresh.cost) == (result.hypothesis, result.cost)
         hypotheses.append(result.hypothesis)
     assert hypotheses[0] == ["move(V1,ring,V2) :- reachable(V1,ring,V2), not closed_gripper(V1), not at(V1,center)."]
-    assert hypotheses[2] == []  # on4 forbids a move every rule of this space allows
+    # on4 forbids a move that on3's context allows: a constraint removes that grounding alone (under
+    # ILASP's semantics no hypothesis of this space covers both, and the answer was empty)
+    assert hypotheses[2] == ["move(V1,ring,V2) :- reachable(V1,ring,V2).",
+                             ":- move(V1,ring,V2), reachable(V1,ring,V2), not placed(ring,V2,peg,V2)."]
     assert list(learners) == [f"move_ring:{tmp_path / 'move_ring.las'}"]
-    assert isinstance(learners[f"move_ring:{tmp_path / 'move_ring.las'}"], IncrementalLearner)
+    assert isinstance(learners[f"move_ring:{tmp_path / 'move_ring.las'}"], FeasibilityLearner)
 
 
 def test_relearning_uses_the_runs_own_rule_length(tmp_path) -> None:

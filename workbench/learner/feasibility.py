@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import clingo
 
@@ -36,11 +36,11 @@ from workbench.learner.coverage import (
     PreparedSpace, _Atoms, _core_rows, _filter, learned_predicates, parse_space, prepare_space)
 from workbench.learner.instances import Instance, UnsupportedTaskError, compute_instances, matches
 from workbench.learner.syntax import Rule, Term, render_literal, render_term
-from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, LearningResult, LearningTask
+from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, Example, LearningResult, LearningTask
 from workbench.resources import asp_path
 from workbench.solving import Solver
 
-__all__ = ["Candidate", "FeasibilityOutcome", "candidates", "hits_of", "prune_hits", "learn_feasibility",
+__all__ = ["Candidate", "FeasibilityLearner", "FeasibilityOutcome", "candidates", "hits_of", "prune_hits", "learn_feasibility",
            "render_candidate", "PRECONDITION", "CONSTRAINT"]
 
 PRECONDITION = "pre"
@@ -322,29 +322,23 @@ def render_candidate(rule: Rule, kind: str) -> str:
     return f":- {head}, {body}." if body else f":- {head}."
 
 
-def learn_feasibility(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH, constraint_length: int | None = None,
-                      time_limit: float | None = None) -> LearningResult:
-    """An optimal set of preconditions and constraints for ``task`` under the planner's semantics.
+@dataclass
+class _Language:
+    """What a task's learning needs besides its examples: the space, parsed and prepared, and its
+    candidates (computed once per task; :class:`FeasibilityLearner` keeps it across calls)."""
 
-    The space is the task's explicit space or its modes' (rules of at most ``max_rule_length``
-    literals); constraints are the space's rules of at most ``constraint_length`` literals (default
-    ``max_rule_length``) read as ``:- h, b.``. Examples, penalties and ``#max_penalty`` mean what
-    they mean for :func:`workbench.learner.learn`.
-    """
-    started = time.perf_counter()
-    deadline = None if time_limit is None else started + time_limit
+    task: LearningTask  # with its explicit space
+    rules: list[Rule]
+    learned: set[tuple[str, int]]
+    space: PreparedSpace
+    listed: list[Candidate]
+    where: Position | None
 
-    def check() -> None:
-        if deadline is not None and time.perf_counter() > deadline:
-            raise NoResultError(f"no result within the time limit of {time_limit} s")
 
+def _language(task: LearningTask, max_rule_length: int, constraint_length: int | None) -> _Language:
     where = Position(task.source) if task.source else None
-    if not task.examples:
-        raise BadInputError("the task has no examples (#pos/#neg)", where)
     constraint_length = max_rule_length if constraint_length is None else constraint_length
     if not task.space:
-        from dataclasses import replace
-
         from workbench.learner.space import space_rules
 
         task = replace(task, space=tuple(space_rules(task, max(max_rule_length, constraint_length))))
@@ -354,21 +348,35 @@ def learn_feasibility(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_
     if any(r.kind != "normal" for r in rules):
         raise UnsupportedTaskError("under the planner's semantics every space rule must have one head atom "
                                    "(a constraint is the rule's body with its head as an action)", where)
-    timings: dict[str, float] = {}
     learned = learned_predicates(rules)
-    instances = compute_instances(task, learned, check)
+    space = prepare_space(task, rules, learned)
+    listed = candidates([r.length for r in task.space], max_rule_length, constraint_length)
+    return _Language(task, rules, learned, space, listed, where)
+
+
+def _instances(language: _Language, examples: Sequence[Example], offset: int,
+               check: Callable[[], None] | None) -> list[Instance]:
+    """The instances of ``examples`` (numbered from ``offset``), refusing a context that derives a head."""
+    task = replace(language.task, examples=tuple(examples))
+    instances = compute_instances(task, language.learned, check)
     for instance in instances:
-        if any((a[1], len(a[2])) in learned for a in instance.atoms if a[0] == "f"):
+        if any((a[1], len(a[2])) in language.learned for a in instance.atoms if a[0] == "f"):
             raise UnsupportedTaskError("the background or a context derives an atom of the learned head: "
                                        "the planner's semantics needs the actions to come from the hypothesis",
-                                       where)
-    space = prepare_space(task, rules, learned)
+                                       language.where)
+    return [replace(i, example=i.example + offset) for i in instances] if offset else instances
+
+
+def _learn(language: _Language, examples: Sequence[Example], instances: list[Instance], started: float,
+           check: Callable[[], None] | None) -> LearningResult:
+    """The exact search over ``language`` for ``examples`` (whose instances are given)."""
+    task = replace(language.task, examples=tuple(examples))
+    timings: dict[str, float] = {}
     pairs = _Pairs(instances)
-    hits = hits_of(space, instances, pairs, check)
+    hits = hits_of(language.space, instances, pairs, check)
     timings["coverage"] = time.perf_counter() - started
     t1 = time.perf_counter()
-    lengths = [r.length for r in task.space]
-    listed = candidates(lengths, max_rule_length, constraint_length)
+    listed = language.listed
     derivable = 0
     for candidate in listed:
         if candidate.kind == PRECONDITION:
@@ -410,10 +418,71 @@ def learn_feasibility(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_
     chosen = [listed[c] for c in outcome.chosen]
     # Preconditions first, then constraints, each in space order (as a theory lists them).
     chosen.sort(key=lambda c: (c.kind != PRECONDITION, c.rule))
-    hypothesis = [render_candidate(rules[c.rule], c.kind) for c in chosen]
+    hypothesis = [render_candidate(language.rules[c.rule], c.kind) for c in chosen]
     length = sum(c.length for c in chosen)
     uncovered = [e.id for i, e in enumerate(task.examples) if i not in outcome.covered]
     penalty = sum(e.penalty or 0 for i, e in enumerate(task.examples) if i not in outcome.covered)
     return LearningResult("optimal", hypothesis, length, penalty, length + penalty, uncovered, len(listed),
                           seconds, timings, rule_lengths=[c.length for c in chosen],
                           penalties={e.id: e.penalty or 0 for e in task.examples if e.id in uncovered})
+
+
+def _deadline_check(time_limit: float | None, started: float) -> Callable[[], None]:
+    deadline = None if time_limit is None else started + time_limit
+
+    def check() -> None:
+        if deadline is not None and time.perf_counter() > deadline:
+            raise NoResultError(f"no result within the time limit of {time_limit} s")
+
+    return check
+
+
+def learn_feasibility(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH, constraint_length: int | None = None,
+                      time_limit: float | None = None) -> LearningResult:
+    """An optimal set of preconditions and constraints for ``task`` under the planner's semantics.
+
+    The space is the task's explicit space or its modes' (rules of at most ``max_rule_length``
+    literals); constraints are the space's rules of at most ``constraint_length`` literals (default
+    ``max_rule_length``) read as ``:- h, b.``. Examples, penalties and ``#max_penalty`` mean what
+    they mean for :func:`workbench.learner.learn`.
+    """
+    started = time.perf_counter()
+    check = _deadline_check(time_limit, started)
+    if not task.examples:
+        raise BadInputError("the task has no examples (#pos/#neg)", Position(task.source) if task.source else None)
+    language = _language(task, max_rule_length, constraint_length)
+    instances = _instances(language, task.examples, 0, check)
+    return _learn(language, task.examples, instances, started, check)
+
+
+class FeasibilityLearner:
+    """:func:`learn_feasibility` again and again on one task with examples appended (online refinement).
+
+    The space, its preparation and the base examples' instances (B ∪ C solved per context) do not
+    depend on the appended examples, so they are computed once; each call solves the contexts of the
+    appended examples it has not seen before and runs the exact search on base + appended. The result
+    is :func:`learn_feasibility`'s on the combined task (only ``seconds`` and ``timings`` differ): the
+    hits and the search see the same instances in the same order.
+    """
+
+    def __init__(self, task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH,
+                 constraint_length: int | None = None) -> None:
+        self.language = _language(task, max_rule_length, constraint_length)
+        self.task = task
+        self.base = tuple(task.examples)
+        self.base_instances = _instances(self.language, self.base, 0, None)
+        self._seen: dict[Example, list[Instance]] = {}
+
+    def learn(self, extra: Sequence[Example] = ()) -> LearningResult:
+        started = time.perf_counter()
+        examples = self.base + tuple(extra)
+        if not examples:
+            raise BadInputError("the task has no examples (#pos/#neg)", self.language.where)
+        instances = list(self.base_instances)
+        for number, example in enumerate(extra):
+            local = self._seen.get(example)
+            if local is None:
+                local = self._seen[example] = _instances(self.language, [example], 0, None)
+            offset = len(self.base) + number
+            instances.extend(replace(i, example=offset) for i in local)
+        return _learn(self.language, examples, instances, started, None)

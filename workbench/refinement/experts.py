@@ -1,8 +1,10 @@
-"""Experts who approve or forbid each proposed action and name an alternative.
+"""Experts who approve or forbid each proposed action, name an alternative, and (with state
+feedback, ``wb refine --feedback state``) say which actions are allowed in a state.
 
 * :class:`OracleExpert` answers from the ground truth: it approves an action when the ground truth
   allows it AND the goal stays reachable (a ground-truth plan exists from the successor); its
-  alternative is the first action of a ground-truth plan from the current state. Reproducible.
+  alternative is the first action of a ground-truth plan from the current state; the actions it
+  allows in a state are the ground truth's feasible ones. Reproducible.
 * :class:`HumanExpert` asks a person at the terminal (Rich panels; see ``terminal.py``).
 * :class:`ScriptedExpert` answers from a list (a test double at the terminal's edge).
 * :class:`LoggedExpert` puts the session log between the loop and an expert: every live answer is
@@ -46,6 +48,10 @@ class Expert(Protocol):
     def alternative(self, state: Sequence[str], forbidden: set[str], reason: str) -> str:
         """The action to execute instead (``reason``: ``forbidden`` or ``no_plan``)."""
 
+    def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:
+        """Every action allowed in ``state`` (sorted); ``believed`` are those the current theory allows,
+        shown so that the expert only strikes the wrong ones and adds the missing ones."""
+
 
 class OracleExpert:
     """Answers from the ground-truth theory (shortest-plan reachability of the goal)."""
@@ -87,17 +93,21 @@ class OracleExpert:
             raise NoResultError("the oracle knows no action that keeps the goal reachable here")
         return first
 
+    def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:
+        return sorted(feasible_actions(state, self.truth))
+
 
 class ScriptedExpert:
-    """Answers from a script: ``"approve"``, ``"forbid"`` or, for an alternative, the action."""
+    """Answers from a script: ``"approve"``, ``"forbid"``, for an alternative the action, and for the
+    allowed actions a list of them (or ``"agree"``: those the theory allows)."""
 
     name = "scripted"
 
-    def __init__(self, answers: Iterable[str], fallback: Expert | None = None) -> None:
-        self.answers = list(answers)
+    def __init__(self, answers: Iterable[str | Sequence[str]], fallback: Expert | None = None) -> None:
+        self.answers: list[Any] = list(answers)
         self.fallback = fallback
 
-    def _next(self) -> str | None:
+    def _next(self) -> Any:
         return self.answers.pop(0) if self.answers else None
 
     def review(self, state: Sequence[str], action: str, rules: Sequence[str]) -> bool:
@@ -117,6 +127,18 @@ class ScriptedExpert:
                 raise BadInputError("the script has no answer left")
             return self.fallback.alternative(state, forbidden, reason)
         return answer
+
+    def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:
+        answer: object = self._next()
+        if answer is None:
+            if self.fallback is None:
+                raise BadInputError("the script has no answer left")
+            return self.fallback.allowed(state, believed)
+        if answer == "agree":
+            return sorted(believed)
+        if not isinstance(answer, (list, tuple)) or not all(isinstance(a, str) for a in answer):
+            raise BadInputError(f"expected a list of actions or agree in the script, got {answer!r}")
+        return sorted(answer)
 
 
 class ReplayDivergedError(WorkbenchError):
@@ -145,8 +167,9 @@ class LoggedExpert:
             raise ReplayDivergedError(f"the resumed session asked {question} of {action or 'an action'} "
                                       f"where the log has {entry.get('question')} of {entry.get('action')}",
                                       self.source)
-        expected = bool if question == "review" else str
-        if not isinstance(entry.get("answer"), expected):
+        expected = {"review": bool, "allowed": list}.get(question, str)
+        answer = entry.get("answer")
+        if not isinstance(answer, expected) or (expected is list and not all(isinstance(a, str) for a in answer)):
             raise ReplayDivergedError(f"a logged {question} answer is not a {expected.__name__}: "
                                       f"{json.dumps(entry.get('answer'))[:40]}", self.source)
         self.replayed += 1
@@ -167,5 +190,14 @@ class LoggedExpert:
             return str(entry["answer"])
         answer = self.live.alternative(state, forbidden, reason)
         self.append({"type": "answer", "question": "alternative", "state": sorted(state), "reason": reason,
+                     "answer": answer, "expert": self.name, **self.context})
+        return answer
+
+    def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:
+        entry = self._replay("allowed", state, None)
+        if entry is not None:
+            return sorted(entry["answer"])
+        answer = sorted(self.live.allowed(state, believed))
+        self.append({"type": "answer", "question": "allowed", "state": sorted(state), "believed": sorted(believed),
                      "answer": answer, "expert": self.name, **self.context})
         return answer

@@ -13,8 +13,10 @@ __all__ = ["rules_allowing"]
 
 
 def rules_allowing(rules: Sequence[str], state: Sequence[str], action: str,
-                   domain: Domain | None = None) -> list[str]:
-    """The precondition rules (one-state text) whose body holds in ``state`` for ``action``."""
+                   domain: Domain | None = None, definitions: Sequence[str] = ()) -> list[str]:
+    """The precondition rules (one-state text) whose body holds in ``state`` for ``action``; the
+    theory's ``definitions`` (concepts such as ``occupied(P)``) are there for the bodies to use.
+    Constraints derive nothing, so they never show here."""
     domain = domain or load_domain()
     target = clingo.parse_term(action)
     facts = state_program(state, predicate=None)
@@ -22,7 +24,7 @@ def rules_allowing(rules: Sequence[str], state: Sequence[str], action: str,
     for rule in rules:
         solver = Solver(["1"])
         solver.load(domain.signature_file)
-        solver.add(facts + "\n" + rule, origin="<rule>")
+        solver.add("\n".join([facts, *definitions, rule]), origin="<rule>")
         solver.ground()
         derived: list[bool] = []
         solver.solve(on_model=lambda model: derived.append(model.contains(target)))

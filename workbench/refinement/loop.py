@@ -266,7 +266,7 @@ class RefinementLoop:
                 if self.forbidden.forbids(state, proposed):
                     raise SafetyError(f"the planner proposed {proposed}, forbidden in this context")
                 allowing = rules_allowing(self.knowledge.preconditions.get(label_of(proposed, self.domain), []), state,
-                                          proposed, self.domain)
+                                          proposed, self.domain, self.knowledge.definitions)
                 self.observe({"event": "plan", "scenario": scenario.name, "step": len(outcome.actions),
                               "state": list(state), "remaining": list(proposal.actions[step:]),
                               "rules": allowing})

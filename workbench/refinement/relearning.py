@@ -1,12 +1,14 @@
 """Relearning after a forbidden action: the two labels' preconditions and the changed effects.
 
-Preconditions: the label's task is its OFFLINE task (``<kind>.las`` in the starting theory's run
-folder; without one, the domain's bias ``bias/<kind>.las``) plus every online example of
-that label so far; the built-in learner's optimal hypothesis replaces the label's rules. The
-offline task is the same at every call of a session, so each (label, task file) gets one
-:class:`~workbench.learner.IncrementalLearner` (the task read, its space generated and its coverage
-computed once): a call evaluates only the online examples it has not seen yet, and the result is
-exactly ``learn()``'s on the whole task.
+Preconditions and constraints: the label's task is its OFFLINE task (``<kind>.las`` in the starting
+theory's run folder; without one, the domain's bias ``bias/<kind>.las``) plus every online example
+of that label so far, learned as ``wb offline`` learns it, under the planner's semantics
+(:func:`~workbench.learner.feasibility.learn_feasibility`); the optimal hypothesis (the label's
+preconditions and constraints) replaces the label's rules. The offline task is the same at every
+call of a session, so each (label, task file) gets one
+:class:`~workbench.learner.feasibility.FeasibilityLearner` (the task read, its space generated and
+its contexts solved once): a call solves only the online examples it has not seen yet, and the
+result is exactly ``learn_feasibility``'s on the whole task.
 
 Effects: effect examples are positive and have no exclusions, so the shortest rule covering them
 (``terminated(at(V1,ring,V2)) :- at(V1,ring,V2).``) would fire after every action; running the
@@ -25,8 +27,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+from clingo import ast
+
 from workbench.errors import BadInputError, Position
-from workbench.learner import Example, IncrementalLearner, LearningResult, LearningTask, learn, read_task
+from workbench.learner import Example, LearningResult, LearningTask, read_task
+from workbench.learner.feasibility import FeasibilityLearner, learn_feasibility
 from workbench.pipeline.cdpi import bias_path, read_bias
 from workbench.domain import Domain, load_domain
 from workbench.pipeline.effects import fluent_signature, lift
@@ -35,7 +40,7 @@ from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
 from workbench.rules import with_commas
 from workbench.textio import read_text
-from workbench.theory import DEFINITION, load_theory
+from workbench.theory import DEFINITION, TheoryRule, load_theory
 
 __all__ = ["Knowledge", "Learners", "precondition_task", "relearn_label", "update_effects",
            "MAX_RULE_LENGTH", "run_rule_length"]
@@ -83,7 +88,11 @@ class Knowledge:
                 knowledge.preconditions.setdefault(label_of(text.split(" :- ", 1)[0].rstrip("."), domain),
                                                    []).append(text)
             elif rule.role == "constraint":
-                knowledge.constraints.append(text)
+                label = _constraint_label(rule, domain)
+                if label is None:
+                    knowledge.constraints.append(text)
+                else:  # a label's learned constraint (``:- action, body.``) is relearned with it
+                    knowledge.preconditions.setdefault(label, []).append(text)
             elif rule.role == DEFINITION:
                 knowledge.definitions.append(text)
             else:
@@ -114,8 +123,22 @@ class Knowledge:
                    list(payload.get("effects", [])), list(payload.get("definitions", [])))  # type: ignore[call-overload]
 
 
+def _constraint_label(rule: TheoryRule, domain: Domain) -> str | None:
+    """The one label whose action a constraint's body names positively (None: none or several)."""
+    labels = set()
+    for literal in rule.statement.body:
+        atom = getattr(literal, "atom", None)
+        if getattr(literal, "sign", None) != ast.Sign.NoSign or getattr(atom, "ast_type", None) != ast.ASTType.SymbolicAtom:
+            continue
+        try:
+            labels.add(domain.kind_of(str(atom.symbol)))
+        except BadInputError:
+            continue
+    return labels.pop() if len(labels) == 1 else None
+
+
 #: One incremental learner per (label, offline task file), kept for a session (see :func:`relearn_label`).
-Learners = dict[str, IncrementalLearner]
+Learners = dict[str, FeasibilityLearner]
 
 
 def _task_source(kind: str, offline_run: Path | None, domain: Domain) -> Path:
@@ -145,10 +168,10 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
     """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
 
     The offline task (read once), its hypothesis space (generated once, with the run's own rule-length
-    bound, :func:`run_rule_length`) and its coverage do not
-    depend on the online examples, so ``learners`` keeps one :class:`IncrementalLearner` per label
-    and task file for the session; each call then evaluates only the online examples it has not
-    seen, with the same result as ``learn()`` on the whole task. Without ``learners`` the whole task
+    bound, :func:`run_rule_length`) and its contexts' answer sets do not depend on the online
+    examples, so ``learners`` keeps one :class:`FeasibilityLearner` per label and task file for the
+    session; each call then solves only the online examples it has not seen, with the same result
+    as ``learn_feasibility()`` on the whole task. Without ``learners`` the whole task
     is learned from scratch. The returned task is the one without the space (as ILASP would read it).
     """
     started = time.perf_counter()
@@ -156,12 +179,12 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
     source = _task_source(kind, offline_run, domain)
     if learners is None:
         task = precondition_task(kind, offline_run, online, domain)
-        result = learn(task, max_rule_length=run_rule_length(offline_run))
+        result = learn_feasibility(task, max_rule_length=run_rule_length(offline_run))
     else:
         key = f"{kind}:{source}"
         learner = learners.get(key)
         if learner is None:
-            learner = learners[key] = IncrementalLearner(_base_task(kind, source, domain),
+            learner = learners[key] = FeasibilityLearner(_base_task(kind, source, domain),
                                                          max_rule_length=run_rule_length(offline_run))
         base = learner.task
         task = replace(base, examples=tuple(base.examples) + tuple(online), source=str(source))
