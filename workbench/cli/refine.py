@@ -31,6 +31,12 @@ def refine_command(
     resume: Annotated[Optional[Path], typer.Option("--resume", file_okay=False,
                                                    help="Continue an interrupted session folder.")] = None,
     max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
+    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state", help=(
+        "What the expert answers: approve or forbid each proposed action (action, the paper's protocol), or also "
+        "which actions are allowed in every visited state (state).")) ] = "action",
+    queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
+        "With --feedback state: per scenario, also ask which actions are allowed in this many random legal states "
+        "the robot has not visited.")) ] = 0,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
 ) -> None:
@@ -54,9 +60,10 @@ def refine_command(
         raise BadInputError("--expert human needs a terminal on stdin (use --expert oracle in scripts)")
     try:
         if resume is not None:
-            if names or theory is not None or session is not None or domain_name is not None:
-                raise BadInputError("--resume continues a session as configured: no --scenario, --theory, --session "
-                                    "or --domain")
+            if names or theory is not None or session is not None or domain_name is not None or feedback != "action" \
+                    or queries:
+                raise BadInputError("--resume continues a session as configured: no --scenario, --theory, --session, "
+                                    "--feedback, --queries or --domain")
             if human:  # no spinner over the questions: progress lines only
                 result = resume_session(resume, expert, progress=lambda m: console.print(f"[dim]{m}[/dim]"))
             else:
@@ -67,11 +74,13 @@ def refine_command(
                 raise BadInputError("name a scenario: --scenario 2, or --scenarios 1 2 3")
             if human:
                 result = start_session(names, "human", backend, theory, session, Path.cwd(), max_actions,
-                                       progress=lambda m: console.print(f"[dim]{m}[/dim]"), domain=domain)
+                                       progress=lambda m: console.print(f"[dim]{m}[/dim]"), domain=domain,
+                                       feedback=feedback, queries=queries)
             else:
                 with console.status("refining") as status:
                     result = start_session(names, expert or "oracle", backend, theory, session, Path.cwd(), max_actions,
-                                           progress=lambda m: status.update(m), domain=domain)
+                                           progress=lambda m: status.update(m), domain=domain, feedback=feedback,
+                                           queries=queries)
     except ExpertQuit as stop:
         where = os.path.relpath(stop.session) if stop.session is not None else "the session folder"
         sys.stderr.write(f"paused: nothing unanswered was logged; continue with: wb refine --resume {where}\n")

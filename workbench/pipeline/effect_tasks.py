@@ -37,8 +37,8 @@ from workbench.learner.task import Modes
 from workbench.pipeline.cdpi import bias_folder, context_program, penalty_of, read_bias
 from workbench.pipeline.tuples import ActionContextTuple
 
-__all__ = ["EFFECTS_FILE", "EFFECT_THRESHOLD", "EffectTask", "effect_heads", "effect_tasks", "fluent_rule",
-           "learn_effects", "with_action"]
+__all__ = ["EFFECTS_FILE", "EFFECT_THRESHOLD", "EffectTask", "effect_base", "effect_heads", "effect_tasks",
+           "fluent_rule", "learn_effects", "transition_example", "with_action"]
 
 EFFECTS_FILE = "effects.las"
 #: A (kind, fluent head) pair is learned when at least this ρ-weighted share of the kind's
@@ -97,6 +97,34 @@ def _action_mode(kind: str, bias_dir: str | Path | None, domain: Domain) -> Mode
     return ModeDecl("modeb", head.atom, 1, True, head.position)
 
 
+def effect_base(kind: str, head: ModeDecl, bias_dir: str | Path | None = None, domain: Domain | None = None,
+                extra_bodies: Sequence[ModeDecl] | None = None) -> LearningTask:
+    """The effect task of (``kind``, ``head``) without examples: the kind's bias with the flat head,
+    the effect bias's extra body declarations and the kind's action as a body literal."""
+    domain = domain or load_domain()
+    if extra_bodies is None:
+        extra_bodies = effect_heads(bias_dir, domain)[1]
+    base = read_bias(kind, bias_dir, domain)
+    modes = Modes((head,), base.modes.bodies + tuple(extra_bodies) + (_action_mode(kind, bias_dir, domain),),
+                  base.modes.constants, max(base.modes.maxv or 0, 4), base.modes.max_penalty)
+    return replace(base, modes=modes, examples=(), source=None)
+
+
+def transition_example(example_id: str, head: ModeDecl, fluents: Sequence[clingo.Symbol], start: set[clingo.Symbol],
+                       end: set[clingo.Symbol], context: str, penalty: int | None) -> Example:
+    """One transition as an example of the effect head ``head`` (see the module docstring)."""
+    direction, name = _split_head(head)
+    shaped = [f for f in fluents if f.name == name and _head_matches(head, _flat(direction, f))]
+    if direction == "initiated":
+        changed = [f for f in shaped if f in end and f not in start]
+        unchanged = [f for f in shaped if f not in end]  # removed ones too: initiating wins
+    else:
+        changed = [f for f in shaped if f in start and f not in end]
+        unchanged = [f for f in shaped if f in start and f in end]
+    return Example(example_id, "pos", penalty, tuple(str(_flat(direction, f)) for f in changed),
+                   tuple(str(_flat(direction, f)) for f in unchanged), context)
+
+
 def effect_tasks(tuples: Sequence[ActionContextTuple], kinds: Sequence[str], bias_dir: str | Path | None = None,
                  domain: Domain | None = None, threshold: float = EFFECT_THRESHOLD) -> list[EffectTask]:
     """The effect tasks the transitions in ``tuples`` support (see the module docstring)."""
@@ -111,35 +139,23 @@ def effect_tasks(tuples: Sequence[ActionContextTuple], kinds: Sequence[str], bia
         mine = [t for t in transitions if t.kind == kind]
         if not mine:
             continue
-        base = read_bias(kind, bias_dir, domain)
-        action_mode = _action_mode(kind, bias_dir, domain)
         for head in heads:
             direction, name = _split_head(head)
-            shaped = [f for f in fluents if f.name == name and _head_matches(head, _flat(direction, f))]
             examples: list[Example] = []
             weight = 0.0
             support = 0
             for t in mine:
                 start, end = parsed[t.index]
-                if direction == "initiated":
-                    changed = [f for f in shaped if f in end and f not in start]
-                    unchanged = [f for f in shaped if f not in end]  # removed ones too: initiating wins
-                else:
-                    changed = [f for f in shaped if f in start and f not in end]
-                    unchanged = [f for f in shaped if f in start and f in end]
-                if changed:
+                context = context_program(t.context) + f" {t.ground[0]}."
+                example = transition_example(f"ex{t.index}", head, fluents, start, end, context, penalty_of(t.rho))
+                if example.inclusions:
                     weight += t.rho
                     support += 1
-                context = context_program(t.context) + f" {t.ground[0]}."
-                examples.append(Example(f"ex{t.index}", "pos", penalty_of(t.rho),
-                                        tuple(str(_flat(direction, f)) for f in changed),
-                                        tuple(str(_flat(direction, f)) for f in unchanged), context))
+                examples.append(example)
             share = weight / len(mine)
             if not support or share < threshold:
                 continue
-            modes = Modes((head,), base.modes.bodies + tuple(extra_bodies) + (action_mode,), base.modes.constants,
-                          max(base.modes.maxv or 0, 4), base.modes.max_penalty)
-            task = replace(base, modes=modes, examples=tuple(examples), source=None)
+            task = replace(effect_base(kind, head, bias_dir, domain, extra_bodies), examples=tuple(examples))
             out.append(EffectTask(kind, direction, name, head, task, share, support))
     return out
 

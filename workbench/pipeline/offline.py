@@ -30,7 +30,7 @@ from workbench.pipeline.theory import (Provenance, TaskReport, background_defini
                                        utc_timestamp)
 from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
 
-__all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "claim_run_dir", "DEFAULT_OUT",
+__all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "write_effect_tasks", "EFFECT_TASKS", "claim_run_dir", "DEFAULT_OUT",
            "OTHERS", "NAMINGS"]
 
 #: Where runs go when no ``--out`` is given (relative to the working directory).
@@ -200,6 +200,22 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
                            naming=(prepared.naming, prepared.naming_agreement))
 
 
+#: The run folder's effect tasks (one per learned (kind, effect head); relearning starts from them).
+EFFECT_TASKS = "effects"
+
+
+def write_effect_tasks(run_dir: Path, tasks: Sequence[EffectTask]) -> list[Path]:
+    """``effects/<kind>-<head>-<n>.las`` per effect task (its ``#modeh`` names the effect head)."""
+    folder = run_dir / EFFECT_TASKS
+    folder.mkdir(exist_ok=True)
+    paths = []
+    for number, effect in enumerate(tasks, start=1):
+        path = folder / f"{effect.kind}-{effect.direction}_{effect.fluent}-{number}.las"
+        path.write_text(write_task(effect.task), encoding="utf-8")
+        paths.append(path)
+    return paths
+
+
 def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequence[ActionContextTuple],
                     provenance: Provenance, started: float, engine: str = "builtin", workers: int = 2,
                     max_rule_length: int = RULE_LENGTH, on_task: Callable[[str, LearningResult], None] | None = None,
@@ -242,7 +258,9 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
         reports.append(TaskReport(kind, learned.status, learned.cost, learned.length, learned.penalty,
                                   learned.seconds, len(task.examples), str(task_paths[kind]),
                                   tuple(learned.hypothesis)))
-    effects = learn_effects(effect_tasks(kept, domain.kind_names, domain=domain), max_rule_length, domain=domain)
+    learnable_effects = effect_tasks(kept, domain.kind_names, domain=domain)
+    write_effect_tasks(run_dir, learnable_effects)
+    effects = learn_effects(learnable_effects, max_rule_length, domain=domain)
     notes = [(rule, f"{e.kind}, share {e.share:.2f} of its transitions, {e.support} example"
                     f"{'' if e.support == 1 else 's'}, cost {r.cost}")
              for e, r, rules in effects for rule in rules]

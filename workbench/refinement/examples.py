@@ -9,6 +9,13 @@ when several instances are feasible, and a mandatory one would then make the who
 unsatisfiable. Negative examples are mandatory: the empty hypothesis covers every ``#neg``, so they
 can never make a task unsatisfiable — and safety never rests on them anyway (see ``safety.py``).
 
+With state feedback (``wb refine --feedback state``) the expert says which actions are allowed in
+a visited state: that answer labels every ground action there, so per label it is one complete
+example ``#pos(id, allowed ∩ H(l), H(l) \\ allowed, C_t)`` (as the truth-labelled experiment's), with
+:data:`STATE_PENALTY`: far above any offline task's total (ρ·100 per example), so relearning never
+trades an expert's answer for offline evidence unless the language cannot state it (a mandatory
+example would then make the task unsatisfiable and stop learning that label).
+
 Effect examples: for every fluent f that changed between C_t and C_{t+1},
 ``#pos(id, {initiated(f)}, {}, C_t ∪ {a*})`` (or ``terminated(f)``). Unlike the paper's
 C_t \\ {f} ∪ {a*}, f is KEPT in the context of a terminating example: the ground truth terminates
@@ -24,12 +31,14 @@ from workbench.domain import Domain, load_domain, state_program
 from workbench.errors import BadInputError
 from workbench.learner import Example
 
-__all__ = ["ONLINE_PENALTY", "label_of", "context_text",
+__all__ = ["ONLINE_PENALTY", "STATE_PENALTY", "state_examples", "label_of", "context_text",
            "approved_example", "forbidden_example", "alternative_example", "effect_examples",
            "EffectExample", "changes"]
 
 #: Penalty of a positive online example: the top of the offline scale (ρ = 1 → 100).
 ONLINE_PENALTY = 100
+#: Penalty of a complete example from the expert's allowed actions in a state (see the module text).
+STATE_PENALTY = 1_000_000
 
 
 def label_of(action: str, domain: Domain | None = None) -> str:
@@ -57,6 +66,22 @@ def forbidden_example(example_id: str, state: Sequence[str], action: str) -> Exa
 
 
 alternative_example = approved_example
+
+
+def state_examples(example_id: str, state: Sequence[str], allowed: Iterable[str],
+                   domain: Domain | None = None) -> dict[str, Example]:
+    """Per label, the complete example of the expert's ``allowed`` actions in ``state``."""
+    domain = domain or load_domain()
+    allowed = set(allowed)
+    for action in allowed:
+        label_of(action, domain)  # an answer naming no action of the domain is refused
+    context = context_text(state)
+    out = {}
+    for kind in domain.kind_names:
+        groundings = domain.groundings(kind)
+        out[kind] = Example(f"{example_id}_{kind}", "pos", STATE_PENALTY, tuple(a for a in groundings if a in allowed),
+                            tuple(a for a in groundings if a not in allowed), context)
+    return out
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,13 @@ updated, the theory written as a new version, and the loop replans; it also repl
 perceived C_{t+1} differs from the plan's prediction. With no plan under the current theory the
 expert names the action (a ``#pos``, counted as ``expert_choices``).
 
+With state feedback (``feedback = "state"``) the expert also says, in every state the loop acts in,
+which actions are allowed there (shown the ones the theory allows). That answer labels every ground
+action of the state (``state_examples``), so it replaces the examples of the reviews: a review still
+decides what is executed (a forbidden action is never run, and the expert names another), but it
+adds no example, and relearning happens when the answer differs from the theory, for the labels
+where it differs (the effects of the transitions seen since the last relearning are updated then).
+
 Determinism makes resuming exact: given the same answers the loop produces the same examples, so a
 resumed session replays the logged answers (``LoggedExpert``) and the logged relearning outcomes.
 """
@@ -27,19 +34,23 @@ from typing import Any
 from workbench.domain import Domain
 from workbench.errors import NoResultError, WorkbenchError
 from workbench.learner import Example, write_task
-from workbench.planning import goal_holds, plan
+from workbench.evaluation import random_contexts
+from workbench.planning import effects_of, feasible_actions, goal_holds, plan
 from workbench.refinement.backends import Backend
 from workbench.refinement.examples import (EffectExample, alternative_example, approved_example,
-                                           effect_examples, forbidden_example, label_of)
+                                           effect_examples, forbidden_example, label_of, state_examples)
 from workbench.refinement.experts import Expert, ExpertQuit, LoggedExpert
 from workbench.refinement.explain import rules_allowing
 from workbench.pipeline.theory import background_definitions
-from workbench.refinement.relearning import Knowledge, Learners, relearn_label, update_effects
+from workbench.refinement.effect_relearning import (EffectSlot, relearn_effect, slot_of_rule, transition_examples,
+                                                    uncovered_slots)
+from workbench.refinement.relearning import Knowledge, Learners, relearn_label, run_rule_length, update_effects
 from workbench.refinement.safety import ForbiddenPairs
 from workbench.refinement.session import Session, session_domain
 from workbench.rules import with_commas
 from workbench.scenarios import load_scenario
 from workbench.states import check_state
+from workbench.theory import load_theory
 from workbench.textio import read_text
 
 __all__ = ["ScenarioOutcome", "SessionResult", "RefinementLoop", "SafetyError", "Observer"]
@@ -49,6 +60,8 @@ __all__ = ["ScenarioOutcome", "SessionResult", "RefinementLoop", "SafetyError", 
 Observer = Callable[[dict[str, Any]], None]
 
 
+#: The seed of the questions about unvisited states (the training stream: never an evaluation context).
+QUERY_SEED = 2
 #: How often the expert is asked for an alternative before the session stops.
 ALTERNATIVE_ATTEMPTS = 5
 
@@ -117,6 +130,11 @@ class RefinementLoop:
         self.effect_rules_added = 0
         self.counter = 0
         self.learners: Learners = {}  # one incremental learner per label and task file
+        self.state_feedback = config.feedback == "state"
+        self.reviewed: dict[frozenset[str], list[str]] = {}  # the expert's allowed actions per state
+        self.unlearned_effects: list[EffectExample] = []  # transitions since the last relearning
+        self.transitions: dict[EffectSlot, list[Example]] = {}  # state feedback: per effect slot
+        self.query_states: list[tuple[str, ...]] | None = None
 
     # -- bookkeeping ----------------------------------------------------------------------------
     def _next_id(self, prefix: str) -> str:
@@ -142,7 +160,8 @@ class RefinementLoop:
         self.forbidden_file = path
 
     # -- relearning -----------------------------------------------------------------------------
-    def _relearn(self, scenario: str, kinds: Sequence[str], changed: Sequence[EffectExample], why: str) -> None:
+    def _relearn(self, scenario: str, kinds: Sequence[str], changed: Sequence[EffectExample], why: str,
+                 slots: Sequence[EffectSlot] = ()) -> None:
         index = self.relearns
         self.relearns += 1
         if index < len(self.logged_relearns):
@@ -168,13 +187,25 @@ class RefinementLoop:
             calls.append({"kind": kind, "status": result.status, "seconds": result.seconds, "cost": result.cost,
                           "hypothesis": result.hypothesis, "task": str(task_path.relative_to(self.session.folder))})
             self.relearn_seconds.append(result.seconds)
+        for slot in slots:
+            self.progress(f"{scenario}: relearning the effect {slot[1]} of {slot[0]}")
+            effect, rules = relearn_effect(slot, self.offline_run, self.transitions.get(slot, []), self.learners,
+                                           run_rule_length(self.offline_run), self.domain)
+            if effect.status == "optimal":
+                self.knowledge.effects = [r for r in self.knowledge.effects
+                                          if slot_of_rule(r, self.domain) != slot] + [with_commas(r) for r in rules]
+            calls.append({"kind": f"{slot[0]} effect {slot[1]}", "status": effect.status, "seconds": effect.seconds,
+                          "cost": effect.cost, "hypothesis": rules})
+            self.relearn_seconds.append(effect.seconds)
         header = [f"Refined task knowledge (wb refine), version after relearning call {index + 1}",
                   f"session: {self.session.folder}", f"starting theory: {self.session.config.theory}",
                   f"relearned: {', '.join(kinds)} after {why} in {scenario}"]
-        with tempfile.TemporaryDirectory(prefix="wb-refine-") as scratch:
-            staged = Path(scratch) / "staged.lp"
-            staged.write_text(self.knowledge.text(header, self.domain), encoding="utf-8")
-            added = update_effects(self.knowledge, staged, self.effects, changed, self.domain)
+        added: list[str] = []
+        if not self.state_feedback:  # with state feedback the effects are relearned per slot instead
+            with tempfile.TemporaryDirectory(prefix="wb-refine-") as scratch:
+                staged = Path(scratch) / "staged.lp"
+                staged.write_text(self.knowledge.text(header, self.domain), encoding="utf-8")
+                added = update_effects(self.knowledge, staged, self.effects, changed, self.domain)
         self.effect_rules_added += len(added)
         self.theory = self.session.new_file("theory", ".lp", self.knowledge.text(
             header + [f"effect rules added: {len(added)}"], self.domain))
@@ -199,6 +230,26 @@ class RefinementLoop:
         if not path.exists():  # a resumed session re-renders the same deterministic scene
             _write_new_bytes(path, image)
         return str(path.relative_to(self.session.folder))
+
+    def _review_state(self, scenario: str, state: tuple[str, ...], outcome: "ScenarioOutcome") -> bool:
+        """State feedback: the expert's allowed actions here; relearn the labels the theory got
+        wrong. True when the theory changed (the plan must be made again)."""
+        key = frozenset(state)
+        if not self.state_feedback or key in self.reviewed:
+            return False
+        believed = feasible_actions(state, [self.theory], self.domain)
+        allowed = self.reviewed[key] = self.expert.allowed(state, believed)
+        outcome.answers += 1
+        examples = state_examples(self._next_id("st"), state, allowed, self.domain)
+        for kind, example in examples.items():
+            self._example(scenario, example, kind)
+        wrong = [kind for kind in self.domain.kind_names
+                 if set(examples[kind].inclusions) != {a for a in believed if label_of(a, self.domain) == kind}]
+        if not wrong:
+            return False
+        changed, self.unlearned_effects = self.unlearned_effects, []
+        self._relearn(scenario, wrong, changed, "the expert's allowed actions")
+        return True
 
     def _executed(self, scenario: str, step: int, action: str, after: tuple[str, ...]) -> None:
         self.session.append_once({"type": "executed", "scenario": scenario,
@@ -230,7 +281,52 @@ class RefinementLoop:
         for effect in examples:
             self._example(scenario, effect.example, f"effect:{effect.direction}")
         self.effects.extend(examples)
+        self.unlearned_effects.extend(examples)
         return examples
+
+    def _learn_transition(self, scenario: str, state: tuple[str, ...], action: str, after: tuple[str, ...]) -> bool:
+        """State feedback: the transition as an example of every effect slot of the action's kind;
+        relearn the slots the theory does not reproduce. True when the theory changed."""
+        if not self.state_feedback:
+            return False
+        examples = transition_examples(self._next_id("tr"), state, action, after, self.domain)
+        for slot, example in examples.items():
+            self.session.record_example(scenario, f"effect:{slot[0]}:{slot[1]}", example)
+            self.transitions.setdefault(slot, []).append(example)
+        predicted = effects_of(state, action, load_theory([self.theory], self.domain))
+        wrong = uncovered_slots(examples, predicted)
+        if not wrong:
+            return False
+        self._relearn(scenario, [], [], "an effect the theory did not predict", wrong)
+        return True
+
+    def _queries(self, scenario: str) -> list[tuple[int, tuple[str, ...]]]:
+        """The scenario's share of the session's questions about unvisited states (numbered)."""
+        count = self.session.config.queries
+        if not count:
+            return []
+        if self.query_states is None:
+            self.query_states = [tuple(s) for s in random_contexts(
+                count * len(self.session.config.scenarios), QUERY_SEED, self.domain, purpose="training")]
+        index = list(self.session.config.scenarios).index(scenario) if scenario in self.session.config.scenarios else 0
+        return [(index * count + k, self.query_states[index * count + k]) for k in range(count)]
+
+    def _probe(self, scenario: str, state: tuple[str, ...]) -> None:
+        """Set the world up in a queried state and execute each action the expert allowed there, one
+        at a time from that state: the observed transitions teach the effects there."""
+        for action in sorted(self.reviewed.get(frozenset(state), [])):
+            start = tuple(sorted(self.backend.reset(state)))
+            if not self.backend.can_execute(start, action):
+                continue
+            after = self._execute(start, action)
+            self._effects(scenario, start, action, after)
+            self._learn_transition(scenario, start, action, after)
+
+    def _review_example(self, scenario: str, example: Example, action: str) -> None:
+        """A review's or an alternative's example: recorded with action feedback only (with state
+        feedback the expert's allowed actions label this state completely)."""
+        if not self.state_feedback:
+            self._example(scenario, example, label_of(action, self.domain))
 
     def run_scenario(self, name: str) -> ScenarioOutcome:
         scenario = load_scenario(name, self.domain)
@@ -244,6 +340,7 @@ class RefinementLoop:
             self.expert.context = {"scenario": scenario.name, "step": len(outcome.actions)}
             self.progress(f"{scenario.name}: planning from step {len(outcome.actions)}")
             check_state(state, f"the state perceived at step {len(outcome.actions)} of {scenario.name}", self.domain)
+            self._review_state(scenario.name, state, outcome)
             try:
                 proposal = plan(state, self._theory_files(), domain=self.domain)
             except NoResultError:
@@ -252,17 +349,22 @@ class RefinementLoop:
                 action = self._alternative(state, "no_plan")
                 outcome.expert_choices += 1
                 outcome.answers += 1
-                self._example(scenario.name, alternative_example(self._next_id("on"), state, action, self.domain),
-                              label_of(action, self.domain))
+                self._review_example(scenario.name, alternative_example(self._next_id("on"), state, action,
+                                                                        self.domain), action)
                 after = self._execute(state, action)
                 outcome.actions.append(action)
                 self._executed(scenario.name, len(outcome.actions), action, after)
                 changed = self._effects(scenario.name, state, action, after)
-                self._relearn(scenario.name, [label_of(action, self.domain)], changed, "no plan")
+                self._learn_transition(scenario.name, state, action, after)
+                if not self.state_feedback:
+                    self._relearn(scenario.name, [label_of(action, self.domain)], changed, "no plan")
                 state = after
                 continue
             for step, proposed in enumerate(proposal.actions):
                 self.expert.context = {"scenario": scenario.name, "step": len(outcome.actions)}
+                if step > 0 and self._review_state(scenario.name, state, outcome):
+                    outcome.replans += 1
+                    break
                 if self.forbidden.forbids(state, proposed):
                     raise SafetyError(f"the planner proposed {proposed}, forbidden in this context")
                 allowing = rules_allowing(self.knowledge.preconditions.get(label_of(proposed, self.domain), []), state,
@@ -273,23 +375,30 @@ class RefinementLoop:
                 approved = self.expert.review(state, proposed, allowing)
                 outcome.answers += 1
                 if approved:
-                    self._example(scenario.name, approved_example(self._next_id("on"), state, proposed, self.domain),
-                                  label_of(proposed, self.domain))
+                    self._review_example(scenario.name, approved_example(self._next_id("on"), state, proposed,
+                                                                         self.domain), proposed)
                     executed = proposed
                 else:
-                    self._example(scenario.name, forbidden_example(self._next_id("on"), state, proposed),
-                                  label_of(proposed, self.domain))
+                    self._review_example(scenario.name, forbidden_example(self._next_id("on"), state, proposed),
+                                         proposed)
                     self._forbid(state, proposed)
                     outcome.forbidden += 1
                     executed = self._alternative(state, "forbidden")
                     outcome.answers += 1
-                    self._example(scenario.name, alternative_example(self._next_id("on"), state, executed,
-                                                                     self.domain), label_of(executed, self.domain))
+                    self._review_example(scenario.name, alternative_example(self._next_id("on"), state, executed,
+                                                                            self.domain), executed)
                 after = self._execute(state, executed)
                 outcome.actions.append(executed)
                 self._executed(scenario.name, len(outcome.actions), executed, after)
                 changed = self._effects(scenario.name, state, executed, after)
+                relearned = self._learn_transition(scenario.name, state, executed, after)
                 state = after
+                if relearned:
+                    outcome.replans += 1
+                    break
+                if not approved and self.state_feedback:
+                    outcome.replans += 1  # the forbidden pair is in the plans from now on
+                    break
                 if not approved:
                     kinds = list(dict.fromkeys([label_of(proposed, self.domain), label_of(executed, self.domain)]))
                     self._relearn(scenario.name, kinds, changed, "a forbidden action")
@@ -301,6 +410,10 @@ class RefinementLoop:
                 if goal_holds(state, self.domain) or len(outcome.actions) >= limit:
                     break
         outcome.goal_reached = goal_holds(state, self.domain)
+        for number, query in self._queries(scenario.name):
+            self.expert.context = {"scenario": scenario.name, "query": number}
+            self._review_state(scenario.name, query, outcome)
+            self._probe(scenario.name, query)
         outcome.relearns = len(self.relearn_seconds) - relearns_before
         self.session.append_once({"type": "scenario_end", "scenario": scenario.name,
                                   "actions": len(outcome.actions), "goal_reached": outcome.goal_reached})

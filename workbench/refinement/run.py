@@ -14,7 +14,7 @@ from workbench.refinement.choices import EXPERTS
 from workbench.refinement.examples import ONLINE_PENALTY
 from workbench.refinement.experts import Expert, OracleExpert
 from workbench.refinement.loop import Observer, RefinementLoop, SessionResult
-from workbench.refinement.session import (SessionConfig, create_session, default_session_dir, open_session,
+from workbench.refinement.session import (FEEDBACK, SessionConfig, create_session, default_session_dir, open_session,
                                           session_domain)
 from workbench.refinement.summary import newest_offline_theory, offline_run_of
 from workbench.scenarios import load_scenario
@@ -37,8 +37,14 @@ def make_expert(name: str, domain: Domain | None = None) -> Expert:
 def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, theory: Path | None,
                   session: Path | None, root: Path, max_actions: int = 60,
                   progress: Callable[[str], None] | None = None,
-                  observer: Observer | None = None, domain: Domain | None = None) -> SessionResult:
-    """A new session over ``scenarios`` from ``theory`` (default: the newest offline A_sem theory)."""
+                  observer: Observer | None = None, domain: Domain | None = None,
+                  feedback: str = "action", queries: int = 0) -> SessionResult:
+    """A new session over ``scenarios`` from ``theory`` (default: the newest offline A_sem theory);
+    ``feedback`` is the expert's protocol (:data:`~workbench.refinement.session.FEEDBACK`)."""
+    if feedback not in FEEDBACK:
+        raise BadInputError(f"unknown feedback {feedback!r} (choose one of {', '.join(FEEDBACK)})")
+    if queries and feedback != "state":
+        raise BadInputError("--queries asks the expert which actions are allowed: it needs --feedback state")
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
     domain = domain or load_domain()
@@ -51,7 +57,8 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
     created = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
     run = offline_run_of(start)
     config = SessionConfig(names, live.name, backend, str(start), str(run) if run else None, ONLINE_PENALTY,
-                           max_actions, created, domain=None if domain.reference == DEFAULT_DOMAIN else domain.reference)
+                           max_actions, created, domain=None if domain.reference == DEFAULT_DOMAIN else domain.reference,
+                           feedback=feedback, queries=queries)
     world = make_backend(backend, domain)  # a backend that cannot serve the domain: before the folder is made
     folder = session or default_session_dir(root)
     handle = create_session(folder, config)

@@ -31,7 +31,7 @@ from workbench.io import write_text_atomic
 from workbench.learner import Example
 from workbench.textio import read_text
 
-__all__ = ["SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
+__all__ = ["FEEDBACK", "SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
            "lock_session", "release_session", "session_domain"]
 
 LOCK_FILE = "session.lock"
@@ -87,6 +87,16 @@ class SessionConfig:
     extra: dict[str, Any] = field(default_factory=dict)
     #: The domain (:attr:`workbench.domain.Domain.reference`); ``None``: the default domain.
     domain: str | None = None
+    #: What the expert answers: ``action`` (approve or forbid each proposed action, the paper's
+    #: protocol) or ``state`` (also which actions are allowed in every visited state).
+    feedback: str = "action"
+    #: With state feedback: per scenario, how many states the robot has not visited the expert is also
+    #: asked about (random legal states of the training stream, never an evaluation context).
+    queries: int = 0
+
+
+#: The feedback modes (:attr:`SessionConfig.feedback`).
+FEEDBACK = ("action", "state")
 
 
 def session_domain(config: SessionConfig) -> Domain:
@@ -281,8 +291,12 @@ def _config(path: Path) -> SessionConfig:
         ok = isinstance(value, expected) and not (isinstance(value, bool) and expected is int)
         if name == "scenarios":
             ok = isinstance(value, list) and bool(value) and all(isinstance(v, str) for v in value)
+        if name == "queries" and ok:
+            ok = 0 <= value <= 10_000
         if name in ("penalty", "max_actions") and ok:
             ok = 1 <= value <= 2**31 - 1
+        if name == "feedback" and ok:
+            ok = value in FEEDBACK
         if not ok:
             raise BadInputError(f"bad session config: {name} = {json.dumps(value)[:40]} is not {_DESCRIBED[name]}",
                                 Position(str(path)))
@@ -292,8 +306,8 @@ def _config(path: Path) -> SessionConfig:
 
 _FIELD_TYPES: dict[str, Any] = {"scenarios": list, "expert": str, "backend": str, "theory": str,
                                 "offline_run": (str, type(None)), "penalty": int, "max_actions": int,
-                                "created": str, "extra": dict, "domain": (str, type(None))}
+                                "created": str, "extra": dict, "domain": (str, type(None)), "feedback": str, "queries": int}
 _DESCRIBED = {"scenarios": "a non-empty list of scenario names", "expert": "a string", "backend": "a string",
               "theory": "a path", "offline_run": "a path or null", "penalty": "a positive integer",
               "max_actions": "a positive integer", "created": "a string", "extra": "an object",
-              "domain": "a domain name or folder, or null"}
+              "domain": "a domain name or folder, or null", "feedback": "action or state", "queries": "an integer from 0 to 10000"}

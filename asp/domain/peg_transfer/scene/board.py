@@ -21,7 +21,7 @@ from sim.meshes import cylinder_mesh, torus_mesh
 from sim.world import World
 from workbench.errors import BadInputError
 
-from .actions import Executor
+from .actions import PEG_APPROACH, Executor
 from .geometry import (
     ARMS,
     BOARD_HALF,
@@ -178,11 +178,16 @@ class Scene(World):
             if color in placed:
                 x, y = PEGS[placed[color]]
                 ring_pos[color] = np.array([x, y, TUBE_RADIUS + 2e-4])
+                if holders:  # grasped while still on its peg: the jaws hold it there
+                    held[holders[0]] = color
             elif holders:
                 arm = holders[0]
                 held[arm] = color
-                tip = center_tip(arm) if arm in at_center else HOME_TIPS[arm] - np.array([0, 0, 0.005])
-                ring_pos[color] = tip - np.array([0.0, arm_side(arm) * RING_RADIUS, 0.0])
+                if arm in at_peg:  # carried over a peg: the ring hangs above its tip, as a move there leaves it
+                    ring_pos[color] = peg_tip(at_peg[arm]) + np.array([0.0, 0.0, PEG_APPROACH])
+                else:
+                    tip = center_tip(arm) if arm in at_center else HOME_TIPS[arm] - np.array([0, 0, 0.005])
+                    ring_pos[color] = tip - np.array([0.0, arm_side(arm) * RING_RADIUS, 0.0])
             else:
                 arm = reach.get(color) or next((a for a in ARMS if at_ring.get(a) == color), ARMS[0])
                 x, y = FREE_SPOTS[arm][used[arm]]

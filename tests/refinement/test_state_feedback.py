@@ -1,0 +1,92 @@
+"""State feedback (``wb refine --feedback state``): the expert's allowed actions label visited and
+queried states completely, and relearning under the planner's semantics makes the theory agree."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from workbench.cli.app import app
+from workbench.errors import BadInputError
+from workbench.planning import feasible_actions, ground_truth, successor
+from workbench.refinement.experts import LoggedExpert, OracleExpert, ScriptedExpert
+from workbench.refinement.loop import RefinementLoop
+from workbench.refinement.session import SessionConfig, create_session, open_session
+from workbench.theory import load_theory
+
+from tests.refinement.conftest import RecordingBackend
+
+EXAMPLE_RUN = Path(__file__).resolve().parents[2] / "examples" / "refinement" / "runs" / "001-sem"
+
+
+def _session(tmp_path: Path, queries: int) -> tuple[Path, SessionConfig]:
+    config = SessionConfig(("scenario1",), "oracle", "symbolic", str(EXAMPLE_RUN / "theory-001.lp"), str(EXAMPLE_RUN),
+                           100, 60, feedback="state", queries=queries)
+    return tmp_path / "session", config
+
+
+def test_the_theory_agrees_with_every_answer_and_transition_after_a_session(tmp_path: Path) -> None:
+    folder, config = _session(tmp_path, queries=2)
+    backend = RecordingBackend()
+    result = RefinementLoop(create_session(folder, config), OracleExpert(), backend).run()
+    outcome = result.outcomes[0]
+    assert outcome.goal_reached
+    truth = ground_truth()
+    entries = open_session(folder).entries()
+    answers = [e for e in entries if e.get("type") == "answer" and e["question"] == "allowed"]
+    # One answer per distinct state the loop acted in, plus the two queried states.
+    assert len(answers) == len({frozenset(e["state"]) for e in answers}) >= 2 + 1
+    assert sum(1 for e in answers if "query" in e) == 2
+    final = load_theory([result.final_theory])
+    for entry in answers:
+        assert entry["answer"] == sorted(feasible_actions(entry["state"], truth))  # the oracle: the ground truth
+        assert sorted(feasible_actions(entry["state"], final)) == entry["answer"], entry["state"]
+    # Every executed transition (the plan's and the probes' in queried states) leads where the final
+    # theory predicts.
+    assert len(backend.executed) > len(outcome.actions)  # the probes ran too
+    for state, action in backend.executed:
+        assert successor(state, action, final) == successor(state, action, truth), (sorted(state), action)
+    assert outcome.relearns == result.relearn_calls > 0
+
+
+def test_queries_need_state_feedback_and_bad_config_values_are_refused(tmp_path: Path) -> None:
+    from workbench.refinement.run import start_session
+
+    with pytest.raises(BadInputError, match="needs --feedback state"):
+        start_session(["1"], "oracle", "symbolic", EXAMPLE_RUN / "theory-001.lp", tmp_path / "s", tmp_path, 5,
+                      queries=3)
+    with pytest.raises(BadInputError, match="unknown feedback"):
+        start_session(["1"], "oracle", "symbolic", EXAMPLE_RUN / "theory-001.lp", tmp_path / "s", tmp_path, 5,
+                      feedback="rules")
+    assert not (tmp_path / "s").exists()  # refused before the folder is made
+    result = CliRunner().invoke(app, ["refine", "--scenario", "1", "--expert", "oracle", "--backend", "symbolic",
+                                      "--theory", str(EXAMPLE_RUN / "theory-001.lp"), "--queries", "2", "--json"])
+    assert result.exit_code == 2
+    assert "needs --feedback state" in json.loads(result.stdout)["error"]
+    folder, config = _session(tmp_path, queries=1)
+    create_session(folder, config)
+    record = json.loads((folder / "config.json").read_text())
+    record["feedback"] = "rules"
+    (folder / "config.json").write_text(json.dumps(record))
+    with pytest.raises(BadInputError, match="feedback = \"rules\" is not action or state"):
+        open_session(folder)
+
+
+def test_allowed_answers_are_logged_first_and_replayed(tmp_path: Path) -> None:
+    state = ("at(psm1,ring,red)", "reachable(psm1,ring,red)")
+    log: list[dict] = []
+    live = ScriptedExpert([["grasp(psm1,ring,red)"], "agree"])
+    expert = LoggedExpert(live, log.append)
+    assert expert.allowed(state, ["release(psm1)"]) == ["grasp(psm1,ring,red)"]
+    assert expert.allowed(state, ["release(psm1)", "grasp(psm1,ring,red)"]) == ["grasp(psm1,ring,red)",
+                                                                                "release(psm1)"]
+    assert [e["answer"] for e in log] == [["grasp(psm1,ring,red)"], ["grasp(psm1,ring,red)", "release(psm1)"]]
+    assert log[0]["believed"] == ["release(psm1)"]
+    replayed = LoggedExpert(ScriptedExpert([]), log.append, list(log))
+    assert replayed.allowed(state, []) == ["grasp(psm1,ring,red)"]
+    assert replayed.replayed == 1
+    with pytest.raises(BadInputError, match="list of actions or agree"):
+        ScriptedExpert(["approve"]).allowed(state, [])
