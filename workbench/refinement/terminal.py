@@ -4,7 +4,10 @@ to pick from, filtered by typing and paged so that every question fits an 80×24
 The list of alternatives is EVERY ground action of the domain, in a fixed order — never filtered by
 feasibility, which would leak the ground truth. Actions refused in this context (forbidden, or not
 executable by the world) are marked and refused. With no plan, the context and the reason (the goal
-atoms not reached, the horizon tried) are shown first. ``q`` raises
+atoms not reached, the horizon tried) are shown first. Asked which actions are allowed in a state
+(state feedback), the expert sees the ones the theory allows, numbered: Enter agrees, numbers strike
+wrong ones, ``+ACTION`` adds a missing ground action, and the result is confirmed before it is
+returned, so that a typo is never learned. ``q`` raises
 :class:`~workbench.refinement.experts.ExpertQuit`: nothing unanswered is logged, so the session
 resumes. This is the one place in the library that prints (it is the expert's user interface).
 """
@@ -19,7 +22,7 @@ from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.refinement.experts import ExpertQuit
 
-__all__ = ["HumanExpert", "page_size"]
+__all__ = ["HumanExpert", "page_size", "split_answer"]
 
 #: Lines a page of actions leaves free: the prompt (which may wrap) and the line typed after it.
 CHROME_LINES = 3
@@ -30,6 +33,28 @@ COLUMNS = 2
 def page_size(height: int) -> int:
     """Rows of actions one page lists when ``height`` lines are free (at least 2)."""
     return max(2, height - CHROME_LINES)
+
+
+def split_answer(answer: str) -> list[str]:
+    """The tokens of an answer, split at spaces and at commas outside parentheses (an action's own
+    commas, as in ``+act(a,b)``, stay in its token)."""
+    tokens: list[str] = []
+    token, depth = "", 0
+    for char in answer:
+        depth += {"(": 1, ")": -1}.get(char, 0)
+        if char.isspace() or (char == "," and depth <= 0):
+            tokens.append(token)
+            token, depth = "", max(depth, 0)
+        else:
+            token += char
+    tokens.append(token)
+    merged: list[str] = []
+    for token in filter(None, tokens):
+        if merged and merged[-1] == "+":  # "+ act(a)": the sign and its action
+            merged[-1] += token
+        else:
+            merged.append(token)
+    return merged
 
 
 @contextmanager
@@ -134,3 +159,64 @@ class HumanExpert:
             if exact and exact[0] not in forbidden:
                 return exact[0]
             text, page = answer, 0
+
+    def _numbered(self, actions: Sequence[str], title: str) -> Any:
+        from rich.columns import Columns
+        from rich.panel import Panel
+        from rich.text import Text
+
+        body: Any = Columns([Text(f"{k:2d}. {a}") for k, a in enumerate(actions, start=1)]) if actions else \
+            Text("(none)", style="dim")
+        return Panel(body, title=title, expand=False)
+
+    def _summary(self, theory: list[str], result: list[str]) -> Any:
+        """The answer to confirm: kept actions, ``+`` added ones (green), struck ones crossed out (red)."""
+        from rich.columns import Columns
+        from rich.panel import Panel
+        from rich.text import Text
+
+        cells = [Text(f"+{a}", style="green") if a not in theory else Text(a) for a in result] + \
+            [Text(f"-{a}", style="red strike") for a in theory if a not in result]
+        return Panel(Columns(cells) if cells else Text("(none: no action is allowed here)", style="dim"),
+                     title="allowed here, as you say", expand=False)
+
+    def _edit(self, believed: list[str], answer: str) -> list[str] | str:
+        """The actions after ``answer`` (numbers strike, ``+ACTION`` adds), or what is wrong with it."""
+        struck: set[str] = set()
+        added: set[str] = set()
+        for token in split_answer(answer):
+            if token.isdigit():
+                if not 1 <= int(token) <= len(believed):
+                    return f"{token} is not a number from the list (1..{len(believed)})"
+                struck.add(believed[int(token) - 1])
+            elif token.startswith("+") and token[1:].strip() in self.actions:
+                added.add(token[1:].strip())
+            elif token.startswith("+"):
+                return f"{token[1:]!r} is not a ground action of the domain"
+            else:
+                return f"{token!r}: type numbers to strike, +ACTION to add, enter to agree, q to quit"
+        return sorted((set(believed) - struck) | added)
+
+    def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:
+        from rich.prompt import Prompt
+        from rich.text import Text
+
+        theory = sorted(believed)
+        self.console.print(self._context(state))
+        while True:
+            self.console.print(self._numbered(theory, "actions the theory allows here"))
+            with _input_ends():
+                answer = Prompt.ask("enter: all correct · numbers strike wrong ones · +ACTION adds one · q quit",
+                                    console=self.console, show_default=False, default="").strip()
+            if answer == "q":
+                raise ExpertQuit()
+            result = self._edit(theory, answer)
+            if isinstance(result, str):
+                self.console.print(Text(result, style="red"), highlight=False)
+                continue
+            self.console.print(self._summary(theory, result))
+            with _input_ends():
+                key = Prompt.ask("is this every allowed action? \\[y]es or \\[n]o (start again)", choices=["y", "n"],
+                                 console=self.console)
+            if key == "y":
+                return result

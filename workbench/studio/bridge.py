@@ -1,8 +1,8 @@
 """The person at the Refine screen as the loop's expert: the loop runs in a worker thread and
 blocks on each question until the screen answers it (or quits, which leaves a resumable session).
 
-The loop itself is unchanged: it calls :meth:`ScreenExpert.review` and
-:meth:`ScreenExpert.alternative` as it calls any expert, and the session log records the answers
+The loop itself is unchanged: it calls :meth:`ScreenExpert.review`, :meth:`ScreenExpert.alternative`
+and (with state feedback) :meth:`ScreenExpert.allowed` as it calls any expert, and the session log records the answers
 exactly as for ``wb refine --expert human`` (the expert's name is ``human``), so a session started
 here resumes on the command line and the other way round.
 """
@@ -25,7 +25,8 @@ QUIT = object()
 
 @dataclass(frozen=True)
 class Question:
-    """One question the loop asks: ``review`` an action, or name an ``alternative``."""
+    """One question the loop asks: ``review`` an action, name an ``alternative``, or say which actions
+    are ``allowed`` in ``state`` (``believed``: those the current theory allows, sorted)."""
 
     kind: str
     state: tuple[str, ...]
@@ -33,6 +34,7 @@ class Question:
     rules: tuple[str, ...] = ()
     refused: frozenset[str] = field(default_factory=frozenset)
     reason: str = ""
+    believed: tuple[str, ...] = ()
 
 
 class ScreenExpert:
@@ -47,7 +49,8 @@ class ScreenExpert:
         self._quit = threading.Event()
 
     def answer(self, value: object) -> None:
-        """The screen's answer (True/False for a review, an action for an alternative, or QUIT)."""
+        """The screen's answer (True/False for a review, an action for an alternative, a list of actions
+        for the allowed ones, or QUIT)."""
         if value is QUIT:
             self._quit.set()
         self._answers.put(value)
@@ -66,3 +69,8 @@ class ScreenExpert:
 
     def alternative(self, state: Sequence[str], forbidden: set[str], reason: str) -> str:
         return str(self._wait(Question("alternative", tuple(state), refused=frozenset(forbidden), reason=reason)))
+
+    def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:
+        value = self._wait(Question("allowed", tuple(state), believed=tuple(sorted(believed))))
+        assert isinstance(value, (list, tuple)), "the screen answers the allowed actions with a list"
+        return sorted(str(a) for a in value)

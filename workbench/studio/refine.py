@@ -1,7 +1,10 @@
 """Refine screen: supervised planning step by step, with the scene, the perceived context, the
 remaining plan, the proposed action and the rule that allowed it, and keys to approve, forbid and
 quit. The alternative is picked from every ground action, filtered by typing; actions refused in
-this context are marked and cannot be picked. With no plan, the screen says why.
+this context are marked and cannot be picked. With no plan, the screen says why. Asked which actions
+are allowed in a state (state feedback), the screen lists those the theory allows, all checked: the
+person unchecks the wrong ones, adds a missing one from every ground action by the same filter, and
+confirms with ctrl+s; the answer is the checked actions, sorted.
 
 The session runs through ``workbench.refinement.run`` (``start_session`` / ``resume_session``) in a
 worker thread, with :class:`~workbench.studio.bridge.ScreenExpert` as its expert: the same loop,
@@ -19,8 +22,9 @@ from textual import work
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical, VerticalScroll
-from textual.widgets import Input, OptionList, Static
+from textual.widgets import Input, OptionList, SelectionList, Static
 from textual.widgets.option_list import Option
+from textual.widgets.selection_list import Selection
 from textual.worker import Worker, WorkerFailed, WorkerState
 
 from workbench.errors import WorkbenchError
@@ -31,9 +35,10 @@ from workbench.refinement.session import default_session_dir
 from workbench.studio.bridge import QUIT, Question, ScreenExpert
 from workbench.studio.workspace import Workspace
 
-__all__ = ["RefinePane", "camera_view", "no_plan_text"]
+__all__ = ["RefinePane", "allowed_text", "camera_view", "no_plan_text"]
 
 PICK_KEYS = "type to filter · ↑↓ · enter picks · esc quits"
+ALLOWED_KEYS = "space unchecks · tab, type and enter add a missing one · ctrl+s confirms · esc quits"
 
 
 def camera_view(path: Path | None, width: int) -> Any:
@@ -59,12 +64,22 @@ def no_plan_text(unreached: list[str], horizon: int) -> Text:
     return text
 
 
+def allowed_text(believed: int, checked: int) -> Text:
+    """The allowed-actions question: how many the theory allows, how many are checked, and the keys."""
+    text = Text()
+    text.append("which actions are allowed here? ", style="bold")
+    text.append(f"the theory allows {believed}; {checked} checked\n")
+    text.append(ALLOWED_KEYS, style="dim")
+    return text
+
+
 class RefinePane(Vertical):
     """One refinement session at a time; ``s`` starts (or resumes) it."""
 
     can_focus = True
     BINDINGS = [Binding("s", "start", "start/resume"), Binding("a", "approve", "approve"),
-                Binding("f", "forbid", "forbid"), Binding("q", "quit_session", "quit session"),
+                Binding("f", "forbid", "forbid"), Binding("ctrl+s", "confirm_allowed", "confirm"),
+                Binding("q", "quit_session", "quit session"),
                 Binding("escape", "quit_session", "quit session", show=False)]
     DEFAULT_CSS = """
     RefinePane #scene { width: 38; }
@@ -76,6 +91,9 @@ class RefinePane(Vertical):
     RefinePane #alt-list { display: none; height: 1fr; }
     RefinePane.picking #alt-filter { display: block; }
     RefinePane.picking #alt-list { display: block; }
+    RefinePane #allowed-list { display: none; max-height: 10; }
+    RefinePane.allowing #allowed-list { display: block; }
+    RefinePane.allowing #plan { display: none; }
     RefinePane #status { height: auto; border-top: solid $primary; }
     """
 
@@ -101,6 +119,7 @@ class RefinePane(Vertical):
                     yield Static("", id="context-text")
             with Vertical(id="decision"):
                 yield Static(self._intro(), id="proposal")
+                yield SelectionList[str](id="allowed-list")
                 yield Input(placeholder="type to filter the actions, enter to pick", id="alt-filter")
                 yield OptionList(id="alt-list")
                 yield Static("", id="plan")
@@ -224,6 +243,7 @@ class RefinePane(Vertical):
     def ask(self, question: Question) -> None:
         self.question = question
         self.asked += 1
+        self.refresh_bindings()
         proposal = self.query_one("#proposal", Static)
         if question.kind == "review":
             self.remove_class("picking")
@@ -233,22 +253,34 @@ class RefinePane(Vertical):
                                   Text("a approve · f forbid · q quit", style="dim")))
             self.focus()
             return
+        box = self.query_one("#alt-filter", Input)
+        box.cursor_blink = False  # a steady cursor (and deterministic snapshots)
+        box.value = ""
+        if question.kind == "allowed":
+            self.add_class("picking", "allowing")
+            checks = self.query_one("#allowed-list", SelectionList)
+            checks.clear_options()
+            checks.add_options([Selection(a, a, True, id=a) for a in question.believed])
+            checks.highlighted = 0 if question.believed else None
+            self._fill_alternatives("")
+            self._count_allowed()
+            (checks if question.believed else box).focus()
+            return
         if question.reason == "forbidden":
             proposal.update(Text(f"{self.remaining[0] if self.remaining else 'the action'} forbidden: "
                                  "which action instead? ", style="bold") + Text(PICK_KEYS, style="dim"))
         self.add_class("picking")
-        box = self.query_one("#alt-filter", Input)
-        box.cursor_blink = False  # a steady cursor (and deterministic snapshots)
-        box.value = ""
         self._fill_alternatives("")
         box.focus()
 
     def _fill_alternatives(self, text: str) -> None:
         assert self.expert is not None and self.question is not None
         refused = self.question.refused
+        # Asked for the allowed actions, the list offers those not checked yet, to add.
+        checked = set(self._checked()) if self.question.kind == "allowed" else set()
         options = [Option(Text(f"{a}  (refused here)", style="dim strike") if a in refused else a, id=a,
                           disabled=a in refused)
-                   for a in self.expert.actions if text.strip() in a]
+                   for a in self.expert.actions if text.strip() in a and a not in checked]
         listing = self.query_one("#alt-list", OptionList)
         listing.clear_options()
         listing.add_options(options)
@@ -256,9 +288,29 @@ class RefinePane(Vertical):
         if first is not None:
             listing.highlighted = first
 
+    def _checked(self) -> list[str]:
+        return sorted(self.query_one("#allowed-list", SelectionList).selected)
+
+    def _count_allowed(self) -> None:
+        if self.question is not None and self.question.kind == "allowed":
+            self.query_one("#proposal", Static).update(allowed_text(len(self.question.believed),
+                                                                    len(self._checked())))
+
+    def _add_allowed(self, action: str) -> None:
+        """Check ``action`` (a ground action the theory does not allow, or one unchecked), and clear the filter."""
+        checks = self.query_one("#allowed-list", SelectionList)
+        if action in {checks.get_option_at_index(i).value for i in range(checks.option_count)}:
+            checks.select(action)
+        else:
+            checks.add_option(Selection(action, action, True, id=action))
+        self.query_one("#alt-filter", Input).value = ""
+        self._fill_alternatives("")
+        self._count_allowed()
+
     def _clear_question(self) -> None:
         self.question = None
-        self.remove_class("picking")
+        self.remove_class("picking", "allowing")
+        self.refresh_bindings()
 
     def _answer(self, value: object) -> None:
         assert self.expert is not None
@@ -274,14 +326,32 @@ class RefinePane(Vertical):
         if self.question is not None and self.question.kind == "review":
             self._answer(False)
 
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        # ctrl+s (confirm) is in the footer only while the allowed actions are asked.
+        if action == "confirm_allowed":
+            return self.question is not None and self.question.kind == "allowed"
+        return True
+
+    def action_confirm_allowed(self) -> None:
+        if self.question is not None and self.question.kind == "allowed":
+            self._answer(self._checked())
+
     def action_quit_session(self) -> None:
         if self.expert is not None and self.running:
             self._clear_question()
             self.expert.answer(QUIT)
 
     def on_input_changed(self, event: Input.Changed) -> None:
-        if event.input.id == "alt-filter" and self.question is not None and self.question.kind == "alternative":
+        if event.input.id == "alt-filter" and self.question is not None and \
+                self.question.kind in ("alternative", "allowed"):
             self._fill_alternatives(event.value)
+
+    def _pick(self, action: str) -> None:
+        """The picked action: the alternative, or one more allowed action."""
+        if self.question is not None and self.question.kind == "allowed":
+            self._add_allowed(action)
+        elif self.question is not None:
+            self._answer(action)
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         if event.input.id == "alt-filter":
@@ -289,15 +359,23 @@ class RefinePane(Vertical):
             if listing.highlighted is not None:
                 option = listing.get_option_at_index(listing.highlighted)
                 if not option.disabled and option.id:
-                    self._answer(option.id)
+                    self._pick(option.id)
 
     def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
-        if event.option_list.id == "alt-list" and self.question is not None and event.option.id:
-            self._answer(event.option.id)
+        if event.option_list.id == "alt-list" and event.option.id:
+            self._pick(event.option.id)
+
+    def on_selection_list_selected_changed(self, event: SelectionList.SelectedChanged) -> None:
+        # An unchecked action goes back to the list to add from; the count follows.
+        if self.question is not None and self.question.kind == "allowed":
+            self._fill_alternatives(self.query_one("#alt-filter", Input).value)
+            self._count_allowed()
 
     def on_key(self, event: Any) -> None:
         # Up/down in the filter move through the list, so the person never leaves the keyboard row.
-        if self.question is not None and self.question.kind == "alternative" and event.key in ("up", "down"):
+        in_filter = self.app.focused is self.query_one("#alt-filter", Input)
+        if self.question is not None and event.key in ("up", "down") and \
+                (self.question.kind == "alternative" or (self.question.kind == "allowed" and in_filter)):
             listing = self.query_one("#alt-list", OptionList)
             listing.action_cursor_down() if event.key == "down" else listing.action_cursor_up()
             event.stop()
