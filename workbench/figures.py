@@ -68,9 +68,12 @@ def per_head_figure(panels: Sequence[tuple[str, Mapping[str, Mapping[str, float 
 
 def learning_curve_figure(curves: Mapping[str, Sequence[tuple[int, float | None]]],
                           references: Mapping[str, float | None], path: str | Path,
-                          xlabel: str = "expert answers so far", ylabel: str = "micro F1 (mean over action heads)"
-                          ) -> Path:
-    """Lines of (x, F1) points, one per curve, with horizontal reference lines (dashed)."""
+                          xlabel: str = "expert answers so far", ylabel: str = "micro F1 (mean over action heads)",
+                          steps: bool = True) -> Path:
+    """Lines of (x, F1) points, one per curve, with horizontal reference lines (dashed).
+
+    ``steps``: a theory holds until the next point (the refinement's answers); else the points are
+    joined straight and the x ticks are the points' x (a few measured sizes, the offline curve)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -79,8 +82,10 @@ def learning_curve_figure(curves: Mapping[str, Sequence[tuple[int, float | None]
     figure, ax = plt.subplots(figsize=(8, 3.6))
     for label, points in curves.items():
         shown = [(x, y) for x, y in points if y is not None]
-        ax.plot([x for x, _ in shown], [y for _, y in shown], marker="o", markersize=3, drawstyle="steps-post",
-                label=label)
+        ax.plot([x for x, _ in shown], [y for _, y in shown], marker="o", markersize=3,
+                drawstyle="steps-post" if steps else "default", label=label)
+    if not steps:
+        ax.set_xticks(sorted({x for points in curves.values() for x, _ in points}))
     for number, (label, value) in enumerate(references.items()):
         if value is not None:
             ax.axhline(value, linestyle="--", linewidth=1, color=("#d08c2c", "#9b5fa5", "#6a9f58")[number % 3],

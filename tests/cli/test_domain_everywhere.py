@@ -27,6 +27,7 @@ COMMANDS = {
     "refine": ["refine", "--scenario", "1", "--expert", "oracle"],
     "report offline": ["report", "offline"],
     "report refine": ["report", "refine"],
+    "report curve": ["report", "curve"],
     "bench offline": ["bench", "offline"],
     "bench relearn": ["bench", "relearn", "--offline-run", "RUN"],
     "bench guards": ["bench", "guards"],
@@ -67,20 +68,22 @@ def test_reports_of_another_domain_are_prefixed_with_its_name() -> None:
     assert report_path("refine", load_domain("blocks")) == Path("docs/results/blocks-refine.md")
 
 
-@pytest.mark.parametrize("report", ["offline", "refine"])
-def test_report_commands_write_the_prefixed_file(report: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize(("report", "name"), [("offline", "offline"), ("refine", "refine"),
+                                            ("curve", "learning-curve")])
+def test_report_commands_write_the_prefixed_file(report: str, name: str, tmp_path: Path,
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
     """Before running anything the command checks its target: a hand-written file there is refused,
     which names the file the report would be written to."""
     monkeypatch.chdir(tmp_path)
-    target = tmp_path / "docs" / "results" / f"blocks-{report}.md"
+    target = tmp_path / "docs" / "results" / f"blocks-{name}.md"
     target.parent.mkdir(parents=True)
     target.write_text("my notes\n", encoding="utf-8")
     result = runner.invoke(app, ["report", report, "--domain", "blocks", "--json"])
     assert result.exit_code == 2, result.output
     error = json.loads(result.stdout)["error"]
-    assert "blocks-" + report + ".md" in error and "refusing to overwrite" in error
+    assert "blocks-" + name + ".md" in error and "refusing to overwrite" in error
     assert target.read_text(encoding="utf-8") == "my notes\n"
-    assert not (tmp_path / "docs" / "results" / f"{report}.md").exists()
+    assert not (tmp_path / "docs" / "results" / f"{name}.md").exists()
 
 
 def test_a_domain_with_neither_shipped_nor_fetched_recordings_is_one_line(tmp_path: Path) -> None:

@@ -8,12 +8,13 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_flag, domain_of, emit_json
+from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, domain_flag, domain_of, emit_json,
+                                  spaced_list)
 
 if TYPE_CHECKING:
     from workbench.evaluation import Evaluation
 
-__all__ = ["report_app", "SIM_EXECUTIONS"]
+__all__ = ["report_app", "SIM_EXECUTIONS", "curve_report_command"]
 
 #: The committed docs/results/offline.md has a simulated section: the default regenerates it.
 SIM_EXECUTIONS = 7
@@ -104,6 +105,79 @@ def offline_report_command(
     if simulated is not None:
         summary["simulated"] = [_row(v.name, v.evaluation, theory=v.theory, phi_accuracy=v.phi_accuracy)
                                 for v in simulated["report"]["variants"]]
+    if json_:
+        emit_json(summary)
+    else:
+        console.print(json.dumps(summary, indent=2))
+
+
+@report_app.command("curve", context_settings=LIST_SETTINGS)
+@cli_errors
+def curve_report_command(
+    ctx: typer.Context,
+    sizes: Annotated[Optional[list[str]], typer.Option(
+        "--sizes", help="Numbers of simulated executions, increasing: --sizes 0 5 10 20 40 (the default).")] = None,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the simulated executions (as wb offline --seed).")] = 0,
+    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts of the evaluation.")] = 1000,
+    data: Annotated[Optional[list[Path]], typer.Option("--data", help="The real recordings (default: as wb offline).")]
+    = None,
+    runs: Annotated[Path, typer.Option("--runs", help="Where the recordings and learning runs are kept.")]
+    = Path("runs/curve"),
+    target: Annotated[Optional[float], typer.Option(
+        "--target", min=0.0, max=1.0, help="The micro F1 drawn dashed as the target "
+        "(default: issue 11's, workbench.experiments.learning_curve.TARGET).")] = None,
+    out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
+        "The Markdown report (the PNG goes beside it); default docs/results/learning-curve.md, for another domain "
+        "docs/results/NAME-learning-curve.md."))] = None,
+    drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
+                                                "the existing one has.")] = False,
+    domain_name: DomainOption = None,
+    json_: Annotated[bool, typer.Option("--json", help="Print the table as one JSON object.")] = False,
+) -> None:
+    """The learning curve: micro F1 of `wb offline --phi sem --sim-executions N --seed S` against N,
+    as a Markdown table and a PNG."""
+    from rich.console import Console
+
+    from workbench.data.locate import default_data_dirs
+    from workbench.errors import BadInputError, Position
+    from workbench.experiments.learning_curve import (MARKER, SECTIONS, SIZES, TARGET, check_sizes, curve_json,
+                                                      learning_curve, render_curve, write_curve_figure)
+    from workbench.io import write_text_atomic
+    from workbench.reporting import check_sections, report_path
+
+    given = spaced_list(sizes, ctx, "--sizes")
+    numbers: list[int] = []
+    for value in given:
+        try:
+            numbers.append(int(value))
+        except ValueError:
+            raise BadInputError(f"--sizes takes whole numbers, got {value!r}") from None
+    chosen = check_sizes(numbers) if given else SIZES
+    explicit_target = target is not None and target != TARGET
+    target = TARGET if target is None else target
+    domain = domain_of(domain_name)
+    out = out or report_path("learning-curve", domain)
+    old = out.read_text(encoding="utf-8", errors="replace") if out.exists() else None
+    if old is not None and MARKER not in old:
+        raise BadInputError("refusing to overwrite a file that is not a generated report", Position(str(out)))
+    if old is not None and not drop_sections:
+        check_sections(old, SECTIONS, out)
+    try:
+        folders = [str(d) for d in (data or default_data_dirs(domain))]
+    except BadInputError:
+        if domain.is_default or chosen[0] == 0:
+            raise
+        folders = []  # as wb offline: another domain's simulated executions may be its only data
+    console = Console(stderr=True)
+    with console.status("the learning curve") as status:
+        payload = learning_curve(folders, chosen, runs, seed, contexts, domain, progress=lambda m: status.update(m))
+    command = "wb report curve" + domain_flag(domain) + \
+        (" --sizes " + " ".join(str(n) for n in chosen) if chosen != SIZES else "") + \
+        (f" --seed {seed}" if seed else "") + (f" --contexts {contexts}" if contexts != 1000 else "") + \
+        "".join(f" --data {d}" for d in (data or [])) + (f" --target {target}" if explicit_target else "")
+    figures = write_curve_figure(payload, out, target)
+    write_text_atomic(out, render_curve(payload, command, figures, target), overwrite=True)
+    summary = {"report": str(out), "figures": [str(out.with_name(f)) for f in figures.values()], **curve_json(payload)}
     if json_:
         emit_json(summary)
     else:

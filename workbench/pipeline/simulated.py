@@ -10,18 +10,34 @@ real ones: the simulator's labels stay in the dataset for evaluation and never r
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from workbench.domain import Domain, load_domain
 from workbench.errors import NoResultError
 
-__all__ = ["initial_states", "usable_start", "record_random_executions", "SIM_STATE_SEED"]
+__all__ = ["Start", "initial_states", "initial_starts", "is_prefix", "usable_start", "record_random_executions",
+           "SIM_STATE_SEED", "DRAWS_PER_START"]
 
 #: The simulated executions' initial states come from this stream of the state generator (the
 #: evaluation draws with seed 0 by default; ``--seed S`` shifts this stream, not the evaluation's).
 SIM_STATE_SEED = 7919
+#: Each batch of the search for ``count`` initial states draws this many legal states per start.
+DRAWS_PER_START = 2
+
+
+@dataclass(frozen=True)
+class Start:
+    """One execution's initial state, its ground-truth plan and states, and where it was drawn:
+    the batch of the search and the draw's index in it (what :func:`is_prefix` reads)."""
+
+    state: tuple[str, ...]
+    actions: list[str]
+    states: list[tuple[str, ...]]
+    batch: int
+    draw: int
 
 
 def usable_start(state: tuple[str, ...], taken: list[tuple[str, ...]], held_out: set[tuple[str, ...]]) -> bool:
@@ -32,6 +48,25 @@ def usable_start(state: tuple[str, ...], taken: list[tuple[str, ...]], held_out:
 def initial_states(count: int, seed: int = 0,
                    domain: Domain | None = None) -> list[tuple[tuple[str, ...], list[str], list[tuple[str, ...]]]]:
     """``count`` (state, ground-truth plan, states along it) from random legal initial states."""
+    return [(s.state, s.actions, s.states) for s in initial_starts(count, seed, domain)]
+
+
+def is_prefix(starts: Sequence[Start], count: int) -> bool:
+    """Whether the first ``count`` of ``starts`` (found by :func:`initial_starts` for more) are exactly
+    what ``initial_starts(count)`` finds with the same seed.
+
+    A batch's draws are a prefix-stable stream (``random_contexts`` draws one state after another from its
+    seed), and the search takes them in order, so the two searches agree while the smaller one is still in
+    its first batch: they do when its ``count``-th start is drawn there, within its ``DRAWS_PER_START * count``
+    draws. Otherwise the smaller search moves on to its next batch while the larger one draws on."""
+    if count == 0:
+        return True
+    last = starts[count - 1]
+    return last.batch == 0 and last.draw < DRAWS_PER_START * count
+
+
+def initial_starts(count: int, seed: int = 0, domain: Domain | None = None) -> list[Start]:
+    """``count`` :class:`Start` from random legal initial states (:func:`initial_states` with the draws)."""
     from workbench.evaluation import random_contexts
     from workbench.planning import ground_truth, plan
 
@@ -40,21 +75,21 @@ def initial_states(count: int, seed: int = 0,
     domain = domain or load_domain()
     truth = ground_truth(domain)
     held_out = {tuple(sorted(s.state)) for s in heldout_scenarios(domain)}  # never trained on
-    found: list[tuple[tuple[str, ...], list[str], list[tuple[str, ...]]]] = []
+    found: list[Start] = []
     batch = 0
     while len(found) < count:
-        for state in random_contexts(2 * count, SIM_STATE_SEED + 1000 * seed + batch, domain, purpose="training",
-                                     extra=[domain.initial_state_file]):
+        for draw, state in enumerate(random_contexts(DRAWS_PER_START * count, SIM_STATE_SEED + 1000 * seed + batch,
+                                                     domain, purpose="training", extra=[domain.initial_state_file])):
             if len(found) >= count:
                 break
-            if not usable_start(state, [f[0] for f in found], held_out):
+            if not usable_start(state, [f.state for f in found], held_out):
                 continue
             try:
                 result = plan(state, truth, domain=domain)
             except NoResultError:
                 continue
             if result.actions:
-                found.append((state, list(result.actions), [tuple(s) for s in result.states]))
+                found.append(Start(state, list(result.actions), [tuple(s) for s in result.states], batch, draw))
         batch += 1
         if batch > 20:
             raise NoResultError(f"only {len(found)} of {count} initial states with a plan were found")
@@ -64,12 +99,18 @@ def initial_states(count: int, seed: int = 0,
 def record_random_executions(out: str | Path, count: int, seed: int = 0, noise: float = 0.5,
                              domain: Domain | None = None,
                              progress: Callable[[str], None] | None = None) -> dict[str, Any]:
-    """Record ``count`` executions from random initial states into the new folder ``out``."""
+    """Record ``count`` executions from random initial states into the new folder ``out``.
+
+    Every execution is recorded with the same noise seed, so an execution depends on its start only;
+    ``prefixes`` lists the counts ``n`` whose first ``n`` executions (``names``, in order) are the ones
+    recording ``n`` would give (:func:`is_prefix`)."""
     from sim.dataset import Job, record_dataset
 
-    jobs = [Job(f"random{n + 1:03d}", state, tuple(actions), tuple(states))
-            for n, (state, actions, states) in enumerate(initial_states(count, seed, domain))]
+    starts = initial_starts(count, seed, domain)
+    jobs = [Job(f"random{n + 1:03d}", s.state, tuple(s.actions), tuple(s.states)) for n, s in enumerate(starts)]
     manifest = record_dataset(jobs, 1, noise, seed, Path(out), progress=progress, domain=domain)
     return {"out": str(out), "executions": count, "noise": noise, "seed": seed,
             "traces": len(manifest["traces"]), "segments": sum(t["segments"] for t in manifest["traces"]),
-            "goal_reached": sum(1 for t in manifest["traces"] if t["goal_reached"])}
+            "goal_reached": sum(1 for t in manifest["traces"] if t["goal_reached"]),
+            "names": [t["name"] for t in manifest["traces"]],
+            "prefixes": [n for n in range(count + 1) if is_prefix(starts, n)]}
