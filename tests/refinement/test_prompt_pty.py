@@ -81,38 +81,38 @@ def test_prompt_fits_quits_and_resumes(tmp_path: Path) -> None:
     folder = tmp_path / "session"
     terminal = Terminal(["refine", "--scenario", "1", "--backend", "symbolic", "--theory", str(EXAMPLE_THEORY),
                          "--session", str(folder)], tmp_path)
-    screen = terminal.read_until(r"q quit: $")
-    # No plan at the start: the context and why are on screen, then one page of the menu.
-    flat = " ".join(screen.split())
-    assert "no plan under the current theory" in flat and "goal not reached: unplaced(green), unplaced(red)" in flat
-    assert "reachable(psm1,ring,red)" in screen and "page 1/3 of 50" in screen
+    screen = terminal.read_until(r"\[a/f/q\]: $")
+    # The first proposal: the context, the action and the rule that allowed it, on one screen.
+    assert "proposed action" in screen and "move(psm1,ring,red)" in screen and "allowed by:" in screen
+    assert "reachable(psm1,ring,red)" in screen
     _fits(screen)
-    terminal.answer("move(psm1,ring")  # filter by typing
+    terminal.answer("f")  # forbid it: the expert names the action instead, from a menu
+    screen = terminal.read_until(r"q quit: $")
+    flat = " ".join(screen.split())
+    assert "the action was forbidden" in flat and "page 1/" in screen
+    _fits(screen)
+    terminal.answer("move(psm2,ring")  # filter by typing
     screen = terminal.read_until(r"q quit: $")
     _fits(screen)
     listed = re.findall(r"^\s*(\d+)\. (\S+)", screen, re.MULTILINE)
-    assert listed and all(action.startswith("move(psm1,ring") for _, action in listed)
-    number = next(n for n, action in listed if action == "move(psm1,ring,red)")
+    assert listed and all(action.startswith("move(psm2,ring") for _, action in listed)
+    number = next(n for n, action in listed if action == "move(psm2,ring,green)")
     terminal.answer(number)
-    screen = terminal.read_until(r"\[a/f/q\]: $")
-    _fits(screen)
+    screen = terminal.read_until(r"(\[a/f/q\]|q quit): $")
+    _fits(screen[screen.rfind("context C_t") - 81:] if "context C_t" in screen else screen)
     terminal.answer("q")
     output = terminal.read_until(r"wb refine --resume")
     assert terminal.close() == 1
     assert "paused" in output
-    assert [e["answer"] for e in _answers(folder)] == ["move(psm1,ring,red)"]
+    assert [e["answer"] for e in _answers(folder)] == [False, "move(psm2,ring,green)"]
 
     resumed = Terminal(["refine", "--resume", str(folder)], tmp_path)
-    screen = resumed.read_until(r"\[a/f/q\]: $")  # the replayed answer is not asked again
-    assert "no plan" not in screen and "proposed action" in screen
-    _fits(screen[screen.rindex("context C_t") - 81:])
-    resumed.answer("a")
-    resumed.read_until(r"(\[a/f/q\]|q quit): $")
+    screen = resumed.read_until(r"(\[a/f/q\]|q quit): $")  # the replayed answers are not asked again
+    assert "the action was forbidden" not in screen
     resumed.answer("q")
     resumed.read_until(r"wb refine --resume")
     assert resumed.close() == 1
-    answers = _answers(folder)
-    assert len(answers) == 2 and answers[0]["answer"] == "move(psm1,ring,red)" and answers[1]["answer"] is True
+    assert [e["answer"] for e in _answers(folder)] == [False, "move(psm2,ring,green)"]
 
 
 def test_no_terminal_is_exit_2_before_any_session_folder(tmp_path: Path) -> None:

@@ -123,6 +123,10 @@ def refine_report_command(
     contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts of the evaluation.")] = 1000,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
+    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state", help=(
+        "The expert's protocol, as wb refine --feedback.")) ] = "action",
+    queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
+        "With --feedback state: questions about unvisited states per scenario, as wb refine --queries.")) ] = 0,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
@@ -151,7 +155,7 @@ def refine_report_command(
     console = stderr()
     with console.status(f"refining scenarios {', '.join(names)} with the oracle") as status:
         result = start_session(names, "oracle", backend, theory, None, Path.cwd(),
-                               progress=lambda m: status.update(m), domain=domain)
+                               progress=lambda m: status.update(m), domain=domain, feedback=feedback, queries=queries)
         status.update(f"the ground truth on {contexts} contexts")
         truth = truth_on_random(ground_truth(domain), contexts, 0)
         status.update(f"evaluating before and after ({contexts} contexts)")
@@ -161,6 +165,7 @@ def refine_report_command(
                                              "mean_f1": constrained.mean_f1}
         payload["f1_after_with_truth_constraints"] = constrained.mean_f1
         payload["contexts"], payload["seed"] = contexts, 0
+        payload["feedback"], payload["queries"] = feedback, queries
         payload["learning_curve"] = learning_curve(result.session, truth, progress=lambda m: status.update(m))
         status.update("scoring the paper's published theories")
         paper = {row.key: row for row in paper_rows(truth, ("A_sem", "refined"))} if domain.paper_fluents else {}
@@ -169,7 +174,8 @@ def refine_report_command(
     for key in ("origin_theory", "start_theory", "final_theory", "session"):  # never a machine path in the report
         payload[key] = portable_path(payload[key])
     command = "wb report refine" + domain_flag(domain) + (f" --backend {backend}" if backend != "sim" else "") + \
-        (f" --theory {portable_path(theory)}" if theory is not None else "") + (f" --contexts {contexts}" if contexts != 1000 else "")
+        (f" --theory {portable_path(theory)}" if theory is not None else "") + (f" --contexts {contexts}" if contexts != 1000 else "") + \
+        (f" --feedback {feedback}" if feedback != "action" else "") + (f" --queries {queries}" if queries else "")
     figures = write_refine_figures(payload, paper, before, after, out, domain)
     text = render_refine(payload, command, backend, paper, figures)
     write_text_atomic(out, text, overwrite=True)

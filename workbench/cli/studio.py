@@ -35,6 +35,10 @@ def studio_command(
     session: Annotated[Optional[Path], typer.Option("--session", file_okay=False, help=(
         "Folder of a new session (default: the first free sessions/NNN here)."))] = None,
     max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
+    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state", help=(
+        "What you answer in a new session, as wb refine --feedback.")) ] = "action",
+    queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
+        "With --feedback state: questions about unvisited states per scenario, as wb refine --queries.")) ] = 0,
     ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", dir_okay=False, help=(
         "An ILASP binary for the Learn screen (default: ILASP on PATH, if any)."))] = None,
     domain_name: DomainOption = None,
@@ -56,8 +60,14 @@ def studio_command(
         raise BadInputError(f"unknown screen {screen!r} (choose one of {', '.join(SCREEN_NAMES)})")
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
+    from workbench.refinement.session import FEEDBACK
+
+    if feedback not in FEEDBACK:
+        raise BadInputError(f"unknown feedback {feedback!r} (choose one of {', '.join(FEEDBACK)})")
+    if queries and feedback != "state":
+        raise BadInputError("--queries asks the expert which actions are allowed: it needs --feedback state")
     if not (sys.stdin.isatty() and sys.stdout.isatty()):
         raise BadInputError("wb studio needs a terminal (stdin and stdout); for scripts use wb refine --expert oracle")
     names = tuple(spaced_list(scenarios, ctx, "--scenarios") or ["1"])
-    workspace = open_workspace(folder, NewSession(names, backend, session, max_actions), domain)
+    workspace = open_workspace(folder, NewSession(names, backend, session, max_actions, feedback, queries), domain)
     StudioApp(workspace, screen, ilasp_bin).run()

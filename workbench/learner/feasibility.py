@@ -83,6 +83,20 @@ class _Pairs:
                         f"(example {instance.example}): name the ground action")
                 self._claim(k, inclusion, self.included)
 
+    def joined(self, other: "_Pairs") -> "_Pairs":
+        """These pairs, then ``other``'s (its instances numbered after these, its pair ids after
+        these): the pairs of the two instance lists side by side, as one ``_Pairs`` over both would
+        number them when ``other``'s atoms are claimed after these (hits shift by ``len(self.bit)``)."""
+        out = _Pairs.__new__(_Pairs)
+        n, offset = len(self.bit), len(self.instances)
+        out.instances = list(self.instances) + list(other.instances)
+        out.bit = dict(self.bit)
+        out.bit.update(((k + offset, atom), pair + n) for (k, atom), pair in other.bit.items())
+        out.included = [list(x) for x in self.included] + [[p + n for p in x] for x in other.included]
+        out.excluded = [list(x) for x in self.excluded] + [[p + n for p in x] for x in other.excluded]
+        out.relevance, out.cache = {}, {}
+        return out
+
     def _claim(self, k: int, atom: Term, side: list[list[int]]) -> int:
         key = (k, atom)
         found = self.bit.get(key)
@@ -256,11 +270,11 @@ def _collapsed_facts(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, i
             low = hit & -hit
             hitters.setdefault(low.bit_length() - 1, []).append(cid)
             hit ^= low
-    classes: dict[tuple[int, ...], int] = {}
-    class_of: dict[int, int] = {}
-    for pair in range(len(pairs.bit)):
-        key = tuple(hitters.get(pair, ()))
-        class_of[pair] = classes.setdefault(key, len(classes))
+    # Classes are numbered by their hitters (not by the pairs' order), so the facts do not depend
+    # on how the pairs were numbered (the incremental learner joins pair lists side by side).
+    keys = {pair: tuple(hitters.get(pair, ())) for pair in range(len(pairs.bit))}
+    classes: dict[tuple[int, ...], int] = {key: number for number, key in enumerate(sorted(set(keys.values())))}
+    class_of = {pair: classes[key] for pair, key in keys.items()}
     by_example: dict[int, list[tuple[bool, frozenset[int], frozenset[int]]]] = {}
     for k, instance in enumerate(instances):
         by_example.setdefault(instance.example, []).append(
@@ -368,12 +382,16 @@ def _instances(language: _Language, examples: Sequence[Example], offset: int,
 
 
 def _learn(language: _Language, examples: Sequence[Example], instances: list[Instance], started: float,
-           check: Callable[[], None] | None) -> LearningResult:
-    """The exact search over ``language`` for ``examples`` (whose instances are given)."""
+           check: Callable[[], None] | None, covered: tuple[_Pairs, dict[int, int]] | None = None) -> LearningResult:
+    """The exact search over ``language`` for ``examples`` (whose instances are given; ``covered``:
+    their pairs and hits, when already known)."""
     task = replace(language.task, examples=tuple(examples))
     timings: dict[str, float] = {}
-    pairs = _Pairs(instances)
-    hits = hits_of(language.space, instances, pairs, check)
+    if covered is None:
+        pairs = _Pairs(instances)
+        hits = hits_of(language.space, instances, pairs, check)
+    else:
+        pairs, hits = covered
     timings["coverage"] = time.perf_counter() - started
     t1 = time.perf_counter()
     listed = language.listed
@@ -470,19 +488,36 @@ class FeasibilityLearner:
         self.language = _language(task, max_rule_length, constraint_length)
         self.task = task
         self.base = tuple(task.examples)
-        self.base_instances = _instances(self.language, self.base, 0, None)
+        base_instances = _instances(self.language, self.base, 0, None)
+        pairs = _Pairs(base_instances)
         self._seen: dict[Example, list[Instance]] = {}
+        # The last call's appended examples with the instances, pairs and hits of base + them: a
+        # call that appends to them computes the hits of the new examples' instances only.
+        self._prefix: tuple[tuple[Example, ...], list[Instance], _Pairs, dict[int, int]] = (
+            (), base_instances, pairs, hits_of(self.language.space, base_instances, pairs))
+        self._base = self._prefix
 
     def learn(self, extra: Sequence[Example] = ()) -> LearningResult:
         started = time.perf_counter()
-        examples = self.base + tuple(extra)
+        extra = tuple(extra)
+        examples = self.base + extra
         if not examples:
             raise BadInputError("the task has no examples (#pos/#neg)", self.language.where)
-        instances = list(self.base_instances)
-        for number, example in enumerate(extra):
+        done, instances, pairs, hits = self._prefix if extra[:len(self._prefix[0])] == self._prefix[0] else self._base
+        tail: list[Instance] = []
+        for number in range(len(done), len(extra)):
+            example = extra[number]
             local = self._seen.get(example)
             if local is None:
                 local = self._seen[example] = _instances(self.language, [example], 0, None)
-            offset = len(self.base) + number
-            instances.extend(replace(i, example=offset) for i in local)
-        return _learn(self.language, examples, instances, started, None)
+            tail.extend(replace(i, example=len(self.base) + number) for i in local)
+        if tail:
+            tail_pairs = _Pairs(tail)
+            tail_hits = hits_of(self.language.space, tail, tail_pairs)
+            shift = len(pairs.bit)
+            joined = dict(hits)
+            for rule, hit in tail_hits.items():
+                joined[rule] = joined.get(rule, 0) | hit << shift
+            instances, pairs, hits = instances + tail, pairs.joined(tail_pairs), joined
+            self._prefix = (extra, instances, pairs, hits)
+        return _learn(self.language, examples, instances, started, None, (pairs, hits))

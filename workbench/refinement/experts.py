@@ -167,9 +167,9 @@ class LoggedExpert:
             raise ReplayDivergedError(f"the resumed session asked {question} of {action or 'an action'} "
                                       f"where the log has {entry.get('question')} of {entry.get('action')}",
                                       self.source)
-        expected = {"review": bool, "allowed": list}.get(question, str)
-        answer = entry.get("answer")
-        if not isinstance(answer, expected) or (expected is list and not all(isinstance(a, str) for a in answer)):
+        expected: type = {"review": bool, "allowed": list}.get(question, str)
+        answer: Any = entry.get("answer")
+        if not isinstance(answer, expected) or (isinstance(answer, list) and not all(isinstance(a, str) for a in answer)):
             raise ReplayDivergedError(f"a logged {question} answer is not a {expected.__name__}: "
                                       f"{json.dumps(entry.get('answer'))[:40]}", self.source)
         self.replayed += 1

@@ -128,7 +128,8 @@ def _constraint_label(rule: TheoryRule, domain: Domain) -> str | None:
     labels = set()
     for literal in rule.statement.body:
         atom = getattr(literal, "atom", None)
-        if getattr(literal, "sign", None) != ast.Sign.NoSign or getattr(atom, "ast_type", None) != ast.ASTType.SymbolicAtom:
+        if atom is None or getattr(literal, "sign", None) != ast.Sign.NoSign \
+                or getattr(atom, "ast_type", None) != ast.ASTType.SymbolicAtom:
             continue
         try:
             labels.add(domain.kind_of(str(atom.symbol)))

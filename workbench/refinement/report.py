@@ -71,7 +71,7 @@ def render_refine(payload: dict[str, Any], command: str, backend: str, paper: di
         f"Regenerate with `{command}`. Backend: **{backend}**"
         + (" (pybullet scene, camera perception after every action)." if backend == "sim"
            else " (transitions by the ground-truth theory)."),
-        f"Expert: the oracle (ground truth). Starting theory: `{payload['origin_theory']}` "
+        f"Expert: the oracle (ground truth); {_protocol(payload)} Starting theory: `{payload['origin_theory']}` "
         f"(copied as `{payload['start_theory']}`); "
         f"final theory: `{payload['final_theory']}`; session folder: `{payload['session']}`. "
         f"Scores on {payload['contexts']} random legal contexts, seed {payload['seed']}, as `wb eval`; the metrics "
@@ -149,6 +149,17 @@ def render_refine(payload: dict[str, Any], command: str, backend: str, paper: di
     return "\n".join(lines) + "\n"
 
 
+def _protocol(payload: dict[str, Any]) -> str:
+    """The expert's protocol in words (``wb refine --feedback``, docs/refinement.md)."""
+    if payload.get("feedback", "action") == "action":
+        return "feedback: **action** (it approves or forbids each proposed action, the paper's protocol)."
+    queries = payload.get("queries", 0)
+    return ("feedback: **state** (in every state the loop acts in it says which actions are allowed"
+            + (f"; after each scenario it is also asked about {queries} random legal states the robot has not "
+               "visited, and the robot executes each allowed action from each of them once" if queries else "")
+            + ").")
+
+
 def _int(value: float | None) -> str:
     return "–" if value is None else str(int(value))
 
@@ -159,9 +170,15 @@ def _findings(payload: dict[str, Any], paper: dict[str, PaperRow]) -> list[str]:
     best = max((p for p in curve if p["micro"] is not None), key=lambda p: p["micro"], default=None)
     answers = curve[-1]["answers"] if curve else 0
     items = [
-        "A learner run is one call of the built-in learner on one label's task (the offline task plus the session's "
-        "examples of that label). Runs happen after a forbidden action (the two labels involved) and after the "
-        "expert named an action because the theory had no plan (that action's label).",
+        ("A learner run is one call of the built-in learner on one label's task (the offline task plus the session's "
+         "examples of that label). Runs happen after a forbidden action (the two labels involved) and after the "
+         "expert named an action because the theory had no plan (that action's label)."
+         if payload.get("feedback", "action") == "action" else
+         "A learner run is one call of the built-in learner on one label's task (its offline task plus every answer "
+         "of the session about it) or on one effect slot (an action kind and an effect head: its offline task plus "
+         "every observed transition). Runs happen where an answer about the allowed actions differs from the "
+         "theory (the labels that differ) and where a transition differs from the theory's prediction (the slots "
+         "that differ)."),
         f"Over the session the expert answered {answers} questions and the learner was called "
         f"{payload['relearn_calls']} times; micro F1 went from {num(payload['micro_before'])} to "
         f"{num(payload['micro_after'])} (final {compare(payload['micro_after'], payload['micro_before'])} start)"
@@ -177,7 +194,8 @@ def _findings(payload: dict[str, Any], paper: dict[str, PaperRow]) -> list[str]:
             f"{num(paper['refined'].evaluation.paper['mean_f1'])} by the paper's protocol (the paper prints "
             f"{paper['a_sem'].published.mean_f1:.2f} → {paper['refined'].published.mean_f1:.2f}). Our final theory's "
             f"micro F1 is {compare(payload['micro_after'], theirs_after)} the paper's refined rules'.")
-    items.append(f"Effect rules added by the coverage update: {payload['effect_rules_added']}.")
+    if payload.get("feedback", "action") == "action":
+        items.append(f"Effect rules added by the coverage update: {payload['effect_rules_added']}.")
     constrained = payload.get("with_truth_constraints")
     if constrained is not None:
         items.append(

@@ -168,7 +168,8 @@ class RefinePane(Vertical):
             return resume_session(folder, expert, progress=progress, observer=observe)
         new = self.workspace.new_session
         return start_session(new.scenarios, expert, new.backend, self.workspace.theories[-1], folder, Path.cwd(),
-                             new.max_actions, progress=progress, observer=observe, domain=self.workspace.domain)
+                             new.max_actions, progress=progress, observer=observe, domain=self.workspace.domain,
+                             feedback=new.feedback, queries=new.queries)
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
         if event.worker is not self.worker:

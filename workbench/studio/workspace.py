@@ -36,6 +36,8 @@ class NewSession:
     backend: str = "symbolic"
     folder: Path | None = None
     max_actions: int = 60
+    feedback: str = "action"  # as wb refine --feedback
+    queries: int = 0
 
 
 @dataclass(frozen=True)

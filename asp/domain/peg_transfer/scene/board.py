@@ -178,11 +178,10 @@ class Scene(World):
             if color in placed:
                 x, y = PEGS[placed[color]]
                 ring_pos[color] = np.array([x, y, TUBE_RADIUS + 2e-4])
-                if holders:  # grasped while still on its peg: the jaws hold it there
-                    held[holders[0]] = color
+                held.update((arm, color) for arm in holders)  # grasped while still on its peg
             elif holders:
                 arm = holders[0]
-                held[arm] = color
+                held.update((a, color) for a in holders)  # both arms: a handover, each jaw on its side
                 if arm in at_peg:  # carried over a peg: the ring hangs above its tip, as a move there leaves it
                     ring_pos[color] = peg_tip(at_peg[arm]) + np.array([0.0, 0.0, PEG_APPROACH])
                 else:
