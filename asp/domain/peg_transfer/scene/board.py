@@ -158,7 +158,7 @@ class Scene(World):
         closed = {args[0] for name, args in facts if name == "closed_gripper"}
         at_ring = {args[0]: args[2] for name, args in facts if name == "at" and len(args) == 3 and args[1] == "ring"}
         at_peg = {args[0]: args[2] for name, args in facts if name == "at" and len(args) == 3 and args[1] == "peg"}
-        at_center = {args[0] for name, args in facts if name == "at" and len(args) == 1}
+        at_center = {args[0] for name, args in facts if name == "at" and len(args) == 2 and args[1] == "center"}
         reach = {args[2]: args[0] for name, args in facts if name == "reachable" and args[1] == "ring"}
         present = set(placed) | set(at_ring.values()) | set(reach)
         for tool in self.tools.values():
@@ -180,7 +180,7 @@ class Scene(World):
                 ring_pos[color] = np.array([x, y, TUBE_RADIUS + 2e-4])
                 held.update((arm, color) for arm in holders)  # grasped while still on its peg
             elif holders:
-                arm = holders[0]
+                arm = next((a for a in holders if a in at_center), holders[0])  # a handover happens at the centre
                 held.update((a, color) for a in holders)  # both arms: a handover, each jaw on its side
                 if arm in at_peg:  # carried over a peg: the ring hangs above its tip, as a move there leaves it
                     ring_pos[color] = peg_tip(at_peg[arm]) + np.array([0.0, 0.0, PEG_APPROACH])
