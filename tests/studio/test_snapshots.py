@@ -13,6 +13,7 @@ import pytest
 from textual.pilot import Pilot
 
 from tests.studio.conftest import wait_for
+from workbench.domain import load_domain
 from workbench.studio import NewSession, StudioApp, open_workspace
 
 SIZES = [(80, 24), (120, 40)]
@@ -77,7 +78,9 @@ def test_refine_review(snap_compare, truth_run: Path, tmp_path: Path,  # type: i
 @pytest.mark.parametrize("size", SIZES, ids=lambda s: f"{s[0]}x{s[1]}")
 def test_refine_no_plan(snap_compare, run_folder: Path, tmp_path: Path,  # type: ignore[no-untyped-def]
                         size: tuple[int, int]) -> None:
-    (run_folder / "theory-002.lp").unlink()
+    # A theory of effects alone allows no action: no plan from scenario 1, the expert names one.
+    effects = load_domain().folder / "effects.lp"
+    (run_folder / "theory-002.lp").write_text(effects.read_text(encoding="utf-8"), encoding="utf-8")
     app = StudioApp(open_workspace(run_folder, NewSession(("1",), "symbolic", tmp_path / "session")),
                     initial="refine")
 
