@@ -8,13 +8,16 @@ about. Scenario starts never had such fluents, so only random states show it.
 
 from __future__ import annotations
 
+import pytest
+
 from workbench.domain import load_domain
 from workbench.evaluation import random_contexts
 from workbench.refinement.backends import make_backend
 
 
-def test_every_random_legal_state_is_perceived_as_laid_out() -> None:
-    domain = load_domain()
+@pytest.mark.parametrize("name", ["peg_transfer", "blocks"])
+def test_every_random_legal_state_is_perceived_as_laid_out(name: str) -> None:
+    domain = load_domain(name)
     states = random_contexts(40, 2, domain, purpose="training")
     backend = make_backend("sim", domain)
     try:
@@ -26,5 +29,5 @@ def test_every_random_legal_state_is_perceived_as_laid_out() -> None:
     finally:
         backend.close()
     assert wrong == []
-    # The states drawn include the kinds of fluents the layout used to lose.
-    assert any("at(psm1,center)" in s or "at(psm2,center)" in s for s in states)
+    if name == "peg_transfer":  # the states drawn include the kinds of fluents the layout used to lose
+        assert any("at(psm1,center)" in s or "at(psm2,center)" in s for s in states)

@@ -67,11 +67,12 @@ def bench_relearn_command(
     domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Seconds per online relearning call: learn() on the whole task (the old path: the task file
-    read each call, the space generated once) against relearn_label's incremental learner."""
+    """Seconds per online relearning call: learn_feasibility() on the whole task (from scratch: the
+    task file read each call, the space generated once) against relearn_label's incremental learner
+    (the same semantics, the planner's)."""
     from dataclasses import replace
 
-    from workbench.learner import learn
+    from workbench.learner.feasibility import learn_feasibility
     from workbench.learner.space import generate_space
     from workbench.refinement.relearning import Learners, precondition_task, relearn_label, run_rule_length
 
@@ -91,7 +92,7 @@ def bench_relearn_command(
         task = precondition_task(kind, offline_run, online, domain)
         if space is None:
             space = generate_space(task, max_rule_length=run_rule_length(offline_run)).space
-        old = learn(replace(task, space=space), max_rule_length=run_rule_length(offline_run))
+        old = learn_feasibility(replace(task, space=space), max_rule_length=run_rule_length(offline_run))
         old_seconds = time.perf_counter() - started
         _, new = relearn_label(kind, offline_run, online, learners, domain)
         same = (old.status, old.hypothesis, old.cost, old.uncovered) == (new.status, new.hypothesis, new.cost,
@@ -109,7 +110,7 @@ def bench_relearn_command(
     from rich.table import Table
 
     table = Table(title=f"wb bench relearn: {kind}, two online examples more per call; seconds per call")
-    for column in ("round", "examples", "old (learn)", "new (incremental)", "same result", "cost"):
+    for column in ("round", "examples", "from scratch", "incremental", "same result", "cost"):
         table.add_column(column, justify="right")
     for row in rows:
         table.add_row(str(row["round"]), str(row["examples"]), f"{row['old_s']:.3f}", f"{row['new_s']:.3f}",

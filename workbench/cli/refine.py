@@ -165,7 +165,6 @@ def refine_report_command(
                                              "mean_f1": constrained.mean_f1}
         payload["f1_after_with_truth_constraints"] = constrained.mean_f1
         payload["contexts"], payload["seed"] = contexts, 0
-        payload["feedback"], payload["queries"] = feedback, queries
         payload["learning_curve"] = learning_curve(result.session, truth, progress=lambda m: status.update(m))
         status.update("scoring the paper's published theories")
         paper = {row.key: row for row in paper_rows(truth, ("A_sem", "refined"))} if domain.paper_fluents else {}

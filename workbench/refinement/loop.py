@@ -94,6 +94,8 @@ class SessionResult:
     replayed_answers: int
     origin_theory: Path
     domain: Domain | None = None  # the session's domain (None: the default one)
+    feedback: str = "action"  # the expert's protocol (SessionConfig.feedback)
+    queries: int = 0  # questions about unvisited states per scenario
 
     @property
     def actions(self) -> int:
@@ -431,7 +433,8 @@ class RefinementLoop:
             self.backend.close()
         return SessionResult(outcomes, self.relearn_seconds, len(self.relearn_seconds), self.effect_rules_added,
                              self.start_theory, self.theory, self.session.folder, self.expert.replayed,
-                             Path(self.session.config.theory), self.domain)
+                             Path(self.session.config.theory), self.domain, self.session.config.feedback,
+                             self.session.config.queries)
 
 
 def _write_new(path: Path, text: str) -> Path:

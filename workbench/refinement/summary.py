@@ -53,6 +53,8 @@ def summarize(result: SessionResult, contexts: int = 1000, seed: int = 0,
     before = evaluate(start, truth)
     after = evaluate(final, truth)
     return {
+        "feedback": result.feedback,
+        "queries": result.queries,
         "actions": result.actions,
         "relearn_calls": result.relearn_calls,
         "relearn_seconds": [round(s, 4) for s in result.relearn_seconds],
