@@ -19,7 +19,7 @@ __all__ = ["PAPER_THEORIES", "Published", "paper_theory", "published"]
 
 #: Our row names → the key of the paper's published theory (file stem in asp/reference/paper/).
 PAPER_THEORIES: dict[str, str] = {"A_sem": "a_sem", "A_kin": "a_kin", "baseline (A_sem, no exclusions)": "baseline",
-                                  "refined": "refined"}
+                                  "A_sem, other-label examples from all labels": "a_sem", "refined": "refined"}
 
 
 @dataclass(frozen=True)

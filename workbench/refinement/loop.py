@@ -15,7 +15,8 @@ which actions are allowed there (shown the ones the theory allows). That answer 
 action of the state (``state_examples``), so it replaces the examples of the reviews: a review still
 decides what is executed (a forbidden action is never run, and the expert names another), but it
 adds no example, and relearning happens when the answer differs from the theory, for the labels
-where it differs (the effects of the transitions seen since the last relearning are updated then).
+where it differs. Each executed transition is an example of every effect slot of its action's kind,
+and the slots whose prediction it contradicts are relearned (``effect_relearning``).
 
 Determinism makes resuming exact: given the same answers the loop produces the same examples, so a
 resumed session replays the logged answers (``LoggedExpert``) and the logged relearning outcomes.
@@ -134,7 +135,6 @@ class RefinementLoop:
         self.learners: Learners = {}  # one incremental learner per label and task file
         self.state_feedback = config.feedback == "state"
         self.reviewed: dict[frozenset[str], list[str]] = {}  # the expert's allowed actions per state
-        self.unlearned_effects: list[EffectExample] = []  # transitions since the last relearning
         self.transitions: dict[EffectSlot, list[Example]] = {}  # state feedback: per effect slot
         self.query_states: list[tuple[str, ...]] | None = None
 
@@ -201,7 +201,7 @@ class RefinementLoop:
             self.relearn_seconds.append(effect.seconds)
         header = [f"Refined task knowledge (wb refine), version after relearning call {index + 1}",
                   f"session: {self.session.folder}", f"starting theory: {self.session.config.theory}",
-                  f"relearned: {', '.join(kinds)} after {why} in {scenario}"]
+                  f"relearned: {', '.join([*kinds, *(f'{k} effect {h}' for k, h in slots)])} after {why} in {scenario}"]
         added: list[str] = []
         if not self.state_feedback:  # with state feedback the effects are relearned per slot instead
             with tempfile.TemporaryDirectory(prefix="wb-refine-") as scratch:
@@ -249,8 +249,7 @@ class RefinementLoop:
                  if set(examples[kind].inclusions) != {a for a in believed if label_of(a, self.domain) == kind}]
         if not wrong:
             return False
-        changed, self.unlearned_effects = self.unlearned_effects, []
-        self._relearn(scenario, wrong, changed, "the expert's allowed actions")
+        self._relearn(scenario, wrong, [], "the expert's allowed actions")
         return True
 
     def _executed(self, scenario: str, step: int, action: str, after: tuple[str, ...]) -> None:
@@ -283,7 +282,6 @@ class RefinementLoop:
         for effect in examples:
             self._example(scenario, effect.example, f"effect:{effect.direction}")
         self.effects.extend(examples)
-        self.unlearned_effects.extend(examples)
         return examples
 
     def _learn_transition(self, scenario: str, state: tuple[str, ...], action: str, after: tuple[str, ...]) -> bool:
@@ -310,7 +308,7 @@ class RefinementLoop:
         if self.query_states is None:
             self.query_states = [tuple(s) for s in random_contexts(
                 count * len(self.session.config.scenarios), QUERY_SEED, self.domain, purpose="training")]
-        index = list(self.session.config.scenarios).index(scenario) if scenario in self.session.config.scenarios else 0
+        index = list(self.session.config.scenarios).index(scenario)
         return [(index * count + k, self.query_states[index * count + k]) for k in range(count)]
 
     def _probe(self, scenario: str, state: tuple[str, ...]) -> None:

@@ -155,8 +155,8 @@ def _protocol(payload: dict[str, Any]) -> str:
         return "feedback: **action** (it approves or forbids each proposed action, the paper's protocol)."
     queries = payload.get("queries", 0)
     return ("feedback: **state** (in every state the loop acts in it says which actions are allowed"
-            + (f"; after each scenario it is also asked about {queries} random legal states the robot has not "
-               "visited, and the robot executes each allowed action from each of them once" if queries else "")
+            + (f"; after each scenario it is also asked about {queries} random legal state{'s' if queries != 1 else ''} "
+               "the robot has not visited, and the robot executes each allowed action there once" if queries else "")
             + ").")
 
 
@@ -168,7 +168,7 @@ def _findings(payload: dict[str, Any], paper: dict[str, PaperRow]) -> list[str]:
     """Statements each made of measured numbers or comparisons of them."""
     curve = payload["learning_curve"]
     best = max((p for p in curve if p["micro"] is not None), key=lambda p: p["micro"], default=None)
-    answers = curve[-1]["answers"] if curve else 0
+    answers = sum(s["answers"] for s in payload["scenarios"])
     items = [
         ("A learner run is one call of the built-in learner on one label's task (the offline task plus the session's "
          "examples of that label). Runs happen after a forbidden action (the two labels involved) and after the "
@@ -203,6 +203,6 @@ def _findings(payload: dict[str, Any], paper: dict[str, PaperRow]) -> list[str]:
             f"{num(constrained['micro'])} (paper's protocol {num(constrained['paper'])}), "
             f"{compare(constrained['micro'], payload['micro_after'])} the final theory alone: what learning every "
             "constraint would add on top of the relearned preconditions.")
-    items.append("Seconds per learner run include everything the call does; the first call per label also builds "
-                 "the label's incremental learner (its hypothesis space and the offline examples' coverage).")
+    items.append("Seconds per learner run include everything the call does; the first call per label (or effect "
+                 "slot) also builds its incremental learner (its hypothesis space and the offline examples' contexts).")
     return [f"- {text}" for text in items]
