@@ -8,8 +8,8 @@ fluents of the head's shape that changed are inclusions, those that could have c
 are exclusions (:func:`~workbench.pipeline.effect_tasks.transition_example`, as offline) — with
 :data:`~workbench.refinement.examples.ONLINE_PENALTY`, the top of the offline scale: a transition is
 *perceived* (by the camera, in the sim backend), so one misperceived fluent must not force a rule
-onto the theory; agreeing transitions outweigh it. When the current theory does not reproduce a transition in a slot, that slot is
-learned again from its offline task plus every online transition so far (the bare effect bias when
+onto the theory; agreeing transitions outweigh it. When the current theory does not reproduce a
+transition in a slot, that slot is learned again from its offline task plus every online transition so far (the bare effect bias when
 the run had no task for it), and its rules replace the slot's old ones.
 """
 
@@ -56,7 +56,9 @@ def transition_examples(example_id: str, state: Sequence[str], action: str, afte
 
 def uncovered_slots(examples: dict[EffectSlot, Example], predicted: tuple[Sequence[str], Sequence[str]]) -> list[EffectSlot]:
     """The slots whose example the predicted (initiated, terminated) fluents do not reproduce."""
-    flat = {f"initiated_{f}" for f in predicted[0]} | {f"terminated_{f}" for f in predicted[1]}
+    flat = {str(clingo.Function(f"{direction}_{fluent.name}", fluent.arguments))
+            for direction, fluents in zip(("initiated", "terminated"), predicted)
+            for fluent in map(clingo.parse_term, fluents)}
     return [slot for slot, example in examples.items()
             if not set(example.inclusions) <= flat or flat & set(example.exclusions)]
 
