@@ -24,6 +24,7 @@ def test_report_on_the_example_recording(repo_root: Path, tmp_path: Path) -> Non
     summary = json.loads(result.stdout)
     assert [v["name"] for v in summary["variants"]] == ["A_sem", "A_kin", "baseline (A_sem, no exclusions)", "oracle",
                                                        "A_sem, clusters named by the labels",
+                                                       "A_sem, other-label examples from all labels",
                                                        "ground-truth labels (12 random training contexts)"]
     assert [p["name"] for p in summary["paper"]] == ["paper's A_sem (published rules)", "paper's A_kin (published rules)",
                                                      "paper's baseline (published rules)"]

@@ -37,8 +37,15 @@ __all__ = ["EffectSlot", "slot_of_rule", "transition_examples", "uncovered_slots
 EffectSlot = tuple[str, str]
 
 
+_HEADS: dict[Path, list[ModeDecl]] = {}
+
+
 def _heads(domain: Domain) -> list[ModeDecl]:
-    return effect_heads(None, domain)[0]
+    """The domain's effect heads, read once per process (asked for every rule and transition)."""
+    found = _HEADS.get(domain.folder)
+    if found is None:
+        found = _HEADS[domain.folder] = effect_heads(None, domain)[0]
+    return found
 
 
 def transition_examples(example_id: str, state: Sequence[str], action: str, after: Sequence[str],
