@@ -45,7 +45,7 @@ def test_report_on_the_example_recording(repo_root: Path, tmp_path: Path) -> Non
     assert figure.parent == out.parent and figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert f"]({figure.name})" in text
     assert not list(out.parent.glob(".*.tmp"))
-    assert len(list((tmp_path / "runs").glob("*/theory-*.lp"))) == 6  # one new versioned theory per variant
+    assert len(list((tmp_path / "runs").glob("*/theory-*.lp"))) == len(summary["variants"])  # one new versioned theory per variant
     assert len(list((tmp_path / "runs").glob("*-truth/theory-*.lp"))) == 1
     assert sections(text) == ["recordings"]
     assert re.search(r"^\d\. \*\*What the bias can express\.\*\*", text, re.MULTILINE)
