@@ -90,3 +90,20 @@ def test_allowed_answers_are_logged_first_and_replayed(tmp_path: Path) -> None:
     assert replayed.replayed == 1
     with pytest.raises(BadInputError, match="list of actions or agree"):
         ScriptedExpert(["approve"]).allowed(state, [])
+
+
+def test_every_ground_truth_effect_rule_has_its_slot() -> None:
+    """slot_of_rule reads any rule a theory holds (``_``, comparisons): a session may start from one."""
+    from workbench.domain import load_domain
+    from workbench.refinement.effect_relearning import slot_of_rule
+    from workbench.rules import with_commas
+
+    domain = load_domain()
+    rules = [r for r in load_theory([domain.folder / "effects.lp"], domain).rules if r.role == "effect"]
+    assert rules and any("_" in r.text for r in rules) and any("!=" in r.text for r in rules)
+    for rule in rules:
+        slot = slot_of_rule(with_commas(rule.text), domain)
+        assert slot is not None, rule.text
+        direction, fluent = rule.text.split("(", 2)[:2]
+        assert slot[1].startswith(f"{direction}_{fluent}("), (rule.text, slot)
+        assert slot[0] in domain.kind_names

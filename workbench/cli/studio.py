@@ -60,12 +60,9 @@ def studio_command(
         raise BadInputError(f"unknown screen {screen!r} (choose one of {', '.join(SCREEN_NAMES)})")
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
-    from workbench.refinement.session import FEEDBACK
+    from workbench.refinement.session import check_feedback
 
-    if feedback not in FEEDBACK:
-        raise BadInputError(f"unknown feedback {feedback!r} (choose one of {', '.join(FEEDBACK)})")
-    if queries and feedback != "state":
-        raise BadInputError("--queries asks the expert which actions are allowed: it needs --feedback state")
+    check_feedback(feedback, queries)  # before the terminal is needed
     if not (sys.stdin.isatty() and sys.stdout.isatty()):
         raise BadInputError("wb studio needs a terminal (stdin and stdout); for scripts use wb refine --expert oracle")
     names = tuple(spaced_list(scenarios, ctx, "--scenarios") or ["1"])

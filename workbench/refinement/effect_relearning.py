@@ -20,16 +20,17 @@ from dataclasses import replace
 from pathlib import Path
 
 import clingo
+from clingo import ast
 
 from workbench.domain import Domain
-from workbench.errors import BadInputError
 from workbench.learner import Example, LearningResult, ModeDecl, read_task
 from workbench.learner.feasibility import FeasibilityLearner
-from workbench.learner.syntax import Atom, parse_atom, parse_rule, render_term
+from workbench.learner.syntax import parse_atom, render_term
 from workbench.pipeline.cdpi import context_program
 from workbench.pipeline.effect_tasks import effect_base, effect_heads, fluent_rule, transition_example, with_action
 from workbench.pipeline.offline import EFFECT_TASKS
 from workbench.refinement.examples import ONLINE_PENALTY
+from workbench.refinement.relearning import body_kinds
 
 __all__ = ["EffectSlot", "slot_of_rule", "transition_examples", "uncovered_slots", "relearn_effect"]
 
@@ -70,37 +71,37 @@ def uncovered_slots(examples: dict[EffectSlot, Example], predicted: tuple[Sequen
             if not set(example.inclusions) <= flat or flat & set(example.exclusions)]
 
 
-def _matches(pattern: tuple, term: tuple) -> bool:
-    """A flat head pattern (``var(…)``/``const(…)`` placeholders, constants) against a rule's head term."""
+def _fits(pattern: tuple, argument: str) -> bool:
+    """One argument of a flat head pattern (``var(…)``/``const(…)`` placeholder, or a constant)
+    against a rule head's argument as clingo prints it."""
     if pattern[0] == "f" and pattern[1] in ("var", "const") and len(pattern[2]) == 1:
         return True
-    if pattern[0] != term[0] or pattern[1] != term[1]:
-        return False
-    if pattern[0] != "f":
-        return True
-    return len(pattern[2]) == len(term[2]) and all(_matches(p, t) for p, t in zip(pattern[2], term[2]))
+    return render_term(pattern) == argument
 
 
 def slot_of_rule(rule: str, domain: Domain) -> EffectSlot | None:
-    """The slot an effect rule of a theory belongs to (its head's shape, its body's action), if any."""
-    parsed = parse_rule(rule)
-    head = parsed.head
-    if head is None or head[0] != "f" or len(head[2]) != 1 or head[2][0][0] != "f":
+    """The slot an effect rule of a theory belongs to (its head's shape, its body's action), if any;
+    the rule is read by clingo (any rule a theory may hold: ``_``, comparisons)."""
+    statements: list[ast.AST] = []
+    ast.parse_string(rule, statements.append)
+    statement = next((s for s in statements if s.ast_type == ast.ASTType.Rule), None)
+    if statement is None or getattr(statement.head, "ast_type", None) != ast.ASTType.Literal \
+            or statement.head.atom.ast_type != ast.ASTType.SymbolicAtom:
         return None
-    fluent = head[2][0]
-    flat = ("f", f"{head[1]}_{fluent[1]}", fluent[2])
-    kinds = set()
-    for literal in parsed.body:
-        if isinstance(literal, Atom) and not literal.negated:
-            try:
-                kinds.add(domain.kind_of(render_term(literal.term)))
-            except BadInputError:  # not an action
-                continue
+    head = statement.head.atom.symbol
+    if head.ast_type != ast.ASTType.Function or len(head.arguments) != 1 \
+            or head.arguments[0].ast_type != ast.ASTType.Function:
+        return None
+    fluent = head.arguments[0]
+    name, arguments = f"{head.name}_{fluent.name}", [str(a) for a in fluent.arguments]
+    kinds = body_kinds(statement, domain)
     if len(kinds) != 1:
         return None
     kind = kinds.pop()
     for head_decl in _heads(domain):
-        if _matches(parse_atom(head_decl.atom), flat):
+        pattern = parse_atom(head_decl.atom)
+        if pattern[1] == name and len(pattern[2]) == len(arguments) \
+                and all(_fits(p, a) for p, a in zip(pattern[2], arguments)):
             return (kind, head_decl.atom)
     return None
 
@@ -120,10 +121,10 @@ def relearn_effect(slot: EffectSlot, offline_run: Path | None, online: Sequence[
                    domain: Domain) -> tuple[LearningResult, list[str]]:
     """Learn the slot's rules again from its offline task and ``online``; the rules in theory form."""
     kind, head_atom = slot
-    source = _offline_task(slot, offline_run)
-    key = f"effect:{kind}:{head_atom}:{source}"
+    key = f"effect:{kind}:{head_atom}"  # a session has one offline run: its task for the slot is found once
     learner = learners.get(key)
     if learner is None:
+        source = _offline_task(slot, offline_run)
         head = next(h for h in _heads(domain) if h.atom == head_atom)
         base = read_task(source) if source is not None else effect_base(kind, head, None, domain)
         base = replace(base, source=str(source) if source is not None else None)

@@ -42,7 +42,7 @@ from workbench.rules import with_commas
 from workbench.textio import read_text
 from workbench.theory import DEFINITION, TheoryRule, load_theory
 
-__all__ = ["Knowledge", "Learners", "precondition_task", "relearn_label", "update_effects",
+__all__ = ["Knowledge", "Learners", "body_kinds", "precondition_task", "relearn_label", "update_effects",
            "MAX_RULE_LENGTH", "run_rule_length"]
 
 #: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
@@ -123,10 +123,10 @@ class Knowledge:
                    list(payload.get("effects", [])), list(payload.get("definitions", [])))  # type: ignore[call-overload]
 
 
-def _constraint_label(rule: TheoryRule, domain: Domain) -> str | None:
-    """The one label whose action a constraint's body names positively (None: none or several)."""
+def body_kinds(statement: ast.AST, domain: Domain) -> set[str]:
+    """The labels whose actions a rule's body names positively (clingo's AST of the rule)."""
     labels = set()
-    for literal in rule.statement.body:
+    for literal in statement.body:
         atom = getattr(literal, "atom", None)
         if atom is None or getattr(literal, "sign", None) != ast.Sign.NoSign \
                 or getattr(atom, "ast_type", None) != ast.ASTType.SymbolicAtom:
@@ -135,6 +135,12 @@ def _constraint_label(rule: TheoryRule, domain: Domain) -> str | None:
             labels.add(domain.kind_of(str(atom.symbol)))
         except BadInputError:
             continue
+    return labels
+
+
+def _constraint_label(rule: TheoryRule, domain: Domain) -> str | None:
+    """The one label whose action a constraint's body names positively (None: none or several)."""
+    labels = body_kinds(rule.statement, domain)
     return labels.pop() if len(labels) == 1 else None
 
 

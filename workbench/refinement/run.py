@@ -14,7 +14,7 @@ from workbench.refinement.choices import EXPERTS
 from workbench.refinement.examples import ONLINE_PENALTY
 from workbench.refinement.experts import Expert, OracleExpert
 from workbench.refinement.loop import Observer, RefinementLoop, SessionResult
-from workbench.refinement.session import (FEEDBACK, SessionConfig, create_session, default_session_dir, open_session,
+from workbench.refinement.session import (SessionConfig, check_feedback, create_session, default_session_dir, open_session,
                                           session_domain)
 from workbench.refinement.summary import newest_offline_theory, offline_run_of
 from workbench.scenarios import load_scenario
@@ -41,10 +41,7 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
                   feedback: str = "action", queries: int = 0) -> SessionResult:
     """A new session over ``scenarios`` from ``theory`` (default: the newest offline A_sem theory);
     ``feedback`` is the expert's protocol (:data:`~workbench.refinement.session.FEEDBACK`)."""
-    if feedback not in FEEDBACK:
-        raise BadInputError(f"unknown feedback {feedback!r} (choose one of {', '.join(FEEDBACK)})")
-    if queries and feedback != "state":
-        raise BadInputError("--queries asks the expert which actions are allowed: it needs --feedback state")
+    check_feedback(feedback, queries)
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
     domain = domain or load_domain()

@@ -31,7 +31,7 @@ from workbench.io import write_text_atomic
 from workbench.learner import Example
 from workbench.textio import read_text
 
-__all__ = ["FEEDBACK", "SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
+__all__ = ["FEEDBACK", "check_feedback", "SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
            "lock_session", "release_session", "session_domain"]
 
 LOCK_FILE = "session.lock"
@@ -97,6 +97,14 @@ class SessionConfig:
 
 #: The feedback modes (:attr:`SessionConfig.feedback`).
 FEEDBACK = ("action", "state")
+
+
+def check_feedback(feedback: str, queries: int) -> None:
+    """Refuse a feedback mode or a query count a session cannot run (before anything is made)."""
+    if feedback not in FEEDBACK:
+        raise BadInputError(f"unknown feedback {feedback!r} (choose one of {', '.join(FEEDBACK)})")
+    if queries and feedback != "state":
+        raise BadInputError("--queries asks the expert which actions are allowed: it needs --feedback state")
 
 
 def session_domain(config: SessionConfig) -> Domain:
