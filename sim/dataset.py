@@ -35,12 +35,14 @@ __all__ = ["Job", "record_execution", "record_dataset", "versions", "check_new_f
 
 @dataclass(frozen=True)
 class Job:
-    """A scenario to execute: its name, initial fluents and ground-truth plan."""
+    """A scenario to execute: its name, initial fluents and ground-truth plan; ``probe`` names the
+    explored state it starts in (written as the trace's ``probe.json``, workbench.data.loaders)."""
 
     name: str
     state: tuple[str, ...]
     actions: tuple[str, ...]
     predicted: tuple[tuple[str, ...], ...] | None = None
+    probe: str | None = None
 
 
 def versions() -> dict[str, str]:
@@ -91,7 +93,11 @@ def record_execution(job: Job, noise: float, seed: int, root: Path, name: str,
     }
     stream_path = root / "streams" / f"{name}.npz"
     recorder.save(stream_path, meta)
-    segments = write_trace(load_stream(stream_path), root / "traces" / name, scene)
+    segments = write_trace(load_stream(stream_path), root / "traces" / name, scene, end_state=job.probe is not None)
+    if job.probe is not None:
+        from workbench.data.loaders import PROBE_FILE
+
+        atomic_write_text(root / "traces" / name / PROBE_FILE, json.dumps({"state": job.probe}) + "\n")
     return result, segments
 
 

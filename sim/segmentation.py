@@ -7,7 +7,8 @@ features of the real data (2 agent blocks x 8 signals x 6 coefficients of a degr
 over normalised time, highest degree first; block 1 is the moving agent, or the first agent when
 several move; a domain with one agent has an all-zero second block) and the fluents perceived at its
 start from the last RGB-D keyframe before it and the agents' kinematics (the domain's scene file,
-``SceneFile.recorded_fluents``), plus the atoms the scene carried unperceived. The true labels are
+``SceneFile.recorded_fluents``), plus the atoms the scene carried unperceived; on request a last
+block of fluents only holds the state perceived at the stream's end (after the last keyframe). The true labels are
 matched to segments by time overlap and only written for evaluation.
 """
 
@@ -153,9 +154,11 @@ def label_segments(stream: Stream, segments: list[Segment]) -> list[str]:
     return out
 
 
-def write_trace(stream: Stream, folder: Path, scene: SceneFile) -> int:
+def write_trace(stream: Stream, folder: Path, scene: SceneFile, end_state: bool = False) -> int:
     """Write ``fluents.txt`` and ``coeffs.npy`` (the real layout) and ``labels.txt``; return the
-    number of segments. The folder must not exist yet (files are never overwritten)."""
+    number of segments. The folder must not exist yet (files are never overwritten). With
+    ``end_state`` a last block of fluents only holds the state at the stream's end (an exploration's
+    one-action traces need it: their only segment has no next one)."""
     import io
 
     segments = segment_stream(stream)
@@ -164,6 +167,10 @@ def write_trace(stream: Stream, folder: Path, scene: SceneFile) -> int:
     for k, (seg, label) in enumerate(zip(segments, labels), start=1):
         atoms = sorted(segment_fluents(stream, seg, scene))
         blocks.append("\n".join([f"TIMESTEP {k}", *atoms, scene.recording_label(label)]))
+    if end_state and segments:  # the end state, fluents only: what the last segment did is known too
+        last = len(stream.time) - 1
+        blocks.append("\n".join([f"TIMESTEP {len(segments) + 1}",
+                                 *sorted(segment_fluents(stream, Segment(last, last, ()), scene))]))
     features = np.array([coefficients(stream, seg) for seg in segments]).reshape(len(segments), -1)
     buffer = io.BytesIO()
     np.save(buffer, features.astype(np.float64))

@@ -47,7 +47,7 @@ def test_interface_shapes(traces: Path, phi: SemanticKinematic | Kinematic) -> N
 def test_phi_input_type_has_no_label() -> None:
     fields = {f.name for f in dataclasses.fields(SegmentView)}
     assert "label" not in fields
-    assert fields == {"index", "execution", "position", "context", "next_context", "coeffs"}
+    assert fields == {"index", "execution", "position", "context", "next_context", "coeffs", "probe"}
 
 
 def _garble_labels(source: Path, target: Path) -> None:

@@ -73,6 +73,9 @@ def offline_command(
              "truth, recorded with noise, segmented and identified like the real ones; no labels).")] = 0,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the simulated executions (initial states and "
                                        "noise); never the evaluation's contexts.")] = 0,
+    explore: Annotated[bool, typer.Option("--explore", help="The simulated executions explore: from a random legal "
+                                          "state, every action allowed in each state the plan visits is executed once "
+                                          "(docs/offline.md).")] = False,
     naming: Annotated[Naming, typer.Option("--naming", help="Name Φ's clusters by the kinds their segments fit "
                                            "(description: the domain's segments.lp, no labels) or by the true labels.")]
     = Naming.description,
@@ -86,6 +89,8 @@ def offline_command(
     from workbench.pipeline.offline import DEFAULT_OUT, run_offline
     from workbench.experiments.truth_labelled import run_truth_labelled
 
+    if explore and not sim_executions:
+        raise BadInputError("--explore describes the simulated executions: give --sim-executions N too")
     if truth_contexts is not None and (data or baseline or phi != Phi.sem or others != Others.group
                                       or sim_executions or naming != Naming.description):
         raise BadInputError("--truth-contexts learns from the ground truth's labels: it takes no --data, --phi, "
@@ -116,10 +121,13 @@ def offline_command(
             from workbench.pipeline.offline import claim_run_dir
             from workbench.pipeline.simulated import record_random_executions
 
-            sim_bar = progress.add_task(f"recording {sim_executions} simulated executions", total=sim_executions)
-            target = claim_run_dir(out or DEFAULT_OUT, f"sim{sim_executions}-s{seed}-recordings", False)
+            what = "explorations" if explore else "executions"
+            sim_bar = progress.add_task(f"recording {sim_executions} simulated {what}",
+                                        total=None if explore else sim_executions)
+            target = claim_run_dir(out or DEFAULT_OUT, f"sim{sim_executions}{'x' if explore else ''}-s{seed}-recordings",
+                                   False)
             target.rmdir()  # record_dataset writes the folder atomically
-            record_random_executions(target, sim_executions, seed, domain=domain,
+            record_random_executions(target, sim_executions, seed, domain=domain, explore=explore,
                                      progress=lambda name: progress.update(sim_bar, advance=1))
             dirs = dirs + [target / "traces"]
         if truth_contexts is None:

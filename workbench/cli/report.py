@@ -126,15 +126,17 @@ def curve_report_command(
     target: Annotated[Optional[float], typer.Option(
         "--target", min=0.0, max=1.0, help="The micro F1 drawn dashed as the target "
         "(default: issue 11's, workbench.experiments.learning_curve.TARGET).")] = None,
+    explore: Annotated[bool, typer.Option("--explore", help="Simulated explorations instead of executions "
+                                          "(as wb offline --explore).")] = False,
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
-        "The Markdown report (the PNG goes beside it); default docs/results/learning-curve.md, for another domain "
-        "docs/results/NAME-learning-curve.md."))] = None,
+        "The Markdown report (the PNG goes beside it); default docs/results/learning-curve.md "
+        "(learning-curve-explore.md with --explore), for another domain prefixed NAME-."))] = None,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the table as one JSON object.")] = False,
 ) -> None:
-    """The learning curve: micro F1 of `wb offline --phi sem --sim-executions N --seed S` against N,
+    """The learning curve: micro F1 of `wb offline --phi sem --sim-executions N [--explore] --seed S` against N,
     as a Markdown table and a PNG."""
     from rich.console import Console
 
@@ -156,7 +158,7 @@ def curve_report_command(
     explicit_target = target is not None and target != TARGET
     target = TARGET if target is None else target
     domain = domain_of(domain_name)
-    out = out or report_path("learning-curve", domain)
+    out = out or report_path("learning-curve-explore" if explore else "learning-curve", domain)
     old = out.read_text(encoding="utf-8", errors="replace") if out.exists() else None
     if old is not None and MARKER not in old:
         raise BadInputError("refusing to overwrite a file that is not a generated report", Position(str(out)))
@@ -170,8 +172,9 @@ def curve_report_command(
         folders = []  # as wb offline: another domain's simulated executions may be its only data
     console = Console(stderr=True)
     with console.status("the learning curve") as status:
-        payload = learning_curve(folders, chosen, runs, seed, contexts, domain, progress=lambda m: status.update(m))
-    command = "wb report curve" + domain_flag(domain) + \
+        payload = learning_curve(folders, chosen, runs, seed, contexts, domain, progress=lambda m: status.update(m),
+                                 explore=explore)
+    command = "wb report curve" + (" --explore" if explore else "") + domain_flag(domain) + \
         (" --sizes " + " ".join(str(n) for n in chosen) if chosen != SIZES else "") + \
         (f" --seed {seed}" if seed else "") + (f" --contexts {contexts}" if contexts != 1000 else "") + \
         "".join(f" --data {d}" for d in (data or [])) + (f" --target {target}" if explicit_target else "")

@@ -7,13 +7,19 @@ derived concept the paper drops, so they are skipped here once and for all. Malf
 fluent of the domain and every label a ground action of it (right arity, known constants), the
 ``TIMESTEP`` numbers strictly increase, and the coefficients are finite real numbers.  A recording
 folder missing one of its two files is an error, never silently skipped.
+
+A last block of fluents only (no action) is the state the last segment ends in, so that segment's
+change is known too (the simulator writes one; the real recordings have none). A folder may also hold
+``probe.json`` (``{"state": ID}``): recordings with the same ID start in the same state and together
+execute every action allowed there once (an exploration, :mod:`workbench.pipeline.simulated`).
 """
 
 from __future__ import annotations
 
+import json
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import clingo
@@ -24,11 +30,13 @@ from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, Position
 from workbench.textio import read_text
 
-__all__ = ["FluentBlock", "parse_fluents", "load_coeffs", "load_execution", "load_dataset",
-           "COEFFS_PER_SEGMENT", "FLUENTS_FILE", "COEFFS_FILE"]
+__all__ = ["FluentBlock", "Recording", "parse_recording", "parse_fluents", "load_coeffs", "load_execution",
+           "load_dataset", "COEFFS_PER_SEGMENT", "FLUENTS_FILE", "COEFFS_FILE", "PROBE_FILE"]
 
 FLUENTS_FILE = "fluents.txt"
 COEFFS_FILE = "coeffs.npy"
+#: Optional: which explored state a recording starts in (see the module docstring).
+PROBE_FILE = "probe.json"
 #: 2 arm blocks × 8 signals × 6 coefficients of a degree-5 polynomial.
 COEFFS_PER_SEGMENT = 96
 
@@ -61,9 +69,23 @@ def _known(atom: str, known: frozenset[clingo.Symbol]) -> bool:
     return symbol is not None and symbol in known
 
 
+@dataclass(frozen=True)
+class Recording:
+    """A parsed ``fluents.txt``: its segments' blocks and, when written, the state after the last."""
+
+    blocks: tuple[FluentBlock, ...]
+    end: tuple[str, ...] | None
+
+
 def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[FluentBlock]:
+    """The blocks of a ``fluents.txt`` file (:func:`parse_recording` without the end state)."""
+    return list(parse_recording(path, domain).blocks)
+
+
+def parse_recording(path: str | Path, domain: Domain | None = None) -> Recording:
     """The blocks of a ``fluents.txt`` file, contexts sorted, ``in_hand`` dropped, labels normalised,
-    every atom checked against the domain's fluents and actions."""
+    every atom checked against the domain's fluents and actions; a last block without an action
+    (after at least one segment) is the end state."""
     path = Path(path)
     domain = domain or load_domain()
     action_names = sorted({name for name, _ in domain.action_signatures})
@@ -72,24 +94,11 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
     blocks: list[FluentBlock] = []
     current: tuple[int, int] | None = None  # (step, header line)
     atoms: list[tuple[int, clingo.Symbol]] = []
+    end: list[tuple[str, ...]] = []
 
-    def close() -> None:
-        if current is None:
-            return
-        step, header = current
-        if not atoms:
-            raise BadInputError(f"TIMESTEP {step} has no executed action", Position(str(path), header))
-        label_line, symbol = atoms[-1]
-        label = str(symbol)
-        if symbol.name not in action_names:
-            raise BadInputError(
-                f"TIMESTEP {step} must end with the executed action ({', '.join(action_names)}), got {label!r}",
-                Position(str(path), label_line), excerpt=label)
-        if not _known(normalise_action(label, domain.actions), domain.actions):
-            raise BadInputError(f"{label} is not a ground action of the {domain.name} domain (arity or constants)",
-                                Position(str(path), label_line), excerpt=label)
+    def fluents_of(lines: Sequence[tuple[int, clingo.Symbol]], step: int) -> tuple[str, ...]:
         context = []
-        for number, fluent in atoms[:-1]:
+        for number, fluent in lines:
             atom = str(fluent)
             if fluent.name in action_names:
                 raise BadInputError(f"action {atom!r} inside TIMESTEP {step}: only the last line is the action",
@@ -100,7 +109,28 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
                 raise BadInputError(f"{atom} is not a fluent of the {domain.name} domain",
                                     Position(str(path), number), excerpt=atom)
             context.append(atom)
-        blocks.append(FluentBlock(step, header, tuple(sorted(set(context))), normalise_action(label, domain.actions), label_line))
+        return tuple(sorted(set(context)))
+
+    def close(last: bool = False) -> None:
+        if current is None:
+            return
+        step, header = current
+        if not atoms:
+            raise BadInputError(f"TIMESTEP {step} has no executed action", Position(str(path), header))
+        label_line, symbol = atoms[-1]
+        label = str(symbol)
+        if last and blocks and all(a.name not in action_names for _, a in atoms):
+            end.append(fluents_of(atoms, step))  # the end state: fluents only
+            return
+        if symbol.name not in action_names:
+            raise BadInputError(
+                f"TIMESTEP {step} must end with the executed action ({', '.join(action_names)}), got {label!r}",
+                Position(str(path), label_line), excerpt=label)
+        if not _known(normalise_action(label, domain.actions), domain.actions):
+            raise BadInputError(f"{label} is not a ground action of the {domain.name} domain (arity or constants)",
+                                Position(str(path), label_line), excerpt=label)
+        blocks.append(FluentBlock(step, header, fluents_of(atoms[:-1], step), normalise_action(label, domain.actions),
+                                  label_line))
 
     for number, raw in enumerate(lines, start=1):
         text = raw.strip()
@@ -124,10 +154,10 @@ def parse_fluents(path: str | Path, domain: Domain | None = None) -> list[Fluent
         if atom is None:
             raise BadInputError("not a ground atom", Position(str(path), number), excerpt=text)
         atoms.append((number, atom))
-    close()
+    close(last=True)
     if not blocks:
         raise BadInputError("no TIMESTEP blocks", Position(str(path)))
-    return blocks
+    return Recording(tuple(blocks), end[0] if end else None)
 
 
 def load_coeffs(path: str | Path, segments: int | None = None) -> np.ndarray:
@@ -165,14 +195,28 @@ def load_execution(folder: str | Path, first_index: int = 1, domain: Domain | No
     if not folder.is_dir():
         raise BadInputError.missing_file(folder, "recording folder")
     domain = domain or load_domain()
-    blocks = parse_fluents(folder / FLUENTS_FILE, domain)
+    recording = parse_recording(folder / FLUENTS_FILE, domain)
+    blocks = recording.blocks
     coeffs = load_coeffs(folder / COEFFS_FILE, len(blocks))
     kind_of = domain.kind_of
     segments = tuple(
         Segment(index=first_index + k, execution=folder.name, position=k + 1, context=block.context,
                 coeffs=coeffs[k], label=block.label, line=block.label_line, kind=kind_of(block.label))
         for k, block in enumerate(blocks))
-    return Execution(folder.name, str(folder), segments)
+    return Execution(folder.name, str(folder), segments, recording.end, _probe_state(folder / PROBE_FILE))
+
+
+def _probe_state(path: Path) -> str | None:
+    """The explored state a recording starts in (``probe.json``), or ``None`` without the file."""
+    if not path.exists():
+        return None
+    try:
+        state = json.loads(read_text(path, "probe file")).get("state")
+    except (json.JSONDecodeError, AttributeError) as error:
+        raise BadInputError(f"not a JSON object ({error})", Position(str(path))) from None
+    if not isinstance(state, str) or not state:
+        raise BadInputError('expected {"state": "<id of the explored state>"}', Position(str(path)))
+    return state
 
 
 def _recording_folders(path: Path) -> list[Path]:
@@ -204,30 +248,35 @@ def _is_recording(folder: Path) -> bool:
 def load_dataset(paths: Iterable[str | Path], domain: Domain | None = None) -> Dataset:
     """Executions from recording folders, or from folders holding them (e.g. ``traces/``).
 
-    Order is the order given, then sub-folder names, so segment numbering is deterministic.
+    Order is the order given, then sub-folder names, so segment numbering is deterministic. Each
+    execution records its source: the folder holding its recording folder (one rig's ``traces/``, one
+    simulated dataset), numbered in the order first met.
     """
-    folders: list[Path] = []
+    folders: list[tuple[Path, int]] = []
+    parents: dict[Path, int] = {}
     for path in paths:
         path = Path(path)
         if not path.exists():
             raise BadInputError.missing_file(path, "data folder")
-        folders.extend(_recording_folders(path))
+        for folder in _recording_folders(path):
+            source = parents.setdefault(folder.resolve().parent, len(parents))
+            folders.append((folder, source))
     executions: list[Execution] = []
     index = 1
     domain = domain or load_domain()
-    for folder in _dedupe(folders):
-        execution = load_execution(folder, index, domain)
+    for folder, source in _dedupe(folders):
+        execution = replace(load_execution(folder, index, domain), source=source)
         executions.append(execution)
         index += len(execution.segments)
     return Dataset(tuple(executions))
 
 
-def _dedupe(folders: Sequence[Path]) -> list[Path]:
+def _dedupe(folders: Sequence[tuple[Path, int]]) -> list[tuple[Path, int]]:
     seen: set[Path] = set()
     result = []
-    for folder in folders:
+    for folder, source in folders:
         key = folder.resolve()
         if key not in seen:
             seen.add(key)
-            result.append(folder)
+            result.append((folder, source))
     return result

@@ -47,8 +47,8 @@ class SegmentView:
     """What action identification may see of a segment: where it is, its context, its kinematics.
 
     ``context`` holds the ground fluents at the segment's start (sorted, ``in_hand`` dropped);
-    ``next_context`` those at the start of the next segment of the same execution (``None`` for the
-    last one), so Φ may use the change the segment caused — a fact about the world, not the label.
+    ``next_context`` those at the start of the next segment of the same execution (for the last one
+    the recording's end state, ``None`` without one), so Φ may use the change the segment caused — a fact about the world, not the label.
     """
 
     index: int
@@ -57,6 +57,7 @@ class SegmentView:
     context: tuple[str, ...]
     next_context: tuple[str, ...] | None
     coeffs: np.ndarray = field(repr=False, compare=False)
+    probe: str | None = None  # the explored state it starts in (its recording's probe.json), if any
 
 
 @dataclass(frozen=True)
@@ -80,6 +81,9 @@ class Execution:
     name: str
     path: str
     segments: tuple[Segment, ...]
+    end: tuple[str, ...] | None = None  # the state after the last segment, when the recording has it
+    probe: str | None = None  # the explored state this recording starts in (loaders.PROBE_FILE)
+    source: int = 0  # the folder its recording folder is in, numbered (Φ identifies each source alone)
 
 
 @dataclass(frozen=True)
@@ -104,9 +108,10 @@ class Dataset:
         for execution in self.executions:
             segments = execution.segments
             for k, segment in enumerate(segments):
-                following = segments[k + 1].context if k + 1 < len(segments) else None
+                following = segments[k + 1].context if k + 1 < len(segments) else execution.end
                 views.append(SegmentView(segment.index, segment.execution, segment.position,
-                                         segment.context, following, segment.coeffs))
+                                         segment.context, following, segment.coeffs,
+                                         execution.probe if k == 0 else None))
         return views
 
     def labels(self) -> list[str]:
@@ -115,6 +120,10 @@ class Dataset:
 
     def kinds(self) -> list[ActionKind]:
         return [s.kind for s in self.segments]
+
+    def sources(self) -> list[int]:
+        """Each segment's source (:attr:`Execution.source`), in segment order."""
+        return [e.source for e in self.executions for _ in e.segments]
 
     def paths(self) -> list[str]:
         return [e.path for e in self.executions]

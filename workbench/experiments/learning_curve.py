@@ -66,7 +66,7 @@ def check_sizes(sizes: Sequence[int]) -> tuple[int, ...]:
 
 def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str | Path, seed: int = 0,
                    contexts: int = 1000, domain: Domain | None = None,
-                   progress: Callable[[str], None] | None = None) -> dict[str, Any]:
+                   progress: Callable[[str], None] | None = None, explore: bool = False) -> dict[str, Any]:
     """Learn and score every size; returns the payload :func:`render_curve` renders.
 
     ``data``: the real recordings (may be empty when no size is 0 and the domain has none); ``runs``:
@@ -89,10 +89,13 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
 
         def recorded(name: str) -> None:
             done.append(name)
-            say(f"recording simulated executions: {len(done)}/{count}")
+            say(f"recording {what}: {len(done)} traces")
 
-        say(f"planning {count} simulated executions from random legal initial states")
-        return target, record_random_executions(target, count, seed, domain=domain, progress=recorded)
+        say(f"planning {count} {what} from random legal {'states' if explore else 'initial states'}")
+        return target, record_random_executions(target, count, seed, domain=domain, progress=recorded,
+                                                explore=explore)
+
+    what = "simulated explorations" if explore else "simulated executions"
 
     largest = sizes[-1]
     recordings: dict[int, tuple[Path, dict[str, Any]]] = {}
@@ -110,7 +113,8 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
         folder = ""
         if count:
             target, manifest = recordings[largest if nested else count]
-            simulated = [target / "traces" / name for name in manifest["names"][:count]]
+            simulated = [target / "traces" / name for name, n in zip(manifest["names"], manifest["execution_of"])
+                         if n <= count]
             folder = portable_path(target)
         say(f"learning with {count} simulated executions")
         result = run_offline([*data, *simulated], "sem", domain=domain, out=runs)  # as wb offline --phi sem
@@ -120,7 +124,7 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
                                  folder, nested))
     return {"domain": domain, "created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
             "version": __version__, "python": platform.python_version(), "data": [portable_path(d) for d in data],
-            "seed": seed, "contexts": contexts, "noise": next(iter(recordings.values()))[1]["noise"] if recordings
+            "seed": seed, "contexts": contexts, "explore": explore, "noise": next(iter(recordings.values()))[1]["noise"] if recordings
             else None, "points": points}
 
 
@@ -147,6 +151,7 @@ def _per_head(payload: dict[str, Any]) -> dict[str, dict[str, float | None]]:
 def curve_json(payload: dict[str, Any]) -> dict[str, Any]:
     """The table as one JSON object (the numbers the Markdown prints, unrounded beyond the evaluation's)."""
     return {"seed": payload["seed"], "contexts": payload["contexts"], "data": payload["data"],
+            "explore": bool(payload.get("explore")),
             "rows": [_row(p) for p in payload["points"]], "per_head": _per_head(payload)}
 
 
@@ -196,6 +201,8 @@ def render_curve(payload: dict[str, Any], command: str, figures: dict[str, str],
 
     domain: Domain = payload["domain"]
     points: list[CurvePoint] = payload["points"]
+    explore = bool(payload.get("explore"))
+    flag = "--sim-executions N --explore" if explore else "--sim-executions N"
     simulated = [p for p in points if p.executions]
     own = [p for p in simulated if not p.nested]
     if not simulated:
@@ -207,25 +214,29 @@ def render_curve(payload: dict[str, Any], command: str, figures: dict[str, str],
         nested = [p for p in simulated if p.nested and p is not largest]
         if nested:
             recorded += ("N = " + ", ".join(str(p.executions) for p in nested) + " learn from the first N of "
-                         "these executions, which are the ones `--sim-executions N` records: checked per size "
+                         f"these executions, which are the ones `{flag}` records: checked per size "
                          "(`workbench.pipeline.simulated.is_prefix`: the N-th initial state was drawn in the first "
                          "batch of the search for N, so the two searches agree), so these sizes are nested. ")
         if own:
             recorded += ("N = " + ", ".join(str(p.executions) for p in own) + " are recorded on their own (the "
-                         "first N of the largest recording are not what `--sim-executions N` records: "
+                         f"first N of the largest recording are not what `{flag}` records: "
                          + ", ".join(f"`{p.recording}`" for p in own) + "). ")
     lines = [
         MARKER,
-        f"# The learning curve on the {domain.name} domain: micro F1 against the number of simulated executions",
+        f"# The learning curve on the {domain.name} domain: micro F1 against the number of simulated "
+        + ("explorations" if explore else "executions"),
         "",
         f"Generated on {payload['created']} by `wb report curve` (workbench {payload['version']}, Python "
         f"{payload['python']}). Regenerate with `{command}`.",
         "",
-        "Each row learns as `wb offline --phi sem --sim-executions N --seed "
-        f"{payload['seed']}` does, from the recordings in "
+        f"Each row learns as `wb offline --phi sem {flag.replace('N ', 'N --seed ' + str(payload['seed']) + ' ', 1) if explore else flag + ' --seed ' + str(payload['seed'])}` does, from the recordings in "
         + (", ".join(f"`{d}`" for d in payload["data"]) if payload["data"] else "no folder (the domain has none)")
-        + " plus N executions simulated from random legal initial states (planned by the ground truth, recorded with "
-        "noise, segmented and identified by Φ like the real ones; no labels). " + recorded.rstrip(),
+        + (" plus N explorations simulated from random legal states (the ground truth's plan from each; in every "
+           "state it visits, every action the ground truth allows there is executed once, from the state laid out "
+           "anew; recorded with noise, segmented and identified by Φ like the real ones, no labels: the learner "
+           "only knows which recordings start in the same state, docs/offline.md). " if explore else
+           " plus N executions simulated from random legal initial states (planned by the ground truth, recorded with "
+           "noise, segmented and identified by Φ like the real ones; no labels). ") + recorded.rstrip(),
         "",
         f"Each theory is scored as `wb eval` scores it, on {payload['contexts']} random legal contexts (seed 0): micro "
         f"F1, actions the mean over the {in_words(len(domain.action_heads))} action heads, effects the mean over the "

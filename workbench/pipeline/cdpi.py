@@ -10,6 +10,14 @@ For the task of kind l_j, every kept tuple ⟨l, C_i, ρ⟩ becomes a positive C
   l_j's own group (motions or manipulations, :func:`~workbench.pipeline.tuples.motion_kinds`, found
   from the data) give such examples; ``others="all"`` takes every other label.
 
+Segments of an exploration (:mod:`~workbench.pipeline.simulated`: every action allowed in a state was
+executed from it once, the recordings marked with the state's ID) are one *complete* example per
+explored state and kind: inclusions the groundings its kept tuples of that kind show, exclusions every
+other grounding of the kind, except the ones a dropped or unattached segment of that state might be
+(what the noise filter left unsure is neither side). Every label's task gets one, whatever
+``others``: a state with no segment of a kind shows that none of its groundings is allowed there. Its
+penalty is that of the state's least confident kept tuple.
+
 The penalty is ``p = round(100·ρ)`` clipped to 1..100, the scale of the reference tasks
 (ρ = 1 → 100). The context C_i is the segment's fluents as facts, never its label. The bias (mode
 declarations) of each kind is ``bias/<kind>.las`` of the domain folder (its head) read together with the
@@ -50,16 +58,42 @@ def context_program(context: Sequence[str]) -> str:
     return state_program(context, predicate=None)
 
 
+def _explored(kind: str, groundings: Sequence[str], tuples: Sequence[ActionContextTuple],
+              dropped: Sequence[ActionContextTuple]) -> list[tuple[int, Example]]:
+    """One complete example of ``kind`` per explored state, keyed by its first segment's index."""
+    states: dict[str, list[ActionContextTuple]] = {}
+    for t in tuples:
+        if t.probe is not None:
+            states.setdefault(t.probe, []).append(t)
+    unsure: dict[str, set[str]] = {}
+    for t in [*dropped, *(t for members in states.values() for t in members if not t.attached)]:
+        if t.probe is not None:
+            unsure.setdefault(t.probe, set()).update(t.candidates)
+    examples = []
+    for state, members in states.items():
+        shown = {g for t in members if t.kind == kind for g in t.ground}
+        inclusions = tuple(g for g in groundings if g in shown)
+        exclusions = tuple(g for g in groundings if g not in shown and g not in unsure.get(state, ()))
+        first = min(members, key=lambda t: t.index)
+        examples.append((first.index, Example(f"ex{first.index}", "pos", penalty_of(min(t.rho for t in members)),
+                                              inclusions, exclusions, context_program(first.context))))
+    return examples
+
+
 def examples_for(kind: str, tuples: Sequence[ActionContextTuple], domain: Domain,
-                 baseline: bool = False, others: Collection[str] | None = None) -> list[Example]:
+                 baseline: bool = False, others: Collection[str] | None = None,
+                 dropped: Sequence[ActionContextTuple] = ()) -> list[Example]:
     """The CDPIs of ``kind``'s task from the kept tuples, in segment order.
 
     ``others``: the kinds whose segments give the "not this action" examples (default: all).
+    ``dropped``: the tuples the noise filter left out (what an explored state's segments might be).
     """
     groundings = domain.groundings(kind)
     pattern = domain.kind(kind).wildcard
-    examples = []
+    keyed = [] if baseline else _explored(kind, groundings, tuples, dropped)
     for t in sorted(tuples, key=lambda t: t.index):
+        if t.probe is not None and not baseline:
+            continue
         if t.kind != kind and others is not None and t.kind not in others:
             continue
         if t.kind == kind:
@@ -69,9 +103,9 @@ def examples_for(kind: str, tuples: Sequence[ActionContextTuple], domain: Domain
             exclusions = () if baseline else tuple(g for g in groundings if g not in t.ground)
         else:
             inclusions, exclusions = (), (pattern,)
-        examples.append(Example(f"ex{t.index}", "pos", penalty_of(t.rho), inclusions, exclusions,
-                                context_program(t.context)))
-    return examples
+        keyed.append((t.index, Example(f"ex{t.index}", "pos", penalty_of(t.rho), inclusions, exclusions,
+                                       context_program(t.context))))
+    return [example for _, example in sorted(keyed, key=lambda pair: pair[0])]
 
 
 def bias_folder(bias_dir: str | Path | None = None, domain: Domain | None = None) -> Path:
@@ -111,7 +145,9 @@ def read_bias(kind: str, bias_dir: str | Path | None = None, domain: Domain | No
 
 
 def task_for(kind: str, tuples: Sequence[ActionContextTuple], domain: Domain, baseline: bool = False,
-             bias_dir: str | Path | None = None, others: Collection[str] | None = None) -> LearningTask:
-    """The learning task of ``kind``: its bias plus the CDPIs from ``tuples``."""
+             bias_dir: str | Path | None = None, others: Collection[str] | None = None,
+             dropped: Sequence[ActionContextTuple] = ()) -> LearningTask:
+    """The learning task of ``kind``: its bias plus the CDPIs from ``tuples`` (``dropped``: see
+    :func:`examples_for`)."""
     bias = read_bias(kind, bias_dir, domain)
-    return replace(bias, examples=tuple(examples_for(kind, tuples, domain, baseline, others)), source=None)
+    return replace(bias, examples=tuple(examples_for(kind, tuples, domain, baseline, others, dropped)), source=None)

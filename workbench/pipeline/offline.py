@@ -12,7 +12,7 @@ import os
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from workbench import __version__
@@ -31,6 +31,7 @@ from workbench.pipeline.theory import (Provenance, TaskReport, background_defini
 from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
 
 __all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "write_effect_tasks", "EFFECT_TASKS", "claim_run_dir", "DEFAULT_OUT",
+           "recording_summary", "LISTED_RECORDINGS",
            "OTHERS", "NAMINGS"]
 
 #: Where runs go when no ``--out`` is given (relative to the working directory).
@@ -44,8 +45,8 @@ class Prepared:
     dataset: Dataset
     phi: str
     baseline: bool
-    identification: Identification
-    names: dict[int, str]
+    identifications: tuple[Identification, ...]  # one per source (data folder), identified alone
+    names: dict[int, str]  # abstract label -> kind; source k's labels follow source k-1's
     phi_accuracy: float
     tuples: list[ActionContextTuple]
     kept: list[ActionContextTuple]
@@ -116,7 +117,8 @@ NAMINGS = ("description", "labels")
 def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False,
             bias_dir: str | Path | None = None, others: str = "group", domain: Domain | None = None,
             naming: str = "description") -> Prepared:
-    """Load recordings, run Φ (label-blind unless it is the oracle), name clusters, build tasks.
+    """Load recordings, run Φ (label-blind unless it is the oracle) on each source alone (the folder
+    that holds the recording folders, :func:`~workbench.data.load_dataset`), name clusters, build tasks.
 
     ``others``: which other labels give "not this action" examples — ``group`` (the task's own
     group, motions or manipulations, as the reference tasks) or ``all``. ``naming``: see :data:`NAMINGS`.
@@ -130,23 +132,62 @@ def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False
     dataset = load_dataset(data, domain)
     views = dataset.views()
     kinds = dataset.kinds()
+    sources = dataset.sources()
     labels = {s.index: s.label for s in dataset} if phi == "oracle" else None
-    identification = make_phi(phi, labels, domain).identify(views, len(kinds_order))
-    arms = [identification.arms[row] if identification.arms else () for row in range(len(views))]
-    fits = fits_of([(a, v.context, v.next_context) for a, v in zip(arms, views)], domain)
-    # The true labels name the clusters only to report Φ's accuracy (and on request, --naming labels).
-    by_labels = match_labels(identification.assignment, kinds, kinds_order, identification.n_labels)
-    by_description = match_descriptions(identification.assignment, fits, kinds_order, identification.n_labels)
-    names = by_description if naming == "description" else by_labels
-    phi_accuracy = accuracy(identification.assignment, kinds, by_labels)
-    tuples = build_tuples(views, identification, names, fits)
+    identifier = make_phi(phi, labels, domain)
+    identifications: list[Identification] = []
+    names: dict[int, str] = {}
+    by_labels_all: dict[int, str] = {}
+    by_description_all: dict[int, str] = {}
+    tuples: list[ActionContextTuple] = []
+    hits = 0
+    for source in sorted(set(sources)):
+        # Each source (one rig's recordings, one simulated dataset) is identified alone: its clusters are
+        # named by what their segments do, so a shift between sources does not split clusters by source.
+        rows = [row for row, s in enumerate(sources) if s == source]
+        part = [views[row] for row in rows]
+        truth = [kinds[row] for row in rows]
+        identification = identifier.identify(part, len(kinds_order))
+        identifications.append(identification)
+        arms = [identification.arms[k] if identification.arms else () for k in range(len(part))]
+        fits = fits_of([(a, v.context, v.next_context) for a, v in zip(arms, part)], domain)
+        # The true labels name the clusters only to report Φ's accuracy (and on request, --naming labels).
+        by_labels = match_labels(identification.assignment, truth, kinds_order, identification.n_labels)
+        by_description = match_descriptions(identification.assignment, fits, kinds_order, identification.n_labels)
+        chosen = by_description if naming == "description" else by_labels
+        hits += round(accuracy(identification.assignment, truth, by_labels) * len(part))
+        offset = sum(i.n_labels for i in identifications[:-1])  # abstract labels numbered across sources
+        names.update({offset + j: kind for j, kind in chosen.items()})
+        by_labels_all.update({offset + j: kind for j, kind in by_labels.items()})
+        by_description_all.update({offset + j: kind for j, kind in by_description.items()})
+        tuples.extend(replace(t, label=t.label + offset) for t in build_tuples(part, identification, chosen, fits))
+    phi_accuracy = hits / len(views) if views else 0.0
     kept = filter_noise(tuples)
     motions = motion_kinds(kept, domain)
     groups = {kind: same_group(kind, kinds_order, motions) if others == "group" else None for kind in kinds_order}
-    tasks = {kind: task_for(kind, kept, domain, baseline, bias_dir, groups[kind]) for kind in kinds_order}
+    kept_indices = {t.index for t in kept}
+    dropped = [t for t in tuples if t.index not in kept_indices]
+    tasks = {kind: task_for(kind, kept, domain, baseline, bias_dir, groups[kind], dropped) for kind in kinds_order}
     bias = {kind: str(bias_path(kind, bias_dir, domain)) for kind in kinds_order}
-    return Prepared(dataset, phi, baseline, identification, names, phi_accuracy, tuples, kept, tasks, bias,
-                    sorted(motions), others, domain, naming, agreement(by_description, by_labels))
+    return Prepared(dataset, phi, baseline, tuple(identifications), names, phi_accuracy, tuples, kept, tasks, bias,
+                    sorted(motions), others, domain, naming, agreement(by_description_all, by_labels_all))
+
+
+#: A folder holding more recordings than this is named once in a theory's provenance, with the count.
+LISTED_RECORDINGS = 10
+
+
+def recording_summary(paths: Sequence[str]) -> tuple[str, ...]:
+    """The recordings a theory came from: each one, but a folder of many (an exploration holds
+    hundreds) as ``FOLDER/* (N recordings)``."""
+    folders: dict[str, list[str]] = {}
+    for path in paths:
+        folders.setdefault(str(Path(path).parent), []).append(path)
+    out: list[str] = []
+    for folder, members in folders.items():
+        out.extend([f"{portable_path(folder)}/* ({len(members)} recordings)"] if len(members) > LISTED_RECORDINGS
+                   else members)
+    return tuple(out)
 
 
 def claim_run_dir(out: str | Path, phi: str, baseline: bool) -> Path:
@@ -188,7 +229,7 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
     prepared = prepare(data, phi, baseline, bias_dir, others, domain, naming)
     run_dir = claim_run_dir(out, phi, baseline)
     provenance = Provenance(
-        data=tuple(prepared.dataset.paths()), phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
+        data=recording_summary(prepared.dataset.paths()), phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
         engine=engine, bias=tuple(prepared.bias[k] for k in prepared.domain.kind_names),
         examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
                   + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")),

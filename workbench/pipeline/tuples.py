@@ -34,6 +34,8 @@ class ActionContextTuple:
     context: tuple[str, ...]
     next_context: tuple[str, ...] | None
     ground: tuple[str, ...]
+    probe: str | None = None  # the explored state its segment starts in (SegmentView.probe)
+    candidates: tuple[str, ...] = ()  # every ground action its change fits, of any kind
 
     @property
     def attached(self) -> bool:
@@ -52,8 +54,10 @@ def build_tuples(views: Sequence[SegmentView], identification: Identification, n
         kind = names[label]
         arms = identification.arms[row] if identification.arms else ()
         ground = fits[row].get(kind, ())
+        candidates = tuple(sorted({g for grounds in fits[row].values() for g in grounds}))
         result.append(ActionContextTuple(view.index, view.execution, label, kind, float(rho[row, label]),
-                                         tuple(arms), view.context, view.next_context, ground))
+                                         tuple(arms), view.context, view.next_context, ground, view.probe,
+                                         candidates))
     return result
 
 
