@@ -5,6 +5,7 @@ the constants the trace mentions."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -76,6 +77,16 @@ def test_noise_filter_drops_tuples_below_their_labels_mean() -> None:
               _tuple(4, 1, "release", 0.95), _tuple(5, 1, "release", 0.95)]
     kept = filter_noise(tuples)
     assert [t.index for t in kept] == [1, 3, 4, 5]
+
+
+def test_noise_filter_keeps_an_executions_tuple_whose_change_fits_its_kind() -> None:
+    """Below its label's mean but attached (its change fits grasp): kept, unless the paper's filter is
+    asked for, or it is an explored state's (unsure there, not lost)."""
+    fitting = _tuple(2, 0, "grasp", 0.8, ("grasp(psm1,ring,red)",))
+    explored = replace(_tuple(6, 0, "grasp", 0.8, ("grasp(psm1,ring,red)",)), probe="s1")
+    tuples = [_tuple(1, 0, "grasp", 0.9), fitting, _tuple(3, 0, "grasp", 0.85), explored]
+    assert [t.index for t in filter_noise(tuples)] == [1, 2, 3]
+    assert [t.index for t in filter_noise(tuples, keep_fitting=False)] == [1, 3]
 
 
 def test_exclusions_are_the_other_groundings_of_the_head() -> None:

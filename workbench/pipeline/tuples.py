@@ -69,10 +69,20 @@ def label_means(tuples: Sequence[ActionContextTuple]) -> dict[int, float]:
     return {label: float(np.mean(values)) for label, values in grouped.items()}
 
 
-def filter_noise(tuples: Sequence[ActionContextTuple], tolerance: float = 1e-9) -> list[ActionContextTuple]:
-    """Keep the tuples whose ρ is at least the mean ρ of their label (eq. filter_noise)."""
+def filter_noise(tuples: Sequence[ActionContextTuple], tolerance: float = 1e-9,
+                 keep_fitting: bool = True) -> list[ActionContextTuple]:
+    """Keep the tuples whose ρ is at least the mean ρ of their label (eq. filter_noise) and, with
+    ``keep_fitting``, an execution's tuple whose change fits its label's kind whatever its ρ.
+
+    ρ only says how typical a segment is of its cluster, so the mean drops a kind's rarer ways of
+    happening (a move to a peg from the centre, a release in a handover) along with the misidentified
+    segments; a change that fits the kind's description (its ground action, :mod:`.arguments`) is the
+    domain's own evidence that the label is right. An explored state's tuples are not rescued: one
+    below the mean is not lost but unsure in its state's complete example (:mod:`.cdpi`), and
+    rescuing them made learning from 20 explorations run past 15 minutes (docs/offline.md)."""
     means = label_means(tuples)
-    return [t for t in tuples if t.rho >= means[t.label] - tolerance]
+    return [t for t in tuples if t.rho >= means[t.label] - tolerance
+            or (keep_fitting and t.attached and t.probe is None)]
 
 
 def _moves_an_arm(t: ActionContextTuple, motion: frozenset[str]) -> bool:
