@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from workbench.errors import BadInputError
 from workbench.learner import parse_task, write_task
 from workbench.pipeline import prepare
 from workbench.domain import load_domain
@@ -118,3 +119,16 @@ def test_exclusions_are_the_other_groundings_of_the_head() -> None:
 def test_arguments_come_from_the_change(kind: str, arms: tuple[str, ...], start: list[str], end: list[str],
                                         expected: tuple[str, ...]) -> None:
     assert attach_arguments(kind, arms, start, end) == expected
+
+
+def test_the_fitting_filter_keeps_the_real_tuples_whose_change_fits(traces: Path) -> None:
+    """On the 69 real segments (A_sem): the paper's filter keeps 38 tuples, the default 64; every tuple
+    only the default keeps has a ground action (its change fits its kind); an unknown filter is refused."""
+    fitting = prepare([traces], "sem")
+    mean = prepare([traces], "sem", noise_filter="mean")
+    assert (len(mean.kept), len(fitting.kept)) == (38, 64)
+    only = {t.index for t in fitting.kept} - {t.index for t in mean.kept}
+    assert only and all(t.attached for t in fitting.kept if t.index in only)
+    assert {t.index for t in mean.kept} <= {t.index for t in fitting.kept}
+    with pytest.raises(BadInputError, match="unknown --noise-filter"):
+        prepare([traces], "sem", noise_filter="median")

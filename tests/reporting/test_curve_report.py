@@ -86,3 +86,38 @@ def test_curve_refuses_to_overwrite_a_hand_written_file(tmp_path: Path) -> None:
     assert result.exit_code == 2
     assert "not a generated report" in result.stderr
     assert out.read_text() == "my notes\n" and not (tmp_path / "r").exists()
+
+
+def test_the_exploration_curve_learns_what_wb_offline_explore_learns(repo_root: Path, tmp_path: Path) -> None:
+    """`--explore`: N = 1 is one exploration (one trace per visited state and allowed action, one source
+    beside the recording), the report says so, and `wb offline --sim-executions 1 --explore` learns the same."""
+    data = repo_root / "examples" / "offline" / "recording"
+    out = tmp_path / "curve.md"
+    result = runner.invoke(app, ["report", "curve", "--explore", "--sizes", "0", "1", "--contexts", "50", "--data",
+                                 str(data), "--runs", str(tmp_path / "runs"), "--out", str(out), "--json"])
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.stdout)
+    rows = summary["rows"]
+    assert summary["explore"] is True and [r["executions"] for r in rows] == [0, 1]
+    assert rows[1]["recording"].endswith("-sim1x-s0-recordings")
+    assert rows[1]["segments"] - rows[0]["segments"] > 3  # several traces per visited state
+    text = out.read_text()
+    assert "against the number of simulated explorations" in text
+    assert f"Regenerate with `wb report curve --explore --sizes 0 1 --contexts 50 --data {data}`" in text
+    assert "`wb offline --phi sem --sim-executions N --explore --seed 0`" in text
+    offline = runner.invoke(app, ["offline", "--phi", "sem", "--sim-executions", "1", "--explore", "--seed", "0",
+                                  "--data", str(data), "--out", str(tmp_path / "offline"), "--json"])
+    assert offline.exit_code == 0, offline.output
+    alone = json.loads(offline.stdout)
+    assert alone["segments"] == rows[1]["segments"] and round(alone["phi_accuracy"], 4) == rows[1]["phi_accuracy"]
+    assert _rules(alone["theory"]) == _rules(rows[1]["theory"])
+    probes = list(Path(tmp_path / "offline").glob("*-recordings/traces/*/probe.json"))
+    assert len(probes) == rows[1]["segments"] - rows[0]["segments"]
+
+
+def test_explore_needs_simulated_executions(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["offline", "--explore", "--out", str(tmp_path / "o")])
+    assert result.exit_code == 2
+    assert result.stderr.strip().splitlines() == [
+        "error: --explore describes the simulated executions: give --sim-executions N too"]
+    assert not (tmp_path / "o").exists()

@@ -41,6 +41,11 @@ class Naming(str, Enum):
     labels = "labels"
 
 
+class NoiseFilter(str, Enum):
+    fitting = "fitting"
+    mean = "mean"
+
+
 def _data_dirs(data: Optional[list[Path]], domain: "Domain | None" = None) -> list[Path]:
     from workbench.data import default_data_dirs
 
@@ -73,6 +78,10 @@ def offline_command(
              "truth, recorded with noise, segmented and identified like the real ones; no labels).")] = 0,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the simulated executions (initial states and "
                                        "noise); never the evaluation's contexts.")] = 0,
+    noise_filter: Annotated[NoiseFilter, typer.Option(
+        "--noise-filter", help="fitting: also keep a tuple below its label's mean ρ when its change fits its kind "
+                               "(the default); mean: the paper's filter alone (docs/offline.md).")]
+    = NoiseFilter.fitting,
     explore: Annotated[bool, typer.Option("--explore", help="The simulated executions explore: from a random legal "
                                           "state, every action allowed in each state the plan visits is executed once "
                                           "(docs/offline.md).")] = False,
@@ -92,9 +101,10 @@ def offline_command(
     if explore and not sim_executions:
         raise BadInputError("--explore describes the simulated executions: give --sim-executions N too")
     if truth_contexts is not None and (data or baseline or phi != Phi.sem or others != Others.group
-                                      or sim_executions or naming != Naming.description):
+                                      or sim_executions or naming != Naming.description
+                                      or noise_filter != NoiseFilter.fitting):
         raise BadInputError("--truth-contexts learns from the ground truth's labels: it takes no --data, --phi, "
-                            "--baseline, --others, --naming or --sim-executions")
+                            "--baseline, --others, --naming, --noise-filter or --sim-executions")
     from workbench.pipeline.cdpi import RULE_LENGTH
 
     max_rule_length = RULE_LENGTH if max_rule_length is None else max_rule_length
@@ -133,7 +143,8 @@ def offline_command(
         if truth_contexts is None:
             result = run_offline(dirs, phi.value, baseline, out or DEFAULT_OUT, workers=workers,
                                  max_rule_length=max_rule_length, others=others.value, on_task=on_task,
-                                 on_start=on_start, naming=naming.value, domain=domain)
+                                 on_start=on_start, naming=naming.value, domain=domain,
+                                 noise_filter=noise_filter.value)
         else:
             result = run_truth_labelled(truth_contexts, out=out or DEFAULT_OUT, workers=workers,
                                         max_rule_length=max_rule_length, on_task=on_task, on_start=on_start,

@@ -211,9 +211,10 @@ def _probe_state(path: Path) -> str | None:
     if not path.exists():
         return None
     try:
-        state = json.loads(read_text(path, "probe file")).get("state")
-    except (json.JSONDecodeError, AttributeError) as error:
-        raise BadInputError(f"not a JSON object ({error})", Position(str(path))) from None
+        loaded = json.loads(read_text(path, "probe file"))
+    except json.JSONDecodeError as error:
+        raise BadInputError(f"not JSON ({error.msg})", Position(str(path), error.lineno)) from None
+    state = loaded.get("state") if isinstance(loaded, dict) else None
     if not isinstance(state, str) or not state:
         raise BadInputError('expected {"state": "<id of the explored state>"}', Position(str(path)))
     return state

@@ -66,7 +66,8 @@ def check_sizes(sizes: Sequence[int]) -> tuple[int, ...]:
 
 def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str | Path, seed: int = 0,
                    contexts: int = 1000, domain: Domain | None = None,
-                   progress: Callable[[str], None] | None = None, explore: bool = False) -> dict[str, Any]:
+                   progress: Callable[[str], None] | None = None, explore: bool = False,
+                   noise_filter: str = "fitting") -> dict[str, Any]:
     """Learn and score every size; returns the payload :func:`render_curve` renders.
 
     ``data``: the real recordings (may be empty when no size is 0 and the domain has none); ``runs``:
@@ -83,7 +84,7 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
     say = progress or (lambda message: None)
 
     def record(count: int) -> tuple[Path, dict[str, Any]]:
-        target = claim_run_dir(runs, f"sim{count}-s{seed}-recordings", False)
+        target = claim_run_dir(runs, f"sim{count}{'x' if explore else ''}-s{seed}-recordings", False)  # as wb offline
         target.rmdir()  # record_dataset writes the folder atomically (as wb offline --sim-executions)
         done: list[str] = []
 
@@ -117,14 +118,15 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
                          if n <= count]
             folder = portable_path(target)
         say(f"learning with {count} simulated executions")
-        result = run_offline([*data, *simulated], "sem", domain=domain, out=runs)  # as wb offline --phi sem
+        result = run_offline([*data, *simulated], "sem", domain=domain, out=runs,  # as wb offline --phi sem
+                             noise_filter=noise_filter)
         say(f"evaluating the theory of {count} simulated executions on {contexts} contexts")
         points.append(CurvePoint(count, result.segments, result.phi_accuracy, result.seconds,
                                  portable_path(result.theory), evaluate(load_theory([result.theory], domain), truth),
                                  folder, nested))
     return {"domain": domain, "created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
             "version": __version__, "python": platform.python_version(), "data": [portable_path(d) for d in data],
-            "seed": seed, "contexts": contexts, "explore": explore, "noise": next(iter(recordings.values()))[1]["noise"] if recordings
+            "seed": seed, "contexts": contexts, "explore": explore, "noise_filter": noise_filter, "noise": next(iter(recordings.values()))[1]["noise"] if recordings
             else None, "points": points}
 
 
@@ -151,7 +153,7 @@ def _per_head(payload: dict[str, Any]) -> dict[str, dict[str, float | None]]:
 def curve_json(payload: dict[str, Any]) -> dict[str, Any]:
     """The table as one JSON object (the numbers the Markdown prints, unrounded beyond the evaluation's)."""
     return {"seed": payload["seed"], "contexts": payload["contexts"], "data": payload["data"],
-            "explore": bool(payload.get("explore")),
+            "explore": bool(payload.get("explore")), "noise_filter": payload.get("noise_filter", "fitting"),
             "rows": [_row(p) for p in payload["points"]], "per_head": _per_head(payload)}
 
 
@@ -202,7 +204,8 @@ def render_curve(payload: dict[str, Any], command: str, figures: dict[str, str],
     domain: Domain = payload["domain"]
     points: list[CurvePoint] = payload["points"]
     explore = bool(payload.get("explore"))
-    flag = "--sim-executions N --explore" if explore else "--sim-executions N"
+    flag = ("--sim-executions N --explore" if explore else "--sim-executions N") + \
+        (f" --noise-filter {payload['noise_filter']}" if payload.get("noise_filter", "fitting") != "fitting" else "")
     simulated = [p for p in points if p.executions]
     own = [p for p in simulated if not p.nested]
     if not simulated:
@@ -229,7 +232,7 @@ def render_curve(payload: dict[str, Any], command: str, figures: dict[str, str],
         f"Generated on {payload['created']} by `wb report curve` (workbench {payload['version']}, Python "
         f"{payload['python']}). Regenerate with `{command}`.",
         "",
-        f"Each row learns as `wb offline --phi sem {flag.replace('N ', 'N --seed ' + str(payload['seed']) + ' ', 1) if explore else flag + ' --seed ' + str(payload['seed'])}` does, from the recordings in "
+        f"Each row learns as `wb offline --phi sem {flag} --seed {payload['seed']}` does, from the recordings in "
         + (", ".join(f"`{d}`" for d in payload["data"]) if payload["data"] else "no folder (the domain has none)")
         + (" plus N explorations simulated from random legal states (the ground truth's plan from each; in every "
            "state it visits, every action the ground truth allows there is executed once, from the state laid out "

@@ -31,7 +31,7 @@ from workbench.pipeline.theory import (Provenance, TaskReport, background_defini
 from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
 
 __all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "write_effect_tasks", "EFFECT_TASKS", "claim_run_dir", "DEFAULT_OUT",
-           "recording_summary", "LISTED_RECORDINGS",
+           "recording_summary", "LISTED_RECORDINGS", "NOISE_FILTERS",
            "OTHERS", "NAMINGS"]
 
 #: Where runs go when no ``--out`` is given (relative to the working directory).
@@ -109,6 +109,9 @@ class OfflineResult:
 
 
 OTHERS = ("group", "all")
+#: The noise filter: ``fitting`` keeps an execution's tuple whose change fits its kind whatever its ρ,
+#: ``mean`` is eq. filter_noise alone (:func:`~workbench.pipeline.tuples.filter_noise`).
+NOISE_FILTERS = ("fitting", "mean")
 #: How Φ's clusters are named: by the kinds their segments fit (``description``, segments.lp, no
 #: labels) or by the true labels (``labels``, the Hungarian matching used for Φ's accuracy).
 NAMINGS = ("description", "labels")
@@ -116,13 +119,16 @@ NAMINGS = ("description", "labels")
 
 def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False,
             bias_dir: str | Path | None = None, others: str = "group", domain: Domain | None = None,
-            naming: str = "description") -> Prepared:
+            naming: str = "description", noise_filter: str = "fitting") -> Prepared:
     """Load recordings, run Φ (label-blind unless it is the oracle) on each source alone (the folder
     that holds the recording folders, :func:`~workbench.data.load_dataset`), name clusters, build tasks.
 
     ``others``: which other labels give "not this action" examples — ``group`` (the task's own
-    group, motions or manipulations, as the reference tasks) or ``all``. ``naming``: see :data:`NAMINGS`.
+    group, motions or manipulations, as the reference tasks) or ``all``. ``naming``: see :data:`NAMINGS`;
+    ``noise_filter``: see :data:`NOISE_FILTERS`.
     """
+    if noise_filter not in NOISE_FILTERS:
+        raise BadInputError(f"unknown --noise-filter {noise_filter!r} (choose one of {', '.join(NOISE_FILTERS)})")
     if others not in OTHERS:
         raise BadInputError(f"unknown --others {others!r} (choose one of {', '.join(OTHERS)})")
     if naming not in NAMINGS:
@@ -162,7 +168,7 @@ def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False
         by_description_all.update({offset + j: kind for j, kind in by_description.items()})
         tuples.extend(replace(t, label=t.label + offset) for t in build_tuples(part, identification, chosen, fits))
     phi_accuracy = hits / len(views) if views else 0.0
-    kept = filter_noise(tuples)
+    kept = filter_noise(tuples, keep_fitting=noise_filter == "fitting")
     motions = motion_kinds(kept, domain)
     groups = {kind: same_group(kind, kinds_order, motions) if others == "group" else None for kind in kinds_order}
     kept_indices = {t.index for t in kept}
@@ -223,16 +229,17 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
                 max_rule_length: int = RULE_LENGTH, bias_dir: str | Path | None = None, others: str = "group",
                 on_task: Callable[[str, LearningResult], None] | None = None,
                 on_start: Callable[[list[str]], None] | None = None, domain: Domain | None = None,
-                naming: str = "description") -> OfflineResult:
+                naming: str = "description", noise_filter: str = "fitting") -> OfflineResult:
     """The whole offline pipeline; ``on_task(kind, result)`` is called as each action is learned."""
     started = time.perf_counter()
-    prepared = prepare(data, phi, baseline, bias_dir, others, domain, naming)
+    prepared = prepare(data, phi, baseline, bias_dir, others, domain, naming, noise_filter)
     run_dir = claim_run_dir(out, phi, baseline)
     provenance = Provenance(
         data=recording_summary(prepared.dataset.paths()), phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
         engine=engine, bias=tuple(prepared.bias[k] for k in prepared.domain.kind_names),
         examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
-                  + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")),
+                  + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")
+                  + f"; noise filter: {noise_filter}"),
         created=utc_timestamp(), version=__version__,
         domain=f"{prepared.domain.name} ({portable_path(prepared.domain.folder)})")
     return learn_and_write(run_dir, prepared.tasks, prepared.kept, provenance, started, engine, workers,

@@ -33,6 +33,8 @@ carrying(A)   :- over(A, spot, S).
 #modeb(1, carrying(var(arm))).
 #maxv(3).
 #max_penalty(40).
+#pos(ex1@94, {}, {lift(_,block,_)}, {closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
+#pos(ex3@100, {}, {lift(_,block,_)}, {at(arm1,block,red). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex4@100, {lift(arm1,block,red)}, {lift(arm1,block,blue), lift(arm1,block,green), lift(arm1,block,yellow)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex6@100, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). over(arm1,spot,middle).}).
 #pos(ex7@97, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
@@ -40,8 +42,12 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex10@100, {lift(arm1,block,green)}, {lift(arm1,block,blue), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex12@100, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(red,table,middle). over(arm1,block,red).}).
 #pos(ex13@97, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
+#pos(ex15@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex16@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex18@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(green,block,red). on(red,table,middle). over(arm1,block,green).}).
+#pos(ex19@94, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,block,green). on(green,block,red). on(red,table,middle).}).
+#pos(ex20@94, {}, {lift(_,block,_)}, {closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
+#pos(ex22@100, {}, {lift(_,block,_)}, {at(arm1,block,red). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex23@100, {lift(arm1,block,red)}, {lift(arm1,block,blue), lift(arm1,block,green), lift(arm1,block,yellow)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex25@100, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). over(arm1,spot,middle).}).
 #pos(ex26@97, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
@@ -49,8 +55,11 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex29@100, {lift(arm1,block,green)}, {lift(arm1,block,blue), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex31@100, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(red,table,middle). over(arm1,block,red).}).
 #pos(ex32@97, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
+#pos(ex34@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex35@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex37@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(green,block,red). on(red,table,middle). over(arm1,block,green).}).
+#pos(ex38@94, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,block,green). on(green,block,red). on(red,table,middle).}).
+#pos(ex39@94, {}, {lift(_,block,_)}, {closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex41@100, {}, {lift(_,block,_)}, {at(arm1,block,red). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex42@100, {lift(arm1,block,red)}, {lift(arm1,block,blue), lift(arm1,block,green), lift(arm1,block,yellow)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex44@100, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). over(arm1,spot,middle).}).
@@ -59,8 +68,10 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex48@100, {lift(arm1,block,green)}, {lift(arm1,block,blue), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex50@100, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(red,table,middle). over(arm1,block,red).}).
 #pos(ex51@97, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
+#pos(ex53@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex54@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex56@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(green,block,red). on(red,table,middle). over(arm1,block,green).}).
+#pos(ex57@94, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,block,green). on(green,block,red). on(red,table,middle).}).
 #pos(ex59@100, {}, {lift(_,block,_)}, {at(arm1,block,green). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex60@100, {lift(arm1,block,green)}, {lift(arm1,block,blue), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex62@100, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(red,table,left). over(arm1,block,blue).}).
@@ -68,12 +79,15 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex65@100, {}, {lift(_,block,_)}, {at(arm1,block,red). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex66@100, {lift(arm1,block,red)}, {lift(arm1,block,blue), lift(arm1,block,green), lift(arm1,block,yellow)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex68@100, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). over(arm1,block,green).}).
+#pos(ex69@94, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,block,green).}).
+#pos(ex71@100, {}, {lift(_,block,_)}, {at(arm1,block,green). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex72@100, {lift(arm1,block,green)}, {lift(arm1,block,blue), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex74@100, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(red,table,left). over(arm1,block,blue).}).
 #pos(ex75@97, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex77@100, {}, {lift(_,block,_)}, {at(arm1,block,red). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex78@100, {lift(arm1,block,red)}, {lift(arm1,block,blue), lift(arm1,block,green), lift(arm1,block,yellow)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex80@100, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). over(arm1,block,green).}).
+#pos(ex81@94, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,block,green).}).
 #pos(ex83@100, {}, {lift(_,block,_)}, {at(arm1,block,green). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex84@100, {lift(arm1,block,green)}, {lift(arm1,block,blue), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex86@100, {}, {lift(_,block,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(red,table,left). over(arm1,block,blue).}).
@@ -81,6 +95,7 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex89@100, {}, {lift(_,block,_)}, {at(arm1,block,red). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex90@100, {lift(arm1,block,red)}, {lift(arm1,block,blue), lift(arm1,block,green), lift(arm1,block,yellow)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex92@100, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). over(arm1,block,green).}).
+#pos(ex93@94, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,block,green).}).
 #pos(ex95@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex96@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex98@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left). over(arm1,spot,right).}).
@@ -92,6 +107,8 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex107@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex108@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex110@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,green). on(yellow,table,left). over(arm1,block,yellow).}).
+#pos(ex111@94, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,yellow). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
+#pos(ex113@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex114@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex116@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left). over(arm1,spot,right).}).
 #pos(ex117@97, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
@@ -99,8 +116,11 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex120@100, {lift(arm1,block,red)}, {lift(arm1,block,blue), lift(arm1,block,green), lift(arm1,block,yellow)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex122@100, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(yellow,table,left). over(arm1,block,green).}).
 #pos(ex123@97, {}, {lift(_,block,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
+#pos(ex125@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex126@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex128@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,green). on(yellow,table,left). over(arm1,block,yellow).}).
+#pos(ex129@94, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,yellow). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
+#pos(ex131@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex132@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex134@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left). over(arm1,spot,right).}).
 #pos(ex135@97, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
@@ -111,3 +131,4 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex143@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex144@100, {lift(arm1,block,blue)}, {lift(arm1,block,green), lift(arm1,block,red), lift(arm1,block,yellow)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex146@100, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,green). on(yellow,table,left). over(arm1,block,yellow).}).
+#pos(ex147@94, {}, {lift(_,block,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,yellow). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).

@@ -33,22 +33,31 @@ carrying(A)   :- over(A, spot, S).
 #modeb(1, carrying(var(arm))).
 #maxv(3).
 #max_penalty(40).
+#pos(ex1@94, {}, {move(_,spot,_)}, {closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
+#pos(ex3@100, {}, {move(_,spot,_)}, {at(arm1,block,red). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex4@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex7@97, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex9@100, {}, {move(_,spot,_)}, {at(arm1,block,green). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex10@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex12@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(red,table,middle). over(arm1,block,red).}).
 #pos(ex13@97, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
+#pos(ex15@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex16@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex18@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(green,block,red). on(red,table,middle). over(arm1,block,green).}).
+#pos(ex19@94, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,block,green). on(green,block,red). on(red,table,middle).}).
+#pos(ex20@94, {}, {move(_,spot,_)}, {closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
+#pos(ex22@100, {}, {move(_,spot,_)}, {at(arm1,block,red). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex23@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex26@97, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex28@100, {}, {move(_,spot,_)}, {at(arm1,block,green). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex29@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex31@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(red,table,middle). over(arm1,block,red).}).
 #pos(ex32@97, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
+#pos(ex34@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex35@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex37@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(green,block,red). on(red,table,middle). over(arm1,block,green).}).
+#pos(ex38@94, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,block,green). on(green,block,red). on(red,table,middle).}).
+#pos(ex39@94, {}, {move(_,spot,_)}, {closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex41@100, {}, {move(_,spot,_)}, {at(arm1,block,red). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex42@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,block,green).}).
 #pos(ex45@97, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
@@ -56,8 +65,10 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex48@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,blue). on(red,table,middle).}).
 #pos(ex50@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(red,table,middle). over(arm1,block,red).}).
 #pos(ex51@97, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
+#pos(ex53@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex54@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,table,left). on(green,block,red). on(red,table,middle).}).
 #pos(ex56@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(green,block,red). on(red,table,middle). over(arm1,block,green).}).
+#pos(ex57@94, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,green). goal_on(green,red). on(blue,block,green). on(green,block,red). on(red,table,middle).}).
 #pos(ex59@100, {}, {move(_,spot,_)}, {at(arm1,block,green). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex60@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex62@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(red,table,left). over(arm1,block,blue).}).
@@ -65,12 +76,15 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex65@100, {}, {move(_,spot,_)}, {at(arm1,block,red). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex66@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex68@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). over(arm1,block,green).}).
+#pos(ex69@94, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,block,green).}).
+#pos(ex71@100, {}, {move(_,spot,_)}, {at(arm1,block,green). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex72@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex74@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(red,table,left). over(arm1,block,blue).}).
 #pos(ex75@97, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex77@100, {}, {move(_,spot,_)}, {at(arm1,block,red). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex78@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex80@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). over(arm1,block,green).}).
+#pos(ex81@94, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,block,green).}).
 #pos(ex83@100, {}, {move(_,spot,_)}, {at(arm1,block,green). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex84@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,table,left).}).
 #pos(ex86@100, {}, {move(_,spot,_)}, {at(arm1,block,green). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(red,table,left). over(arm1,block,blue).}).
@@ -78,6 +92,7 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex89@100, {}, {move(_,spot,_)}, {at(arm1,block,red). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex90@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,table,left).}).
 #pos(ex92@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). over(arm1,block,green).}).
+#pos(ex93@94, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(green,blue). goal_on(red,green). on(blue,table,right). on(green,block,blue). on(red,block,green).}).
 #pos(ex95@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex96@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex99@97, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
@@ -88,14 +103,19 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex107@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex108@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex110@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,green). on(yellow,table,left). over(arm1,block,yellow).}).
+#pos(ex111@94, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,yellow). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
+#pos(ex113@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex114@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex117@97, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex119@100, {}, {move(_,spot,_)}, {at(arm1,block,red). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex120@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex122@100, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(yellow,table,left). over(arm1,block,green).}).
 #pos(ex123@97, {}, {move(_,spot,_)}, {at(arm1,block,red). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
+#pos(ex125@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex126@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex128@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,green). on(yellow,table,left). over(arm1,block,yellow).}).
+#pos(ex129@94, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,yellow). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
+#pos(ex131@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex132@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,green). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex135@97, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
 #pos(ex137@100, {}, {move(_,spot,_)}, {at(arm1,block,red). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,yellow). on(yellow,table,left).}).
@@ -105,3 +125,4 @@ carrying(A)   :- over(A, spot, S).
 #pos(ex143@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex144@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,table,right). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
 #pos(ex146@100, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(green,table,middle). on(red,block,green). on(yellow,table,left). over(arm1,block,yellow).}).
+#pos(ex147@94, {}, {move(_,spot,_)}, {at(arm1,block,blue). closed_gripper(arm1). goal_on(blue,yellow). goal_on(red,green). on(blue,block,yellow). on(green,table,middle). on(red,block,green). on(yellow,table,left).}).
