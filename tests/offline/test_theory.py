@@ -35,7 +35,7 @@ def test_offline_run_writes_tasks_and_a_theory_with_provenance(tiny: Path, tmp_p
     assert header["engine"] == "builtin"
     assert header["bias"].split(", ")[1] == "asp/domain/peg_transfer/bias/grasp.las"
     assert all(not header[f"task {k}"].split(", ")[-1].startswith("/") for k in ("grasp", "release"))
-    assert header["examples"] == "other-label examples from all labels"
+    assert header["examples"] == "other-label examples from all labels; noise filter: fitting"
     assert header["task grasp"].startswith("optimal, cost 3 (length 3, penalty 0)")
     body = text.split("\n\n", 1)[1]
     assert header["sha256 of the rules below"] == hashlib.sha256(body.encode()).hexdigest()

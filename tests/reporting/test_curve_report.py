@@ -60,7 +60,7 @@ def test_curve_on_the_example_recording_and_two_simulated_executions(repo_root: 
                                   "--out", str(tmp_path / "offline"), "--json"])
     assert offline.exit_code == 0, offline.output
     alone = json.loads(offline.stdout)
-    assert alone["segments"] == rows[1]["segments"] and round(alone["phi_accuracy"], 4) == rows[1]["phi_accuracy"]
+    assert alone["segments"] == rows[1]["segments"] and round(alone["phi_accuracy"], 4) == round(rows[1]["phi_accuracy"], 4)
     assert _rules(alone["theory"]) == _rules(rows[1]["theory"])
 
 
@@ -109,7 +109,7 @@ def test_the_exploration_curve_learns_what_wb_offline_explore_learns(repo_root: 
                                   "--data", str(data), "--out", str(tmp_path / "offline"), "--json"])
     assert offline.exit_code == 0, offline.output
     alone = json.loads(offline.stdout)
-    assert alone["segments"] == rows[1]["segments"] and round(alone["phi_accuracy"], 4) == rows[1]["phi_accuracy"]
+    assert alone["segments"] == rows[1]["segments"] and round(alone["phi_accuracy"], 4) == round(rows[1]["phi_accuracy"], 4)
     assert _rules(alone["theory"]) == _rules(rows[1]["theory"])
     probes = list(Path(tmp_path / "offline").glob("*-recordings/traces/*/probe.json"))
     assert len(probes) == rows[1]["segments"] - rows[0]["segments"]

@@ -132,7 +132,7 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
 
 def _row(point: CurvePoint) -> dict[str, Any]:
     micro = point.evaluation.micro
-    return {"executions": point.executions, "segments": point.segments, "phi_accuracy": round(point.phi_accuracy, 4),
+    return {"executions": point.executions, "segments": point.segments, "phi_accuracy": round(point.phi_accuracy, 6),
             "micro_mean_f1": micro["mean_f1"], "micro_effects_mean_f1": micro["effects_mean_f1"],
             "learn_seconds": round(point.learn_seconds, 1), "theory": point.theory, "recording": point.recording,
             "nested": point.nested}
