@@ -145,29 +145,31 @@ def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False
     names: dict[int, str] = {}
     by_labels_all: dict[int, str] = {}
     by_description_all: dict[int, str] = {}
+    assignment = [0] * len(views)  # every segment's abstract label, numbered across sources
     tuples: list[ActionContextTuple] = []
-    hits = 0
     for source in sorted(set(sources)):
         # Each source (one rig's recordings, one simulated dataset) is identified alone: its clusters are
         # named by what their segments do, so a shift between sources does not split clusters by source.
         rows = [row for row, s in enumerate(sources) if s == source]
         part = [views[row] for row in rows]
-        truth = [kinds[row] for row in rows]
+        offset = sum(i.n_labels for i in identifications)
         identification = identifier.identify(part, len(kinds_order))
         identifications.append(identification)
         arms = [identification.arms[k] if identification.arms else () for k in range(len(part))]
         fits = fits_of([(a, v.context, v.next_context) for a, v in zip(arms, part)], domain)
         # The true labels name the clusters only to report Φ's accuracy (and on request, --naming labels).
-        by_labels = match_labels(identification.assignment, truth, kinds_order, identification.n_labels)
+        by_labels = match_labels(identification.assignment, [kinds[row] for row in rows], kinds_order,
+                                 identification.n_labels)
         by_description = match_descriptions(identification.assignment, fits, kinds_order, identification.n_labels)
         chosen = by_description if naming == "description" else by_labels
-        hits += round(accuracy(identification.assignment, truth, by_labels) * len(part))
-        offset = sum(i.n_labels for i in identifications[:-1])  # abstract labels numbered across sources
+        for row, label in zip(rows, identification.assignment):
+            assignment[row] = offset + label
         names.update({offset + j: kind for j, kind in chosen.items()})
         by_labels_all.update({offset + j: kind for j, kind in by_labels.items()})
         by_description_all.update({offset + j: kind for j, kind in by_description.items()})
         tuples.extend(replace(t, label=t.label + offset) for t in build_tuples(part, identification, chosen, fits))
-    phi_accuracy = hits / len(views) if views else 0.0
+    tuples.sort(key=lambda t: t.index)  # segment order, whatever order the sources interleave in
+    phi_accuracy = accuracy(assignment, kinds, by_labels_all)
     kept = filter_noise(tuples, keep_fitting=noise_filter == "fitting")
     motions = motion_kinds(kept, domain)
     groups = {kind: same_group(kind, kinds_order, motions) if others == "group" else None for kind in kinds_order}
