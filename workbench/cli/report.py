@@ -10,6 +10,7 @@ import typer
 
 from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, domain_flag, domain_of, emit_json,
                                   spaced_list)
+from workbench.cli.offline import NoiseFilter
 
 if TYPE_CHECKING:
     from workbench.evaluation import Evaluation
@@ -128,8 +129,8 @@ def curve_report_command(
         "(default: issue 11's, workbench.experiments.learning_curve.TARGET).")] = None,
     explore: Annotated[bool, typer.Option("--explore", help="Simulated explorations instead of executions "
                                           "(as wb offline --explore).")] = False,
-    noise_filter: Annotated[str, typer.Option("--noise-filter", help="As wb offline --noise-filter: fitting "
-                                              "(the default) or mean.")] = "fitting",
+    noise_filter: Annotated[NoiseFilter, typer.Option("--noise-filter", help="As wb offline --noise-filter: "
+                                                      "fitting (the default) or mean.")] = NoiseFilter.fitting,
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
         "The Markdown report (the PNG goes beside it); default docs/results/learning-curve.md "
         "(learning-curve-explore.md with --explore), for another domain prefixed NAME-."))] = None,
@@ -149,10 +150,6 @@ def curve_report_command(
     from workbench.io import write_text_atomic
     from workbench.reporting import check_sections, report_path
 
-    from workbench.pipeline.offline import NOISE_FILTERS
-
-    if noise_filter not in NOISE_FILTERS:
-        raise BadInputError(f"unknown --noise-filter {noise_filter!r} (choose one of {', '.join(NOISE_FILTERS)})")
     given = spaced_list(sizes, ctx, "--sizes")
     numbers: list[int] = []
     for value in given:
@@ -179,9 +176,9 @@ def curve_report_command(
     console = Console(stderr=True)
     with console.status("the learning curve") as status:
         payload = learning_curve(folders, chosen, runs, seed, contexts, domain, progress=lambda m: status.update(m),
-                                 explore=explore, noise_filter=noise_filter)
+                                 explore=explore, noise_filter=noise_filter.value)
     command = "wb report curve" + (" --explore" if explore else "") + \
-        (f" --noise-filter {noise_filter}" if noise_filter != "fitting" else "") + domain_flag(domain) + \
+        (f" --noise-filter {noise_filter.value}" if noise_filter != NoiseFilter.fitting else "") + domain_flag(domain) + \
         (" --sizes " + " ".join(str(n) for n in chosen) if chosen != SIZES else "") + \
         (f" --seed {seed}" if seed else "") + (f" --contexts {contexts}" if contexts != 1000 else "") + \
         "".join(f" --data {d}" for d in (data or [])) + (f" --target {target}" if explicit_target else "")
