@@ -17,7 +17,8 @@ from workbench.learner import write_task
 from workbench.pipeline import prepare
 from workbench.pipeline.cdpi import examples_for
 from workbench.pipeline.offline import recording_summary
-from workbench.pipeline.tuples import ActionContextTuple
+from workbench.pipeline.effect_tasks import effect_tasks
+from workbench.pipeline.tuples import ActionContextTuple, effect_evidence, filter_noise
 
 STATE = "reachable(psm1,ring,red)\nreachable(psm2,ring,blue)\n"
 #: From STATE, two explored actions: psm1 moves to the red ring, psm2 to the blue one.
@@ -105,6 +106,28 @@ def test_what_the_noise_filter_dropped_is_neither_side() -> None:
     # Tuples of no explored state keep their one example each, in segment order with the explored ones.
     plain = _tuple(0, "move_ring", 0.8, ("move(psm1,ring,red)",), ("move(psm1,ring,red)",), probe=None)
     assert [e.id for e in examples_for("move_ring", [*kept, plain], domain, dropped=dropped)] == ["ex0", "ex1"]
+
+
+def test_an_explored_transition_below_the_mean_still_teaches_effects() -> None:
+    """Dropped by the mean, an explored state's tuple whose change fits its kind (and no other) teaches
+    effects; an ambiguous, an unattached or an execution's dropped tuple does not."""
+    domain = load_domain()
+    start, end = ("at(psm1,center)", "reachable(psm1,ring,red)"), ("at(psm1,ring,red)", "reachable(psm1,ring,red)")
+    def move(index: int, rho: float, ground: tuple[str, ...], candidates: tuple[str, ...],
+             probe: str | None = "s1") -> ActionContextTuple:
+        return ActionContextTuple(index, "e", 0, "move_ring", rho, ("psm1",), start, end, ground, probe, candidates)
+    red = ("move(psm1,ring,red)",)
+    tuples = [move(1, 0.9, red, red), move(2, 0.1, red, red), move(3, 0.1, red, (*red, "move(psm1,center,red)")),
+              move(4, 0.1, (), ()), move(5, 0.1, red, red, probe=None)]
+    kept = filter_noise(tuples, keep_fitting=False)
+    assert [t.index for t in kept] == [1]
+    assert [t.index for t in effect_evidence(tuples, kept)] == [1, 2]
+    # Under the fitting filter the execution's tuple is kept anyway: it teaches both.
+    assert [t.index for t in effect_evidence(tuples, filter_noise(tuples))] == [1, 2, 5]
+    [initiated] = [e for e in effect_tasks(effect_evidence(tuples, kept), ["move_ring"], domain=domain)
+                   if (e.direction, e.fluent) == ("initiated", "at") and "ring" in e.head.atom]
+    assert [(x.id, x.inclusions) for x in initiated.task.examples] == [("ex1", ("initiated_at(psm1,ring,red)",)),
+                                                                       ("ex2", ("initiated_at(psm1,ring,red)",))]
 
 
 def test_each_source_is_identified_alone(tmp_path: Path, traces: Path) -> None:

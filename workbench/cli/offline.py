@@ -166,8 +166,9 @@ def offline_command(
     console_out.print(table)
     naming_note = f"clusters named by {result.naming} (agreement with the labels {result.naming_agreement:.2f}); " \
         if result.naming is not None and result.naming_agreement is not None else ""
-    console_out.print(f"Φ accuracy {result.phi_accuracy:.3f}; {naming_note}{result.kept}/{result.segments} tuples kept; "
-                      f"{sum(len(rules) for _, _, rules in result.effects)} effect rules; {result.seconds:.1f} s")
+    taught = "" if result.transitions in (None, result.kept) else f" ({result.transitions} teach effects)"
+    console_out.print(f"Φ accuracy {result.phi_accuracy:.3f}; {naming_note}{result.kept}/{result.segments} tuples kept"
+                      f"{taught}; {sum(len(rules) for _, _, rules in result.effects)} effect rules; {result.seconds:.1f} s")
     console_out.print(f"theory: {result.theory}", markup=False, highlight=False)
 
 

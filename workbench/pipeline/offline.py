@@ -28,7 +28,8 @@ from workbench.pipeline.cdpi import RULE_LENGTH, bias_path, task_for
 from workbench.pipeline.effect_tasks import EffectTask, effect_tasks, learn_effects
 from workbench.pipeline.theory import (Provenance, TaskReport, background_definitions, portable_path, theory_text,
                                        utc_timestamp)
-from workbench.pipeline.tuples import ActionContextTuple, build_tuples, filter_noise, motion_kinds, same_group
+from workbench.pipeline.tuples import (ActionContextTuple, build_tuples, effect_evidence, filter_noise, motion_kinds,
+                                      same_group)
 
 __all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "write_effect_tasks", "EFFECT_TASKS", "claim_run_dir", "DEFAULT_OUT",
            "recording_summary", "LISTED_RECORDINGS", "NOISE_FILTERS",
@@ -57,6 +58,8 @@ class Prepared:
     domain: Domain
     naming: str = "description"
     naming_agreement: float = 1.0  # share of clusters the description naming names as the label naming
+    noise_filter: str = "fitting"
+    transitions: list[ActionContextTuple] = field(default_factory=list)  # what teaches effects (effect_evidence)
 
 
 @dataclass
@@ -81,6 +84,8 @@ class OfflineResult:
     engine: str = "builtin"
     naming: str | None = None  # how Φ's clusters were named (NAMINGS); None without clusters
     naming_agreement: float | None = None
+    noise_filter: str | None = None  # NOISE_FILTERS; None when no filter ran (truth-labelled contexts)
+    transitions: int | None = None  # tuples whose transitions taught effects (None: the kept ones)
 
     def to_json(self) -> dict[str, object]:
         return {
@@ -95,6 +100,8 @@ class OfflineResult:
             "run_dir": str(self.run_dir),
             "segments": self.segments,
             "kept_tuples": self.kept,
+            "noise_filter": self.noise_filter,
+            "effect_tuples": self.kept if self.transitions is None else self.transitions,
             "others": self.others,
             "max_rule_length": self.max_rule_length,
             "semantics": "planner" if self.engine == "builtin" else "ilasp",
@@ -178,7 +185,8 @@ def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False
     tasks = {kind: task_for(kind, kept, domain, baseline, bias_dir, groups[kind], dropped) for kind in kinds_order}
     bias = {kind: str(bias_path(kind, bias_dir, domain)) for kind in kinds_order}
     return Prepared(dataset, phi, baseline, tuple(identifications), names, phi_accuracy, tuples, kept, tasks, bias,
-                    sorted(motions), others, domain, naming, agreement(by_description_all, by_labels_all))
+                    sorted(motions), others, domain, naming, agreement(by_description_all, by_labels_all),
+                    noise_filter, effect_evidence(tuples, kept))
 
 
 #: A folder holding more recordings than this is named once in a theory's provenance, with the count.
@@ -247,7 +255,8 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
     return learn_and_write(run_dir, prepared.tasks, prepared.kept, provenance, started, engine, workers,
                            max_rule_length, on_task, on_start, segments=len(prepared.dataset),
                            motions=prepared.motions, others=others, domain=prepared.domain,
-                           naming=(prepared.naming, prepared.naming_agreement))
+                           naming=(prepared.naming, prepared.naming_agreement), noise_filter=noise_filter,
+                           transitions=prepared.transitions)
 
 
 #: The run folder's effect tasks (one per learned (kind, effect head); relearning starts from them).
@@ -271,9 +280,11 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
                     max_rule_length: int = RULE_LENGTH, on_task: Callable[[str, LearningResult], None] | None = None,
                     on_start: Callable[[list[str]], None] | None = None, segments: int = 0,
                     motions: Sequence[str] = (), others: str = "group", domain: Domain | None = None,
-                    naming: tuple[str, float] | None = None) -> OfflineResult:
+                    naming: tuple[str, float] | None = None, noise_filter: str | None = None,
+                    transitions: Sequence[ActionContextTuple] | None = None) -> OfflineResult:
     """Write the tasks into ``run_dir``, learn them (in parallel processes), learn the effects of
-    ``kept`` and write the theory (never overwriting one) and ``run.json``."""
+    ``transitions`` (default ``kept``, :func:`~workbench.pipeline.tuples.effect_evidence`) and write the
+    theory (never overwriting one) and ``run.json``."""
     domain = domain or load_domain()
     task_paths: dict[str, Path] = {}
     for kind, task in tasks.items():
@@ -308,7 +319,7 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
         reports.append(TaskReport(kind, learned.status, learned.cost, learned.length, learned.penalty,
                                   learned.seconds, len(task.examples), str(task_paths[kind]),
                                   tuple(learned.hypothesis)))
-    learnable_effects = effect_tasks(kept, domain.kind_names, domain=domain)
+    learnable_effects = effect_tasks(kept if transitions is None else transitions, domain.kind_names, domain=domain)
     write_effect_tasks(run_dir, learnable_effects)
     effects = learn_effects(learnable_effects, max_rule_length, domain=domain)
     notes = [(rule, f"{e.kind}, share {e.share:.2f} of its transitions, {e.support} example"
@@ -327,6 +338,7 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
     outcome = OfflineResult(run_dir, theory, [task_paths[k] for k in domain.kind_names], provenance.phi,
                             provenance.baseline, provenance.phi_accuracy, seconds, reports, effects, len(kept),
                             segments, list(motions), others, results, max_rule_length, engine,
-                            naming[0] if naming else None, naming[1] if naming else None)
+                            naming[0] if naming else None, naming[1] if naming else None, noise_filter,
+                            None if transitions is None else len(transitions))
     (run_dir / "run.json").write_text(json.dumps(outcome.to_json(), indent=2) + "\n", encoding="utf-8")
     return outcome

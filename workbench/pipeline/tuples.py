@@ -18,7 +18,8 @@ from workbench.data.model import SegmentView
 from workbench.domain import Domain, load_domain
 from workbench.identification.base import Identification
 
-__all__ = ["ActionContextTuple", "build_tuples", "filter_noise", "label_means", "motion_kinds", "same_group"]
+__all__ = ["ActionContextTuple", "build_tuples", "effect_evidence", "filter_noise", "label_means", "motion_kinds",
+           "same_group"]
 
 
 @dataclass(frozen=True)
@@ -83,6 +84,24 @@ def filter_noise(tuples: Sequence[ActionContextTuple], tolerance: float = 1e-9,
     means = label_means(tuples)
     return [t for t in tuples if t.rho >= means[t.label] - tolerance
             or (keep_fitting and t.attached and t.probe is None)]
+
+
+def effect_evidence(tuples: Sequence[ActionContextTuple],
+                    kept: Sequence[ActionContextTuple]) -> list[ActionContextTuple]:
+    """The tuples whose transitions teach effects: the ``kept`` ones and, besides, an explored
+    state's tuple below its label's mean whose change fits its kind (and no other kind), in
+    segment order.
+
+    Such a tuple is unsure, not lost, for preconditions (on neither side of its state's complete
+    example, :mod:`.cdpi`), but its transition is one the kind makes: the filter drops exactly a
+    kind's rarer transitions (all 32 moves to a peg from the centre of 20 explorations are below
+    their label's mean, so ``terminated(at(A,center))`` was never learned). Effect tasks have no
+    constraints, so these examples do not slow the search as rescuing them for preconditions did
+    (docs/offline.md)."""
+    chosen = {t.index for t in kept}
+    extra = [t for t in tuples if t.index not in chosen and t.probe is not None and t.attached
+             and set(t.candidates) <= set(t.ground)]
+    return sorted([*kept, *extra], key=lambda t: t.index)
 
 
 def _moves_an_arm(t: ActionContextTuple, motion: frozenset[str]) -> bool:
