@@ -6,8 +6,8 @@ from pathlib import Path
 
 from workbench.learner import Example
 from workbench.learner.feasibility import FeasibilityLearner, learn_feasibility
-from workbench.refinement.examples import alternative_example, forbidden_example
-from workbench.refinement.relearning import Knowledge, Learners, precondition_task, relearn_label
+from workbench.refinement.examples import STATE_PENALTY, alternative_example, forbidden_example
+from workbench.refinement.relearning import OFFLINE_WEIGHT, Knowledge, Learners, precondition_task, relearn_label
 
 THEORY = """\
 occupied(P) :- placed(ring,C,peg,P).
@@ -102,3 +102,22 @@ def test_relearning_uses_the_runs_own_rule_length(tmp_path) -> None:
     with _pytest.raises(BadInputError, match="max_rule_length 'four'") as caught:
         run_rule_length(tmp_path)
     assert "run.json" in str(caught.value.position.path)
+
+
+def test_with_state_feedback_an_offline_example_weighs_one_literal(tmp_path: Path) -> None:
+    """Weighing 1 (OFFLINE_WEIGHT), an offline exclusion is given up to save literals; at its ρ·100 it
+    is not. The online answer keeps its penalty, the task written for the call shows the weights."""
+    (tmp_path / "move_ring.las").write_text(OFFLINE.replace("closed_gripper(psm1).}", "at(psm1,center).}"),
+                                            encoding="utf-8")
+    answer = Example("st1_move_ring", "pos", STATE_PENALTY, ("move(psm1,ring,red)",), (),
+                     "reachable(psm1,ring,red).")
+    learners: Learners = {}
+    task, light = relearn_label("move_ring", tmp_path, [answer], learners, offline_weight=OFFLINE_WEIGHT)
+    assert [e.penalty for e in task.examples] == [OFFLINE_WEIGHT, OFFLINE_WEIGHT, STATE_PENALTY]
+    assert task == precondition_task("move_ring", tmp_path, [answer], offline_weight=OFFLINE_WEIGHT)
+    assert light.hypothesis == ["move(V1,ring,V2) :- reachable(V1,ring,V2)."] and light.uncovered == ["ex2"]
+    task, heavy = relearn_label("move_ring", tmp_path, [answer], learners)
+    assert [e.penalty for e in task.examples] == [50, 50, STATE_PENALTY]
+    assert heavy.uncovered == [] and heavy.cost > light.cost
+    assert sorted(learners) == [f"move_ring:{tmp_path / 'move_ring.las'}",
+                                f"move_ring:{tmp_path / 'move_ring.las'}@{OFFLINE_WEIGHT}"]

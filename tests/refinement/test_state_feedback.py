@@ -107,3 +107,25 @@ def test_every_ground_truth_effect_rule_has_its_slot() -> None:
         direction, fluent = rule.text.split("(", 2)[:2]
         assert slot[1].startswith(f"{direction}_{fluent}("), (rule.text, slot)
         assert slot[0] in domain.kind_names
+
+
+def test_an_effect_slot_relearns_with_its_offline_examples_weighing_one() -> None:
+    """The slot's offline task is the run's effect task, each example weighing OFFLINE_WEIGHT (its
+    action is Φ's guess); ``None`` keeps the run's penalties. One learner per slot and weight."""
+    from workbench.domain import load_domain
+    from workbench.learner import read_task
+    from workbench.refinement.effect_relearning import relearn_effect
+    from workbench.refinement.relearning import OFFLINE_WEIGHT
+
+    domain = load_domain()
+    [source] = sorted((EXAMPLE_RUN / "effects").glob("grasp-initiated_closed_gripper-*.las"))
+    offline = read_task(source)
+    slot = ("grasp", offline.modes.heads[0].atom)
+    learners: dict = {}  # type: ignore[type-arg]
+    result, rules = relearn_effect(slot, EXAMPLE_RUN, [], learners, 4, domain)
+    assert rules == ["initiated(closed_gripper(V1)) :- grasp(V1,ring,V2)."] and result.status == "optimal"
+    relearn_effect(slot, EXAMPLE_RUN, [], learners, 4, domain, offline_weight=None)
+    weighted, kept = learners[f"effect:{slot[0]}:{slot[1]}@{OFFLINE_WEIGHT}"], learners[f"effect:{slot[0]}:{slot[1]}"]
+    assert {e.penalty for e in weighted.task.examples} == {OFFLINE_WEIGHT}
+    assert [e.penalty for e in kept.task.examples] == [e.penalty for e in offline.examples] != \
+        [OFFLINE_WEIGHT] * len(offline.examples)

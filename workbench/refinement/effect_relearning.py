@@ -6,11 +6,13 @@ evidence for (``effects/*.las`` in the run folder, :func:`workbench.pipeline.off
 Every transition the loop executes is, per slot of the executed kind, one complete example — the
 fluents of the head's shape that changed are inclusions, those that could have changed and did not
 are exclusions (:func:`~workbench.pipeline.effect_tasks.transition_example`, as offline) — with
-:data:`~workbench.refinement.examples.ONLINE_PENALTY`, the top of the offline scale: a transition is
-*perceived* (by the camera, in the sim backend), so one misperceived fluent must not force a rule
-onto the theory; agreeing transitions outweigh it. When the current theory does not reproduce a
-transition in a slot, that slot is learned again from its offline task plus every online transition so far (the bare effect bias when
-the run had no task for it), and its rules replace the slot's old ones.
+:data:`~workbench.refinement.examples.ONLINE_PENALTY`: a transition is *perceived* (by the camera,
+in the sim backend), so one misperceived fluent must not force a rule onto the theory; agreeing
+transitions outweigh it. When the current theory does not reproduce a transition in a slot, that
+slot is learned again from its offline task plus every online transition so far (the bare effect
+bias when the run had no task for it), and its rules replace the slot's old ones. The offline
+examples weigh :data:`~workbench.refinement.relearning.OFFLINE_WEIGHT` each, as in precondition
+relearning: their action is Φ's guess, an online transition's is the action the robot executed.
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ from workbench.pipeline.cdpi import context_program
 from workbench.pipeline.effect_tasks import effect_base, effect_heads, fluent_rule, transition_example, with_action
 from workbench.pipeline.offline import EFFECT_TASKS
 from workbench.refinement.examples import ONLINE_PENALTY
-from workbench.refinement.relearning import body_kinds
+from workbench.refinement.relearning import OFFLINE_WEIGHT, body_kinds, offline_weighted
 
 __all__ = ["EffectSlot", "slot_of_rule", "transition_examples", "uncovered_slots", "relearn_effect"]
 
@@ -118,16 +120,17 @@ def _offline_task(slot: EffectSlot, offline_run: Path | None) -> Path | None:
 
 def relearn_effect(slot: EffectSlot, offline_run: Path | None, online: Sequence[Example],
                    learners: dict[str, FeasibilityLearner], max_rule_length: int,
-                   domain: Domain) -> tuple[LearningResult, list[str]]:
-    """Learn the slot's rules again from its offline task and ``online``; the rules in theory form."""
+                   domain: Domain, offline_weight: int | None = OFFLINE_WEIGHT) -> tuple[LearningResult, list[str]]:
+    """Learn the slot's rules again from its offline task (each example weighing ``offline_weight``;
+    ``None`` keeps ρ·100) and ``online``; the rules in theory form."""
     kind, head_atom = slot
-    key = f"effect:{kind}:{head_atom}"  # a session has one offline run: its task for the slot is found once
+    key = f"effect:{kind}:{head_atom}" + ("" if offline_weight is None else f"@{offline_weight}")  # a session has one offline run: its task for the slot is found once
     learner = learners.get(key)
     if learner is None:
         source = _offline_task(slot, offline_run)
         head = next(h for h in _heads(domain) if h.atom == head_atom)
         base = read_task(source) if source is not None else effect_base(kind, head, None, domain)
-        base = replace(base, source=str(source) if source is not None else None)
+        base = replace(offline_weighted(base, offline_weight), source=str(source) if source is not None else None)
         learner = learners[key] = FeasibilityLearner(with_action(base, kind, max_rule_length, None, domain),
                                                      max_rule_length=max_rule_length, constraint_length=0)
     result = learner.learn(online)

@@ -45,7 +45,8 @@ from workbench.refinement.explain import rules_allowing
 from workbench.pipeline.theory import background_definitions
 from workbench.refinement.effect_relearning import (EffectSlot, relearn_effect, slot_of_rule, transition_examples,
                                                     uncovered_slots)
-from workbench.refinement.relearning import Knowledge, Learners, relearn_label, run_rule_length, update_effects
+from workbench.refinement.relearning import (OFFLINE_WEIGHT, Knowledge, Learners, relearn_label, run_rule_length,
+                                            update_effects)
 from workbench.refinement.safety import ForbiddenPairs
 from workbench.refinement.session import Session, session_domain
 from workbench.rules import with_commas
@@ -177,7 +178,7 @@ class RefinementLoop:
         for kind in kinds:
             self.progress(f"{scenario}: relearning {kind}")
             task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners,
-                                         self.domain)
+                                         self.domain, OFFLINE_WEIGHT if self.state_feedback else None)
             task_path = self.session.new_file(kind, ".las", write_task(task), under="tasks")
             if result.status == "optimal":
                 self.knowledge.preconditions[kind] = [with_commas(r) for r in result.hypothesis]

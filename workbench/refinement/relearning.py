@@ -4,8 +4,14 @@ Preconditions and constraints: the label's task is its OFFLINE task (``<kind>.la
 theory's run folder; without one, the domain's bias ``bias/<kind>.las``) plus every online example
 of that label so far, learned as ``wb offline`` learns it, under the planner's semantics
 (:func:`~workbench.learner.feasibility.learn_feasibility`); the optimal hypothesis (the label's
-preconditions and constraints) replaces the label's rules. The offline task is the same at every
-call of a session, so each (label, task file) gets one
+preconditions and constraints) replaces the label's rules. With state feedback every offline example
+weighs :data:`OFFLINE_WEIGHT` (one literal) instead of its ρ·100: the online examples are labelled by
+what the robot executed and what the expert allowed, the offline ones by Φ's clusters and the
+policy assumption (a segment of another label means "not this action"), so once the expert has
+answered they only break ties among rules that fit the answers, at the price of a literal each.
+Measured on the session of ``wb report refine`` from the default real-data theory, relearning every
+label from its answers went from 0.931 to 0.994 micro F1 (docs/refinement.md). The offline task is
+the same at every call of a session, so each (label, task file, weight) gets one
 :class:`~workbench.learner.feasibility.FeasibilityLearner` (the task read, its space generated and
 its contexts solved once): a call solves only the online examples it has not seen yet, and the
 result is exactly ``learn_feasibility``'s on the whole task.
@@ -43,11 +49,20 @@ from workbench.textio import read_text
 from workbench.theory import DEFINITION, TheoryRule, load_theory
 
 __all__ = ["Knowledge", "Learners", "body_kinds", "precondition_task", "relearn_label", "update_effects",
-           "MAX_RULE_LENGTH", "run_rule_length"]
+           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "offline_weighted", "run_rule_length"]
 
 #: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
 #: ``max_rule_length`` were learned with 5) and for relearning from the bare bias.
 MAX_RULE_LENGTH = 5
+#: The penalty of each offline example when relearning with state feedback (see the module text).
+OFFLINE_WEIGHT = 1
+
+
+def offline_weighted(task: LearningTask, weight: int | None) -> LearningTask:
+    """``task`` with every example that has a penalty weighing ``weight`` (``None``: as it is)."""
+    if weight is None:
+        return task
+    return replace(task, examples=tuple(e if e.penalty is None else replace(e, penalty=weight) for e in task.examples))
 
 
 def run_rule_length(offline_run: Path | None) -> int:
@@ -162,16 +177,18 @@ def _base_task(kind: str, source: Path, domain: Domain) -> LearningTask:
 
 
 def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Example],
-                      domain: Domain | None = None) -> LearningTask:
-    """The offline task of ``kind`` (or its bare bias) with the online examples appended."""
+                      domain: Domain | None = None, offline_weight: int | None = None) -> LearningTask:
+    """The offline task of ``kind`` (or its bare bias; its examples weighing ``offline_weight``,
+    :func:`offline_weighted`) with the online examples appended."""
     domain = domain or load_domain()
     source = _task_source(kind, offline_run, domain)
-    task = _base_task(kind, source, domain)
+    task = offline_weighted(_base_task(kind, source, domain), offline_weight)
     return replace(task, examples=tuple(task.examples) + tuple(online), source=str(source))
 
 
 def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example],
-                  learners: Learners | None = None, domain: Domain | None = None) -> tuple[LearningTask, LearningResult]:
+                  learners: Learners | None = None, domain: Domain | None = None,
+                  offline_weight: int | None = None) -> tuple[LearningTask, LearningResult]:
     """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
 
     The offline task (read once), its hypothesis space (generated once, with the run's own rule-length
@@ -179,19 +196,22 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
     examples, so ``learners`` keeps one :class:`FeasibilityLearner` per label and task file for the
     session; each call then solves only the online examples it has not seen, with the same result
     as ``learn_feasibility()`` on the whole task. Without ``learners`` the whole task
-    is learned from scratch. The returned task is the one without the space (as ILASP would read it).
+    is learned from scratch. ``offline_weight``: the offline examples' penalty (:data:`OFFLINE_WEIGHT`
+    with state feedback; ``None`` keeps ρ·100). The returned task is the one without the space (as
+    ILASP would read it).
     """
     started = time.perf_counter()
     domain = domain or load_domain()
     source = _task_source(kind, offline_run, domain)
     if learners is None:
-        task = precondition_task(kind, offline_run, online, domain)
+        task = precondition_task(kind, offline_run, online, domain, offline_weight)
         result = learn_feasibility(task, max_rule_length=run_rule_length(offline_run))
     else:
-        key = f"{kind}:{source}"
+        key = f"{kind}:{source}" + ("" if offline_weight is None else f"@{offline_weight}")
         learner = learners.get(key)
         if learner is None:
-            learner = learners[key] = FeasibilityLearner(_base_task(kind, source, domain),
+            learner = learners[key] = FeasibilityLearner(offline_weighted(_base_task(kind, source, domain),
+                                                                          offline_weight),
                                                          max_rule_length=run_rule_length(offline_run))
         base = learner.task
         task = replace(base, examples=tuple(base.examples) + tuple(online), source=str(source))
