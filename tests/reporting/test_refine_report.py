@@ -17,7 +17,7 @@ def test_report_refine_on_the_example_theory(repo_root: Path, tmp_path: Path, mo
     out = tmp_path / "refine.md"
     monkeypatch.chdir(tmp_path)
     result = CliRunner().invoke(app, ["report", "refine", "--backend", "symbolic", "--theory", str(theory),
-                                      "--out", str(out), "--contexts", "100", "--feedback", "state", "--json"])
+                                      "--out", str(out), "--contexts", "100", "--feedback", "state", "--no-heldout", "--json"])
     assert result.exit_code == 0, result.output
     summary = json.loads(result.stdout)
     assert summary["goal_reached"] == [True, True, True]
@@ -53,3 +53,5 @@ def test_report_refine_on_the_example_theory(repo_root: Path, tmp_path: Path, mo
         assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and f"]({figure.name})" in text
     constrained = summary["with_truth_constraints"]
     assert f"scores micro F1 {constrained['micro']:.3f}" in text
+    # --no-heldout: no held-out section (tests/refinement/test_heldout.py acts on the held-out scenarios).
+    assert "heldout" not in summary and "## Held-out scenarios" not in text and "--no-heldout`" in text

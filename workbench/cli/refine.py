@@ -127,6 +127,8 @@ def refine_report_command(
         "The expert's protocol, as wb refine --feedback.")) ] = "action",
     queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
         "With --feedback state: questions about unvisited states per scenario, as wb refine --queries.")) ] = 0,
+    heldout: Annotated[bool, typer.Option("--heldout/--no-heldout", help=(
+        "Act on the starting and the final theory alone from the held-out scenarios (a few minutes).")) ] = True,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
@@ -137,9 +139,11 @@ def refine_report_command(
     from workbench.io import write_text_atomic
     from workbench.pipeline.theory import portable_path
     from workbench.planning import ground_truth
+    from workbench.refinement.heldout import heldout_runs
     from workbench.refinement.report import MARKER, SECTIONS, render_refine, write_refine_figures
     from workbench.refinement.run import start_session
     from workbench.refinement.summary import f1_with_truth_constraints, learning_curve, summarize
+    from workbench.reference import paper_theory
     from workbench.reporting import check_sections, paper_rows, report_path
     from workbench.theory import load_theory
 
@@ -170,11 +174,19 @@ def refine_report_command(
         paper = {row.key: row for row in paper_rows(truth, ("A_sem", "refined"))} if domain.paper_fluents else {}
         before = evaluate(load_theory([result.start_theory], domain), truth)
         after = evaluate(load_theory([result.final_theory], domain), truth)
+        if heldout:
+            acting = [("starting theory", Path(result.start_theory)), ("final theory", Path(result.final_theory))]
+            if "refined" in paper:
+                acting.append(("the paper's refined rules", paper_theory("refined")))
+            runs = heldout_runs([path for _, path in acting], domain, progress=lambda m: status.update(m))
+            payload["heldout"] = [{"theory": name, "file": portable_path(path), "runs": [r.as_dict() for r in mine]}
+                                  for (name, path), mine in zip(acting, runs)]
     for key in ("origin_theory", "start_theory", "final_theory", "session"):  # never a machine path in the report
         payload[key] = portable_path(payload[key])
     command = "wb report refine" + domain_flag(domain) + (f" --backend {backend}" if backend != "sim" else "") + \
         (f" --theory {portable_path(theory)}" if theory is not None else "") + (f" --contexts {contexts}" if contexts != 1000 else "") + \
-        (f" --feedback {feedback}" if feedback != "action" else "") + (f" --queries {queries}" if queries else "")
+        (f" --feedback {feedback}" if feedback != "action" else "") + (f" --queries {queries}" if queries else "") + \
+        ("" if heldout else " --no-heldout")
     figures = write_refine_figures(payload, paper, before, after, out, domain)
     text = render_refine(payload, command, backend, paper, figures)
     write_text_atomic(out, text, overwrite=True)
