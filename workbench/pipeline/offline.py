@@ -58,7 +58,6 @@ class Prepared:
     domain: Domain
     naming: str = "description"
     naming_agreement: float = 1.0  # share of clusters the description naming names as the label naming
-    noise_filter: str = "fitting"
     transitions: list[ActionContextTuple] = field(default_factory=list)  # what teaches effects (effect_evidence)
 
 
@@ -186,7 +185,7 @@ def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False
     bias = {kind: str(bias_path(kind, bias_dir, domain)) for kind in kinds_order}
     return Prepared(dataset, phi, baseline, tuple(identifications), names, phi_accuracy, tuples, kept, tasks, bias,
                     sorted(motions), others, domain, naming, agreement(by_description_all, by_labels_all),
-                    noise_filter, effect_evidence(tuples, kept))
+                    effect_evidence(tuples, kept))
 
 
 #: A folder holding more recordings than this is named once in a theory's provenance, with the count.

@@ -32,7 +32,7 @@ from workbench.pipeline.cdpi import context_program
 from workbench.pipeline.effect_tasks import effect_base, effect_heads, fluent_rule, transition_example, with_action
 from workbench.pipeline.offline import EFFECT_TASKS
 from workbench.refinement.examples import ONLINE_PENALTY
-from workbench.refinement.relearning import OFFLINE_WEIGHT, body_kinds, offline_weighted
+from workbench.refinement.relearning import OFFLINE_WEIGHT, body_kinds, offline_weighted, weighted_key
 
 __all__ = ["EffectSlot", "slot_of_rule", "transition_examples", "uncovered_slots", "relearn_effect"]
 
@@ -124,7 +124,8 @@ def relearn_effect(slot: EffectSlot, offline_run: Path | None, online: Sequence[
     """Learn the slot's rules again from its offline task (each example weighing ``offline_weight``;
     ``None`` keeps ρ·100) and ``online``; the rules in theory form."""
     kind, head_atom = slot
-    key = f"effect:{kind}:{head_atom}" + ("" if offline_weight is None else f"@{offline_weight}")  # a session has one offline run: its task for the slot is found once
+    # a session has one offline run: its task for the slot is found once
+    key = weighted_key(f"effect:{kind}:{head_atom}", offline_weight)
     learner = learners.get(key)
     if learner is None:
         source = _offline_task(slot, offline_run)

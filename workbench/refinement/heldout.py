@@ -60,14 +60,16 @@ class HeldOutRun:
         return {**asdict(self), "actions": list(self.actions)}
 
 
-def act_alone(theory_files: Path | Sequence[Path], scenario: Scenario, domain: Domain | None = None,
+def act_alone(theory: Theory | Path | Sequence[Path], scenario: Scenario, domain: Domain | None = None,
               max_actions: int = MAX_ACTIONS, optimal: int | None = None,
-              plan_seconds: float = PLAN_SECONDS) -> HeldOutRun:
-    """Run ``scenario`` on the theory alone, the ground truth as the world (module text);
-    ``optimal``: the ground truth's shortest plan length, when already known."""
+              plan_seconds: float = PLAN_SECONDS, truth: Theory | None = None) -> HeldOutRun:
+    """Run ``scenario`` on the theory (loaded, or its files) alone, the ground truth as the world
+    (module text); ``optimal`` and ``truth``: the ground truth's shortest plan length and theory,
+    when already at hand."""
     domain = domain or load_domain()
-    theory = load_theory([theory_files] if isinstance(theory_files, Path) else theory_files, domain)
-    truth = ground_truth(domain)
+    if not isinstance(theory, Theory):
+        theory = load_theory([theory] if isinstance(theory, Path) else theory, domain)
+    truth = truth or ground_truth(domain)
     if optimal is None:
         optimal = plan(scenario.state, truth, domain=domain).length
     state = tuple(sorted(scenario.state))
@@ -109,10 +111,11 @@ def heldout_runs(theory_files: Sequence[Path], domain: Domain | None = None,
     optimal = {s.name: plan(s.state, truth, domain=domain).length for s in scenarios}
     runs = []
     for path in theory_files:
+        theory = load_theory([path], domain)
         mine = []
         for scenario in scenarios:
             if progress:
                 progress(f"{scenario.name} on {path.name} alone")
-            mine.append(act_alone(path, scenario, domain, optimal=optimal[scenario.name]))
+            mine.append(act_alone(theory, scenario, domain, optimal=optimal[scenario.name], truth=truth))
         runs.append(mine)
     return runs

@@ -8,9 +8,8 @@ preconditions and constraints) replaces the label's rules. With state feedback e
 weighs :data:`OFFLINE_WEIGHT` (one literal) instead of its ρ·100: the online examples are labelled by
 what the robot executed and what the expert allowed, the offline ones by Φ's clusters and the
 policy assumption (a segment of another label means "not this action"), so once the expert has
-answered they only break ties among rules that fit the answers, at the price of a literal each.
-Measured on the session of ``wb report refine`` from the default real-data theory, relearning every
-label from its answers went from 0.931 to 0.994 micro F1 (docs/refinement.md). The offline task is
+answered they only break ties among rules that fit the answers, at the price of a literal each
+(what it changed is in docs/refinement.md). The offline task is
 the same at every call of a session, so each (label, task file, weight) gets one
 :class:`~workbench.learner.feasibility.FeasibilityLearner` (the task read, its space generated and
 its contexts solved once): a call solves only the online examples it has not seen yet, and the
@@ -49,7 +48,7 @@ from workbench.textio import read_text
 from workbench.theory import DEFINITION, TheoryRule, load_theory
 
 __all__ = ["Knowledge", "Learners", "body_kinds", "precondition_task", "relearn_label", "update_effects",
-           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "offline_weighted", "run_rule_length"]
+           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "offline_weighted", "weighted_key", "run_rule_length"]
 
 #: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
 #: ``max_rule_length`` were learned with 5) and for relearning from the bare bias.
@@ -63,6 +62,11 @@ def offline_weighted(task: LearningTask, weight: int | None) -> LearningTask:
     if weight is None:
         return task
     return replace(task, examples=tuple(e if e.penalty is None else replace(e, penalty=weight) for e in task.examples))
+
+
+def weighted_key(key: str, weight: int | None) -> str:
+    """A session's learner key for a task learned with ``weight`` (:func:`offline_weighted`)."""
+    return key if weight is None else f"{key}@{weight}"
 
 
 def run_rule_length(offline_run: Path | None) -> int:
@@ -207,7 +211,7 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
         task = precondition_task(kind, offline_run, online, domain, offline_weight)
         result = learn_feasibility(task, max_rule_length=run_rule_length(offline_run))
     else:
-        key = f"{kind}:{source}" + ("" if offline_weight is None else f"@{offline_weight}")
+        key = weighted_key(f"{kind}:{source}", offline_weight)
         learner = learners.get(key)
         if learner is None:
             learner = learners[key] = FeasibilityLearner(offline_weighted(_base_task(kind, source, domain),

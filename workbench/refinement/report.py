@@ -157,7 +157,7 @@ def _ending(run: dict[str, Any]) -> str:
         return "goal"
     if run["unsafe"]:
         return f"unsafe: `{run['unsafe']}`"
-    if run.get("gave_up"):
+    if run["gave_up"]:
         return "planning over its time limit"
     return "no plan" if run["no_plan"] else "loops" if run["loops"] else "action limit"
 
