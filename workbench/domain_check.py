@@ -454,7 +454,7 @@ def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector, plannin
 
 def _check_generator(domain: Domain, out: _Collector) -> int:
     valid_state, initial_state = domain.valid_state_file, domain.initial_state_file
-    states = out.guard(valid_state, lambda: random_contexts(GENERATED_STATES, 0, domain, purpose=None))
+    states = out.guard(valid_state, lambda: random_contexts(GENERATED_STATES, 0, domain, purpose=None, distinct=False))
     if states is None:  # no answer set (a located problem already) or a broken program
         return 0
     for state in states:
@@ -470,7 +470,7 @@ def _check_generator(domain: Domain, out: _Collector) -> int:
         out.add(valid_state, 1, f"the generator yields one state only in {len(states)} random draws")
     if initial_state.is_file():
         try:
-            random_contexts(1, 0, domain, purpose=None, extra=[initial_state])
+            random_contexts(1, 0, domain, purpose=None, extra=[initial_state], distinct=False)
         except NoResultError:
             out.add(initial_state, 1, "no legal state satisfies the initial-state restriction")
         except WorkbenchError as error:

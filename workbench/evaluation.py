@@ -26,9 +26,8 @@ Two metrics are computed from the same comparisons (docs/evaluation.md):
 
 from __future__ import annotations
 
-import hashlib
 import random
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -37,9 +36,10 @@ import clingo
 import numpy as np
 
 from workbench.domain import Domain, load_domain
-from workbench.errors import BadInputError, NoResultError, Position
+from workbench.errors import BadInputError
 from workbench.resources import asp_path
 from workbench.solving import Solver
+from workbench.streams import PURPOSES, TEST, context_purpose, draw_contexts, random_contexts
 from workbench.theory import Theory, load_theory
 
 __all__ = [
@@ -65,78 +65,6 @@ __all__ = [
 def head_of(atom: str | clingo.Symbol, domain: Domain | None = None) -> str:
     """The evaluation head of a ground action or fluent (:meth:`Domain.head_of`)."""
     return (domain or load_domain()).head_of(atom)
-
-
-def _size_externals(control: clingo.Control) -> list[tuple[int, clingo.Symbol]]:
-    """The generator's ``#external name(1..N)`` (e.g. peg transfer's ``rings/1``): one value is made
-    true per draw, chosen uniformly, so the contexts spread over the sizes it declares."""
-    found = sorted((atom.symbol.arguments[0].number, atom.symbol) for atom in control.symbolic_atoms
-                   if atom.is_external and len(atom.symbol.arguments) == 1
-                   and atom.symbol.arguments[0].type == clingo.SymbolType.Number)
-    if len({symbol.name for _, symbol in found}) > 1:
-        raise BadInputError("the legal-state generator declares more than one size external "
-                            f"({', '.join(sorted({s.name for _, s in found}))}): keep one")
-    return found
-
-
-#: Which contexts may be drawn for which purpose: a context's hash puts it in exactly one of the two
-#: halves of the state space, so training contexts never equal evaluation contexts, whatever the seeds.
-PURPOSES = ("evaluation", "training")
-
-
-def context_purpose(context: Iterable[str]) -> str:
-    """The purpose a legal context is reserved for: ``evaluation`` or ``training`` (by its sha256)."""
-    digest = hashlib.sha256("\n".join(sorted(context)).encode("utf-8")).digest()
-    return PURPOSES[digest[0] & 1]
-
-
-def random_contexts(count: int, seed: int = 0, domain: Domain | None = None,
-                    purpose: str | None = "evaluation", extra: Sequence[Path] = ()) -> list[tuple[str, ...]]:
-    """``count`` legal states, each of a size chosen at random (:func:`_size_externals`), reproducible from ``seed``;
-    ``extra`` programs may restrict them further (e.g. to initial states).
-
-    ``purpose`` names the stream: each purpose draws from its own random generator and keeps only the
-    contexts reserved for it (:func:`context_purpose`), so the two streams are disjoint by construction;
-    ``None`` keeps every draw (``wb domain check`` samples the generator itself)."""
-    if count < 1:
-        raise BadInputError(f"the number of contexts must be positive, got {count}")
-    if purpose is not None and purpose not in PURPOSES:
-        raise BadInputError(f"unknown purpose of random contexts {purpose!r} ({' or '.join(PURPOSES)})")
-    domain = domain or load_domain()
-    rng = random.Random(seed if purpose in ("evaluation", None) else f"{purpose}/{seed}")
-    solver = Solver(["1", "--rand-freq=1", "--sign-def=rnd", f"--seed={seed}"])
-    solver.load(domain.signature_file)
-    solver.load(domain.valid_state_file)
-    for path in extra:
-        solver.load(path)
-    solver.ground()
-    control = solver.control
-    sizes = _size_externals(control)
-    contexts: list[tuple[str, ...]] = []
-    for _ in range(100 * count):
-        if len(contexts) == count:
-            break
-        if sizes:
-            chosen = rng.randint(min(n for n, _ in sizes), max(n for n, _ in sizes))
-            for n, external in sizes:
-                control.assign_external(external, n == chosen)
-        configuration = control.configuration.solver
-        assert isinstance(configuration, clingo.Configuration)
-        configuration.seed = str(rng.randrange(1 << 30))
-        found: list[tuple[str, ...]] = []
-
-        def on_model(model: clingo.Model) -> None:
-            found.append(tuple(sorted(str(s) for s in model.symbols(shown=True))))
-
-        solver.solve(on_model=on_model)
-        if not found:
-            raise NoResultError("the legal-state generator has no answer set",
-                                Position(str(domain.valid_state_file)))
-        if purpose is None or context_purpose(found[0]) == purpose:
-            contexts.append(found[0])
-    if len(contexts) < count:
-        raise NoResultError(f"drew only {len(contexts)} of {count} {purpose} contexts in {100 * count} attempts")
-    return contexts
 
 
 def _batch(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[str] | None,
@@ -287,6 +215,8 @@ class Evaluation:
     #: The paper's protocol: {"per_head": {HEAD: summary}, "effects": {FLUENT: summary} (the five
     #: fluents of its Table 2), "mean_f1": mean of the eleven F1 medians}; both empty = agreement.
     paper: dict[str, Any] = field(default_factory=dict)
+    stream: str = TEST  # the stream of states scored (workbench.streams)
+    avoided: int = 0  # states the draw skipped because the theory was trained on them
 
     @property
     def mean_f1_arm(self) -> float | None:
@@ -308,7 +238,7 @@ class Evaluation:
         return {"per_head": self.per_head, "mean_f1": self.mean_f1, "effects": self.effects,
                 "effects_mean_f1": self.effects_mean_f1, "contexts": self.contexts, "seed": self.seed,
                 "both_empty": self.both_empty, "per_head_arm": self.per_head_arm, "mean_f1_arm": self.mean_f1_arm,
-                "micro": self.micro, "paper": self.paper}
+                "micro": self.micro, "paper": self.paper, "stream": self.stream, "avoided": self.avoided}
 
 
 def _by_head(atoms: Iterable[str], heads: Sequence[str], domain: Domain,
@@ -321,15 +251,18 @@ def _by_head(atoms: Iterable[str], heads: Sequence[str], domain: Domain,
 
 
 def evaluate(learned: Theory, truth: Theory | TruthOn, contexts: int = 1000, seed: int = 0,
-             both_empty: str = "skip") -> Evaluation:
-    """Compare ``learned`` with ``truth`` over ``contexts`` random legal states (and as many
-    random feasible actions in them for the effects); see :class:`Scores` for ``both_empty``.
+             both_empty: str = "skip", stream: str = TEST,
+             avoid: Collection[tuple[str, ...]] = ()) -> Evaluation:
+    """Compare ``learned`` with ``truth`` over ``contexts`` distinct random legal states of
+    ``stream`` (the test stream unless a knob is being chosen on validation), skipping the states
+    in ``avoid`` (those the theory was trained on), and as many random feasible actions in them for
+    the effects; see :class:`Scores` for ``both_empty``.
 
     ``truth`` may be a :class:`TruthOn` (the ground truth's answers, computed once): then its
-    contexts are used and ``contexts`` and ``seed`` are ignored."""
+    contexts are used and ``contexts``, ``seed``, ``stream`` and ``avoid`` are ignored."""
     if both_empty not in ("skip", "agree"):
         raise BadInputError(f"unknown convention for empty sets {both_empty!r} (skip or agree)")
-    reference = truth if isinstance(truth, TruthOn) else truth_on_random(truth, contexts, seed)
+    reference = truth if isinstance(truth, TruthOn) else truth_on_random(truth, contexts, seed, stream, avoid)
     return _compare(learned, reference, both_empty)
 
 
@@ -351,19 +284,25 @@ class TruthOn:
     feasible: tuple[set[str], ...]
     pairs: tuple[tuple[tuple[str, ...], str], ...]
     changes: tuple[set[str], ...]
+    stream: str = TEST
+    avoided: int = 0  # states skipped because a theory compared was trained on them
 
 
-def truth_on(truth: Theory, states: Sequence[tuple[str, ...]], seed: int = 0) -> TruthOn:
+def truth_on(truth: Theory, states: Sequence[tuple[str, ...]], seed: int = 0, stream: str = TEST,
+             avoided: int = 0) -> TruthOn:
     """The ground truth's feasible actions in ``states`` and its effects on the drawn pairs."""
     feasible = batch_feasible(truth, states)
     pairs = effect_pairs(states, feasible, seed)
     changes = batch_changes(truth, [s for s, _ in pairs], [a for _, a in pairs]) if pairs else []
-    return TruthOn(truth, tuple(states), seed, tuple(feasible), tuple(pairs), tuple(changes))
+    return TruthOn(truth, tuple(states), seed, tuple(feasible), tuple(pairs), tuple(changes), stream, avoided)
 
 
-def truth_on_random(truth: Theory, contexts: int = 1000, seed: int = 0) -> TruthOn:
-    """:func:`truth_on` the ``contexts`` random legal states of ``seed`` (as :func:`evaluate`)."""
-    return truth_on(truth, random_contexts(contexts, seed, truth.domain), seed)
+def truth_on_random(truth: Theory, contexts: int = 1000, seed: int = 0, stream: str = TEST,
+                    avoid: Collection[tuple[str, ...]] = ()) -> TruthOn:
+    """:func:`truth_on` ``contexts`` distinct random legal states of ``stream`` and ``seed``, none
+    of ``avoid`` (as :func:`evaluate`)."""
+    states, avoided = draw_contexts(contexts, seed, truth.domain, purpose=stream, avoid=avoid)
+    return truth_on(truth, states, seed, stream, avoided)
 
 
 def evaluate_on(learned: Theory, truth: Theory, states: Sequence[tuple[str, ...]], seed: int = 0,
@@ -405,7 +344,7 @@ def _compare(learned: Theory, truth: TruthOn, both_empty: str) -> Evaluation:
     return Evaluation({h: s.summary() for h, s in per_head.items()},
                       {h: s.summary() for h, s in effects.items()}, len(truth.states), truth.seed, both_empty,
                       {h: s.summary() for h, s in per_arm.items()}, _micro(micro_heads, micro_effects),
-                      _paper(paper_heads, paper_effects))
+                      _paper(paper_heads, paper_effects), truth.stream, truth.avoided)
 
 
 def evaluate_with_truth_constraints(theory: Path, truth: Theory | TruthOn, contexts: int = 1000,

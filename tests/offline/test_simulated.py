@@ -14,7 +14,7 @@ def test_initial_states_are_task_starts_from_the_training_stream_with_a_plan() -
     state, actions, states = found[0]
     symbols = [clingo.parse_term(a) for a in state]
     assert not any(s.name in ("closed_gripper", "at") for s in symbols)  # grippers open, tips at nothing
-    assert context_purpose(state) == "training"  # never an evaluation context
+    assert context_purpose(state) == "train"  # never a test or validation state
     assert actions and len(states) == len(actions) + 1 and tuple(states[0]) == state
     # the plan ends with every ring on its own peg
     final = [clingo.parse_term(a) for a in states[-1]]

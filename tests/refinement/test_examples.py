@@ -59,7 +59,7 @@ def test_forbidden_action_gives_neg_then_alternative_then_relearns(truth_file, r
     log = [json.loads(line) for line in (folder / "log.jsonl").read_text().splitlines()]
     assert [(e["type"], e.get("question"), e.get("answer")) for e in log[:2]] == [
         ("answer", "review", False), ("answer", "alternative", "move(psm2,ring,green)")]
-    assert [e["type"] for e in log[2:]] == ["executed", "relearn", "scenario_end"]
+    assert [e["type"] for e in log[2:]] == ["executed", "transition", "relearn", "scenario_end"]
 
 
 def test_labels() -> None:

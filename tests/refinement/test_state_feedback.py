@@ -71,7 +71,7 @@ def test_queries_need_state_feedback_and_bad_config_values_are_refused(tmp_path:
     record = json.loads((folder / "config.json").read_text())
     record["feedback"] = "rules"
     (folder / "config.json").write_text(json.dumps(record))
-    with pytest.raises(BadInputError, match="feedback = \"rules\" is not action or state"):
+    with pytest.raises(BadInputError, match="feedback = \"rules\" is not action, state or query"):
         open_session(folder)
 
 

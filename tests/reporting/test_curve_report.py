@@ -89,11 +89,11 @@ def test_curve_refuses_to_overwrite_a_hand_written_file(tmp_path: Path) -> None:
 
 
 def test_the_exploration_curve_learns_what_wb_offline_explore_learns(repo_root: Path, tmp_path: Path) -> None:
-    """`--explore`: N = 1 is one exploration (one trace per visited state and allowed action, one source
+    """`--oracle-explore`: N = 1 is one exploration (one trace per visited state and allowed action, one source
     beside the recording), the report says so, and `wb offline --sim-executions 1 --explore` learns the same."""
     data = repo_root / "examples" / "offline" / "recording"
     out = tmp_path / "curve.md"
-    result = runner.invoke(app, ["report", "curve", "--explore", "--sizes", "0", "1", "--contexts", "50", "--data",
+    result = runner.invoke(app, ["report", "curve", "--oracle-explore", "--sizes", "0", "1", "--contexts", "50", "--data",
                                  str(data), "--runs", str(tmp_path / "runs"), "--out", str(out), "--json"])
     assert result.exit_code == 0, result.output
     summary = json.loads(result.stdout)
@@ -103,9 +103,9 @@ def test_the_exploration_curve_learns_what_wb_offline_explore_learns(repo_root: 
     assert rows[1]["segments"] - rows[0]["segments"] > 3  # several traces per visited state
     text = out.read_text()
     assert "against the number of simulated explorations" in text
-    assert f"Regenerate with `wb report curve --explore --sizes 0 1 --contexts 50 --data {data}`" in text
-    assert "`wb offline --phi sem --sim-executions N --explore --seed 0`" in text
-    offline = runner.invoke(app, ["offline", "--phi", "sem", "--sim-executions", "1", "--explore", "--seed", "0",
+    assert f"Regenerate with `wb report curve --oracle-explore --sizes 0 1 --contexts 50 --data {data}`" in text
+    assert "`wb offline --phi sem --sim-executions N --oracle-explore --seed 0`" in text
+    offline = runner.invoke(app, ["offline", "--phi", "sem", "--sim-executions", "1", "--oracle-explore", "--seed", "0",
                                   "--data", str(data), "--out", str(tmp_path / "offline"), "--json"])
     assert offline.exit_code == 0, offline.output
     alone = json.loads(offline.stdout)
@@ -116,8 +116,8 @@ def test_the_exploration_curve_learns_what_wb_offline_explore_learns(repo_root: 
 
 
 def test_explore_needs_simulated_executions(tmp_path: Path) -> None:
-    result = runner.invoke(app, ["offline", "--explore", "--out", str(tmp_path / "o")])
+    result = runner.invoke(app, ["offline", "--oracle-explore", "--out", str(tmp_path / "o")])
     assert result.exit_code == 2
     assert result.stderr.strip().splitlines() == [
-        "error: --explore describes the simulated executions: give --sim-executions N too"]
+        "error: --oracle-explore describes the simulated executions: give --sim-executions N too"]
     assert not (tmp_path / "o").exists()

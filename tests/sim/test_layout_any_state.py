@@ -18,7 +18,7 @@ from workbench.refinement.backends import make_backend
 @pytest.mark.parametrize("name", ["peg_transfer", "blocks"])
 def test_every_random_legal_state_is_perceived_as_laid_out(name: str) -> None:
     domain = load_domain(name)
-    states = random_contexts(40, 2, domain, purpose="training")
+    states = random_contexts(40, 2, domain, purpose="train")
     backend = make_backend("sim", domain)
     try:
         wrong = []

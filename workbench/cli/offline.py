@@ -82,9 +82,10 @@ def offline_command(
         "--noise-filter", help="fitting: also keep a tuple below its label's mean ρ when its change fits its kind "
                                "(the default); mean: the paper's filter alone (docs/offline.md).")]
     = NoiseFilter.fitting,
-    explore: Annotated[bool, typer.Option("--explore", help="The simulated executions explore: from a random legal "
-                                          "state, every action allowed in each state the plan visits is executed once "
-                                          "(docs/offline.md).")] = False,
+    explore: Annotated[bool, typer.Option("--oracle-explore", help="Oracle explorations (labelled by the ground truth): from a "
+                                          "random legal state, every action the GROUND TRUTH allows in each state the plan "
+                                          "visits is executed once; a diagnostic, counted as ground-truth labels in the "
+                                          "ledger (docs/offline.md).")] = False,
     naming: Annotated[Naming, typer.Option("--naming", help="Name Φ's clusters by the kinds their segments fit "
                                            "(description: the domain's segments.lp, no labels) or by the true labels.")]
     = Naming.description,
@@ -99,7 +100,7 @@ def offline_command(
     from workbench.experiments.truth_labelled import run_truth_labelled
 
     if explore and not sim_executions:
-        raise BadInputError("--explore describes the simulated executions: give --sim-executions N too")
+        raise BadInputError("--oracle-explore describes the simulated executions: give --sim-executions N too")
     if truth_contexts is not None and (data or baseline or phi != Phi.sem or others != Others.group
                                       or sim_executions or naming != Naming.description
                                       or noise_filter != NoiseFilter.fitting):
@@ -131,7 +132,7 @@ def offline_command(
             from workbench.pipeline.offline import claim_run_dir
             from workbench.pipeline.simulated import record_random_executions
 
-            what = "explorations" if explore else "executions"
+            what = "oracle explorations" if explore else "executions"
             sim_bar = progress.add_task(f"recording {sim_executions} simulated {what}",
                                         total=None if explore else sim_executions)
             target = claim_run_dir(out or DEFAULT_OUT, f"sim{sim_executions}{'x' if explore else ''}-s{seed}-recordings",
@@ -169,6 +170,7 @@ def offline_command(
     taught = "" if result.transitions in (None, result.kept) else f" ({result.transitions} teach effects)"
     console_out.print(f"Φ accuracy {result.phi_accuracy:.3f}; {naming_note}{result.kept}/{result.segments} tuples kept"
                       f"{taught}; {sum(len(rules) for _, _, rules in result.effects)} effect rules; {result.seconds:.1f} s")
+    console_out.print(f"labels that reached the learner: {result.ledger.summary()}", markup=False, highlight=False)
     console_out.print(f"theory: {result.theory}", markup=False, highlight=False)
 
 

@@ -31,12 +31,15 @@ def refine_command(
     resume: Annotated[Optional[Path], typer.Option("--resume", file_okay=False,
                                                    help="Continue an interrupted session folder.")] = None,
     max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
-    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state", help=(
-        "What the expert answers: approve or forbid each proposed action (action, the paper's protocol), or also "
-        "which actions are allowed in every visited state (state).")) ] = "action",
+    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state|query", help=(
+        "What the expert answers: approve or forbid each proposed action (action, the paper's protocol), also "
+        "which actions are allowed in every visited state (state), or the learner's own yes/no questions "
+        "(query: no scenario runs).")) ] = "action",
     queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
         "With --feedback state: per scenario, also ask which actions are allowed in this many random legal states "
-        "the robot has not visited.")) ] = 0,
+        "the robot has not visited. With --feedback query: the budget of the learner's questions.")) ] = 0,
+    seed: Annotated[int, typer.Option("--seed", min=0, max=2**31 - 1, help=(
+        "With --feedback query: the seed of the pool of training states the questions are chosen among.")) ] = 0,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
 ) -> None:
@@ -61,31 +64,36 @@ def refine_command(
     try:
         if resume is not None:
             if names or theory is not None or session is not None or domain_name is not None or feedback != "action" \
-                    or queries:
+                    or queries or seed:
                 raise BadInputError("--resume continues a session as configured: no --scenario, --theory, --session, "
-                                    "--feedback, --queries or --domain")
+                                    "--feedback, --queries, --seed or --domain")
             if human:  # no spinner over the questions: progress lines only
                 result = resume_session(resume, expert, progress=lambda m: console.print(f"[dim]{m}[/dim]"))
             else:
                 with console.status("resuming") as status:
                     result = resume_session(resume, expert, progress=lambda m: status.update(m))
         else:
-            if not names:
+            if feedback == "query" and names:
+                raise BadInputError("--feedback query asks the learner's questions instead of running scenarios: "
+                                    "no --scenario")
+            if not names and feedback != "query":
                 raise BadInputError("name a scenario: --scenario 2, or --scenarios 1 2 3")
+            if seed and feedback != "query":
+                raise BadInputError("--seed draws the learner's questions: it needs --feedback query")
             if human:
                 result = start_session(names, "human", backend, theory, session, Path.cwd(), max_actions,
                                        progress=lambda m: console.print(f"[dim]{m}[/dim]"), domain=domain,
-                                       feedback=feedback, queries=queries)
+                                       feedback=feedback, queries=queries, seed=seed)
             else:
                 with console.status("refining") as status:
                     result = start_session(names, expert or "oracle", backend, theory, session, Path.cwd(), max_actions,
                                            progress=lambda m: status.update(m), domain=domain, feedback=feedback,
-                                           queries=queries)
+                                           queries=queries, seed=seed)
     except ExpertQuit as stop:
         where = os.path.relpath(stop.session) if stop.session is not None else "the session folder"
         sys.stderr.write(f"paused: nothing unanswered was logged; continue with: wb refine --resume {where}\n")
         raise typer.Exit(code=stop.exit_code) from None
-    with console.status("evaluating F1 before and after (1000 contexts)"):
+    with console.status("evaluating micro F1 before and after (1000 test-stream states)"):
         payload = summarize(result)
     if json_:
         emit_json(payload)
@@ -107,8 +115,11 @@ def _print(payload: dict[str, Any]) -> None:
     spread = payload["relearn_spread"]
     median, iqr = spread["median"], spread["iqr"]
     timing = f"median {median:.2f} s (IQR {iqr:.2f} s)" if median is not None else "no learner call"
-    out.print(f"learner calls: {payload['relearn_calls']}, {timing}; "
-              f"mean F1 {payload['f1_before']} -> {payload['f1_after']}")
+    out.print(f"learner calls: {payload['relearn_calls']}, {timing}; micro F1 (test stream) actions "
+              f"{payload['micro_before']} -> {payload['micro_after']}, effects {payload['micro_effects_before']} -> "
+              f"{payload['micro_effects_after']}")
+    out.print(f"expert answers (yes/no judgements): {payload['expert_answers']}; labels that reached the learner "
+              f"online: {payload['supervision_summary']}", markup=False, highlight=False)
     out.print(f"final theory: {payload['final_theory']}")
 
 

@@ -127,19 +127,19 @@ def curve_report_command(
     target: Annotated[Optional[float], typer.Option(
         "--target", min=0.0, max=1.0, help="The micro F1 drawn dashed as the target "
         "(default: issue 11's, workbench.experiments.learning_curve.TARGET).")] = None,
-    explore: Annotated[bool, typer.Option("--explore", help="Simulated explorations instead of executions "
-                                          "(as wb offline --explore).")] = False,
+    explore: Annotated[bool, typer.Option("--oracle-explore", help="Oracle explorations (the ground truth's "
+                                          "allowed actions) instead of executions (as wb offline --oracle-explore).")] = False,
     noise_filter: Annotated[NoiseFilter, typer.Option("--noise-filter", help="As wb offline --noise-filter: "
                                                       "fitting (the default) or mean.")] = NoiseFilter.fitting,
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
         "The Markdown report (the PNG goes beside it); default docs/results/learning-curve.md "
-        "(learning-curve-explore.md with --explore), for another domain prefixed NAME-."))] = None,
+        "(learning-curve-explore.md with --oracle-explore), for another domain prefixed NAME-."))] = None,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the table as one JSON object.")] = False,
 ) -> None:
-    """The learning curve: micro F1 of `wb offline --phi sem --sim-executions N [--explore] --seed S` against N,
+    """The learning curve: micro F1 of `wb offline --phi sem --sim-executions N [--oracle-explore] --seed S` against N,
     as a Markdown table and a PNG."""
     from rich.console import Console
 
@@ -177,7 +177,7 @@ def curve_report_command(
     with console.status("the learning curve") as status:
         payload = learning_curve(folders, chosen, runs, seed, contexts, domain, progress=lambda m: status.update(m),
                                  explore=explore, noise_filter=noise_filter.value)
-    command = "wb report curve" + (" --explore" if explore else "") + \
+    command = "wb report curve" + (" --oracle-explore" if explore else "") + \
         (f" --noise-filter {noise_filter.value}" if noise_filter != NoiseFilter.fitting else "") + domain_flag(domain) + \
         (" --sizes " + " ".join(str(n) for n in chosen) if chosen != SIZES else "") + \
         (f" --seed {seed}" if seed else "") + (f" --contexts {contexts}" if contexts != 1000 else "") + \

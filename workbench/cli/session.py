@@ -61,5 +61,12 @@ def _print(payload: dict[str, Any]) -> None:
     versions = ", ".join(f"{t['theory']}" + (f" (F1 {t['f1']})" if t["f1"] is not None else "")
                          for t in payload["theories"])
     out.print(f"theory versions: {versions}", markup=False, highlight=False)
+    supervision = payload["supervision"]
+    out.print(f"expert answers (yes/no judgements): {supervision['expert_answers']}", markup=False, highlight=False)
+    for part in ("offline", "online"):
+        from workbench.supervision import Ledger
+
+        out.print(f"labels that reached the learner, {part}: {Ledger.from_dict(supervision[part]).summary()}",
+                  markup=False, highlight=False)
     if payload["images"]:
         out.print(f"{len(payload['images'])} scene images under images/", markup=False)

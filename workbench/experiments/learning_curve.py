@@ -96,7 +96,7 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
         return target, record_random_executions(target, count, seed, domain=domain, progress=recorded,
                                                 explore=explore)
 
-    what = "simulated explorations" if explore else "simulated executions"
+    what = "oracle explorations (labelled by the ground truth)" if explore else "simulated executions"
 
     largest = sizes[-1]
     recordings: dict[int, tuple[Path, dict[str, Any]]] = {}
@@ -204,7 +204,7 @@ def render_curve(payload: dict[str, Any], command: str, figures: dict[str, str],
     domain: Domain = payload["domain"]
     points: list[CurvePoint] = payload["points"]
     explore = bool(payload.get("explore"))
-    flag = ("--sim-executions N --explore" if explore else "--sim-executions N") + \
+    flag = ("--sim-executions N --oracle-explore" if explore else "--sim-executions N") + \
         (f" --noise-filter {payload['noise_filter']}" if payload.get("noise_filter", "fitting") != "fitting" else "")
     simulated = [p for p in points if p.executions]
     own = [p for p in simulated if not p.nested]
@@ -227,21 +227,24 @@ def render_curve(payload: dict[str, Any], command: str, figures: dict[str, str],
     lines = [
         MARKER,
         f"# The learning curve on the {domain.name} domain: micro F1 against the number of simulated "
-        + ("explorations" if explore else "executions"),
+        + ("oracle explorations (labelled by the ground truth)" if explore else "executions"),
         "",
         f"Generated on {payload['created']} by `wb report curve` (workbench {payload['version']}, Python "
         f"{payload['python']}). Regenerate with `{command}`.",
         "",
         f"Each row learns as `wb offline --phi sem {flag} --seed {payload['seed']}` does, from the recordings in "
         + (", ".join(f"`{d}`" for d in payload["data"]) if payload["data"] else "no folder (the domain has none)")
-        + (" plus N explorations simulated from random legal states (the ground truth's plan from each; in every "
-           "state it visits, every action the ground truth allows there is executed once, from the state laid out "
-           "anew; recorded with noise, segmented and identified by Φ like the real ones, no labels: the learner "
-           "only knows which recordings start in the same state, docs/offline.md). " if explore else
-           " plus N executions simulated from random legal initial states (planned by the ground truth, recorded with "
-           "noise, segmented and identified by Φ like the real ones; no labels). ") + recorded.rstrip(),
+        + (" plus N oracle explorations simulated from random legal training states (the ground truth's plan from "
+           "each; in every state it visits, every action the GROUND TRUTH allows there is executed once, from the "
+           "state laid out anew; recorded with noise, segmented and identified by Φ like the real ones). This is an "
+           "oracle protocol, a diagnostic: the ground truth decides which actions are allowed in every explored "
+           "state, so every explored state's judgements, positive and negative, are ground-truth labels, counted so "
+           "in the ledger column (docs/offline.md). " if explore else
+           " plus N executions simulated from random legal initial training states (planned by the ground truth, "
+           "recorded with noise, segmented and identified by Φ like the real ones; the ground truth chose each "
+           "demonstrated action, so the ledger counts their labels as the ground truth's). ") + recorded.rstrip(),
         "",
-        f"Each theory is scored as `wb eval` scores it, on {payload['contexts']} random legal contexts (seed 0): micro "
+        f"Each theory is scored as `wb eval` scores it, on {payload['contexts']} distinct random legal states of the test stream (seed 0): micro "
         f"F1, actions the mean over the {in_words(len(domain.action_heads))} action heads, effects the mean over the "
         "fluents the ground truth changes (a head with no atom on either side is – and left out). The metrics are "
         "defined in [docs/evaluation.md](../evaluation.md).",

@@ -20,6 +20,7 @@ import clingo
 
 from workbench import __version__
 from workbench.domain import Domain, load_domain
+from workbench.supervision import GROUND_TRUTH
 from workbench.evaluation import batch_changes, batch_feasible, random_contexts
 from workbench.learner import Example, LearningResult, LearningTask
 from workbench.pipeline.cdpi import RULE_LENGTH, bias_path, context_program, read_bias
@@ -40,7 +41,7 @@ PENALTY = 100
 
 def training_contexts(count: int, seed: int = TRUTH_SEED, domain: Domain | None = None) -> list[tuple[str, ...]]:
     """The contexts learned from: the training stream, never an evaluation context (any seeds)."""
-    return random_contexts(count, seed, domain, purpose="training")
+    return random_contexts(count, seed, domain, purpose="train")
 
 
 def truth_tasks(contexts: Sequence[Sequence[str]], feasible: Sequence[set[str]], domain: Domain,
@@ -100,4 +101,5 @@ def run_truth_labelled(count: int = TRUTH_CONTEXTS, seed: int = TRUTH_SEED, out:
         examples="one complete example per context: feasible groundings included, the others excluded",
         created=utc_timestamp(), version=__version__)
     return learn_and_write(run_dir, tasks, tuples, provenance, started, "builtin", workers, max_rule_length,
-                           on_task, on_start, segments=count, domain=domain)
+                           on_task, on_start, segments=count, domain=domain,
+                           source_of=lambda number: (GROUND_TRUTH, "truth-labelled contexts"))

@@ -40,7 +40,7 @@ from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, Example, LearningRes
 from workbench.resources import asp_path
 from workbench.solving import Solver
 
-__all__ = ["Candidate", "FeasibilityLearner", "FeasibilityOutcome", "candidates", "hits_of", "prune_hits", "learn_feasibility",
+__all__ = ["Candidate", "FeasibilityLearner", "FeasibilityOutcome", "SearchState", "pool_hits", "candidates", "hits_of", "prune_hits", "learn_feasibility",
            "render_candidate", "PRECONDITION", "CONSTRAINT"]
 
 PRECONDITION = "pre"
@@ -381,10 +381,25 @@ def _instances(language: _Language, examples: Sequence[Example], offset: int,
     return [replace(i, example=i.example + offset) for i in instances] if offset else instances
 
 
+@dataclass
+class SearchState:
+    """What one exact search saw and chose: the candidates (ids into ``language.listed``), the
+    instances of the examples, their pairs and every space rule's hits on them. The learner's own
+    questions (:mod:`workbench.refinement.questions`) read it to find the cheapest change of mind."""
+
+    language: "_Language"
+    examples: tuple[Example, ...]
+    instances: list[Instance]
+    pairs: _Pairs
+    hits: dict[int, int]
+    chosen: list[int]  # ids into language.listed; empty when unsatisfiable
+
+
 def _learn(language: _Language, examples: Sequence[Example], instances: list[Instance], started: float,
-           check: Callable[[], None] | None, covered: tuple[_Pairs, dict[int, int]] | None = None) -> LearningResult:
+           check: Callable[[], None] | None, covered: tuple[_Pairs, dict[int, int]] | None = None,
+           state: list[SearchState] | None = None) -> LearningResult:
     """The exact search over ``language`` for ``examples`` (whose instances are given; ``covered``:
-    their pairs and hits, when already known)."""
+    their pairs and hits, when already known; ``state``: receives the :class:`SearchState`)."""
     task = replace(language.task, examples=tuple(examples))
     timings: dict[str, float] = {}
     if covered is None:
@@ -431,6 +446,8 @@ def _learn(language: _Language, examples: Sequence[Example], instances: list[Ins
     outcome = _search(options, pairs, instances, task, task.max_penalty, check)
     timings["search"] = time.perf_counter() - t1
     seconds = time.perf_counter() - started
+    if state is not None:
+        state.append(SearchState(language, tuple(examples), instances, pairs, hits, list(outcome.chosen or [])))
     if outcome.chosen is None:
         return LearningResult("unsatisfiable", space_size=len(listed), seconds=seconds, timings=timings)
     chosen = [listed[c] for c in outcome.chosen]
@@ -443,6 +460,15 @@ def _learn(language: _Language, examples: Sequence[Example], instances: list[Ins
     return LearningResult("optimal", hypothesis, length, penalty, length + penalty, uncovered, len(listed),
                           seconds, timings, rule_lengths=[c.length for c in chosen],
                           penalties={e.id: e.penalty or 0 for e in task.examples if e.id in uncovered})
+
+
+def pool_hits(language: "_Language", examples: Sequence[Example]) -> tuple[list[Instance], _Pairs, dict[int, int]]:
+    """The instances, pairs and every space rule's hits of ``examples`` that are never learned from
+    (a pool of unlabelled states whose groundings are all listed as exclusions, to see where the
+    candidates would derive or block an action)."""
+    instances = _instances(language, examples, 0, None)
+    pairs = _Pairs(instances)
+    return instances, pairs, hits_of(language.space, instances, pairs)
 
 
 def _deadline_check(time_limit: float | None, started: float) -> Callable[[], None]:
@@ -497,7 +523,9 @@ class FeasibilityLearner:
             (), base_instances, pairs, hits_of(self.language.space, base_instances, pairs))
         self._base = self._prefix
 
-    def learn(self, extra: Sequence[Example] = ()) -> LearningResult:
+    def learn(self, extra: Sequence[Example] = (), state: list[SearchState] | None = None) -> LearningResult:
+        """The optimum for the base examples plus ``extra`` (``state`` receives the search's
+        :class:`SearchState`)."""
         started = time.perf_counter()
         extra = tuple(extra)
         examples = self.base + extra
@@ -520,4 +548,4 @@ class FeasibilityLearner:
                 joined[rule] = joined.get(rule, 0) | hit << shift
             instances, pairs, hits = instances + tail, pairs.joined(tail_pairs), joined
             self._prefix = (extra, instances, pairs, hits)
-        return _learn(self.language, examples, instances, started, None, (pairs, hits))
+        return _learn(self.language, examples, instances, started, None, (pairs, hits), state)

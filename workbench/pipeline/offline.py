@@ -30,9 +30,10 @@ from workbench.pipeline.theory import (Provenance, TaskReport, background_defini
                                        utc_timestamp)
 from workbench.pipeline.tuples import (ActionContextTuple, build_tuples, effect_evidence, filter_noise, motion_kinds,
                                       same_group)
+from workbench.supervision import Ledger, example_judgements, recording_source
 
 __all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "write_effect_tasks", "EFFECT_TASKS", "claim_run_dir", "DEFAULT_OUT",
-           "recording_summary", "LISTED_RECORDINGS", "NOISE_FILTERS",
+           "recording_summary", "LISTED_RECORDINGS", "NOISE_FILTERS", "offline_ledger", "SourceOf",
            "OTHERS", "NAMINGS"]
 
 #: Where runs go when no ``--out`` is given (relative to the working directory).
@@ -59,6 +60,7 @@ class Prepared:
     naming: str = "description"
     naming_agreement: float = 1.0  # share of clusters the description naming names as the label naming
     transitions: list[ActionContextTuple] = field(default_factory=list)  # what teaches effects (effect_evidence)
+    sources: dict[int, tuple[str, str]] = field(default_factory=dict)  # segment index -> (source, via)
 
 
 @dataclass
@@ -85,6 +87,7 @@ class OfflineResult:
     naming_agreement: float | None = None
     noise_filter: str | None = None  # NOISE_FILTERS; None when no filter ran (truth-labelled contexts)
     transitions: int | None = None  # tuples whose transitions taught effects (None: the kept ones)
+    ledger: Ledger = field(default_factory=Ledger)  # the labels that reached the learner, by source
 
     def to_json(self) -> dict[str, object]:
         return {
@@ -105,6 +108,7 @@ class OfflineResult:
             "max_rule_length": self.max_rule_length,
             "semantics": "planner" if self.engine == "builtin" else "ilasp",
             "motion_labels": list(self.motions),
+            "supervision": self.ledger.to_dict(),
             "actions": {r.kind: {"status": r.status, "hypothesis": list(r.hypothesis), "cost": r.cost,
                                  "length": r.length, "penalty": r.penalty, "seconds": round(r.seconds, 3),
                                  "examples": r.examples, "task": r.task_path} for r in self.reports},
@@ -183,9 +187,35 @@ def prepare(data: Sequence[str | Path], phi: str = "sem", baseline: bool = False
     dropped = [t for t in tuples if t.index not in kept_indices]
     tasks = {kind: task_for(kind, kept, domain, baseline, bias_dir, groups[kind], dropped) for kind in kinds_order}
     bias = {kind: str(bias_path(kind, bias_dir, domain)) for kind in kinds_order}
+    sources_of = {segment.index: recording_source(execution.path)
+                  for execution in dataset.executions for segment in execution.segments}
     return Prepared(dataset, phi, baseline, tuple(identifications), names, phi_accuracy, tuples, kept, tasks, bias,
                     sorted(motions), others, domain, naming, agreement(by_description_all, by_labels_all),
-                    effect_evidence(tuples, kept))
+                    effect_evidence(tuples, kept), sources_of)
+
+
+#: The source of a task example or a transition, from its segment (or context) number.
+SourceOf = Callable[[int], tuple[str, str]]
+
+
+def _number(example_id: str) -> int:
+    """The segment (or context) number an offline example is named by (``ex12`` → 12, ``c3`` → 3)."""
+    return int(example_id.lstrip("abcdefghijklmnopqrstuvwxyz_"))
+
+
+def offline_ledger(tasks: dict[str, LearningTask], transitions: Sequence[ActionContextTuple], source_of: SourceOf,
+                   domain: Domain) -> Ledger:
+    """The offline run's ledger: every judgement of its action tasks' examples and every transition
+    that taught effects, each counted by the source of its segment (:func:`recording_source`)."""
+    ledger = Ledger()
+    for kind, task in tasks.items():
+        groundings = domain.groundings(kind)
+        for example in task.examples:
+            positive, negative = example_judgements(example.inclusions, example.exclusions, groundings)
+            ledger.add(*source_of(_number(example.id)), positive=positive, negative=negative)
+    for t in transitions:
+        ledger.add(*source_of(t.index), transitions=1)
+    return ledger
 
 
 #: A folder holding more recordings than this is named once in a theory's provenance, with the count.
@@ -255,7 +285,7 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
                            max_rule_length, on_task, on_start, segments=len(prepared.dataset),
                            motions=prepared.motions, others=others, domain=prepared.domain,
                            naming=(prepared.naming, prepared.naming_agreement), noise_filter=noise_filter,
-                           transitions=prepared.transitions)
+                           transitions=prepared.transitions, source_of=prepared.sources.__getitem__)
 
 
 #: The run folder's effect tasks (one per learned (kind, effect head); relearning starts from them).
@@ -280,11 +310,15 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
                     on_start: Callable[[list[str]], None] | None = None, segments: int = 0,
                     motions: Sequence[str] = (), others: str = "group", domain: Domain | None = None,
                     naming: tuple[str, float] | None = None, noise_filter: str | None = None,
-                    transitions: Sequence[ActionContextTuple] | None = None) -> OfflineResult:
+                    transitions: Sequence[ActionContextTuple] | None = None,
+                    source_of: SourceOf | None = None) -> OfflineResult:
     """Write the tasks into ``run_dir``, learn them (in parallel processes), learn the effects of
     ``transitions`` (default ``kept``, :func:`~workbench.pipeline.tuples.effect_evidence`) and write the
-    theory (never overwriting one) and ``run.json``."""
+    theory (never overwriting one) and ``run.json`` (with the ledger of supervision: ``source_of`` gives
+    each example's and transition's source from its segment number; default: recordings through Φ)."""
     domain = domain or load_domain()
+    ledger = offline_ledger(tasks, kept if transitions is None else transitions,
+                            source_of or (lambda number: ("recordings", "Φ on recorded segments")), domain)
     task_paths: dict[str, Path] = {}
     for kind, task in tasks.items():
         path = run_dir / f"{kind}.las"
@@ -338,6 +372,6 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
                             provenance.baseline, provenance.phi_accuracy, seconds, reports, effects, len(kept),
                             segments, list(motions), others, results, max_rule_length, engine,
                             naming[0] if naming else None, naming[1] if naming else None, noise_filter,
-                            None if transitions is None else len(transitions))
+                            None if transitions is None else len(transitions), ledger)
     (run_dir / "run.json").write_text(json.dumps(outcome.to_json(), indent=2) + "\n", encoding="utf-8")
     return outcome

@@ -87,7 +87,7 @@ def initial_starts(count: int, seed: int = 0, domain: Domain | None = None, any_
     batch = 0
     while len(found) < count:
         for draw, state in enumerate(random_contexts(DRAWS_PER_START * count, SIM_STATE_SEED + 1000 * seed + batch,
-                                                     domain, purpose="training",
+                                                     domain, purpose="train",
                                                      extra=[] if any_state else [domain.initial_state_file])):
             if len(found) >= count:
                 break

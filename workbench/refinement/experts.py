@@ -4,7 +4,9 @@ feedback, ``wb refine --feedback state``) say which actions are allowed in a sta
 * :class:`OracleExpert` answers from the ground truth: it approves an action when the ground truth
   allows it AND the goal stays reachable (a ground-truth plan exists from the successor); its
   alternative is the first action of a ground-truth plan from the current state; the actions it
-  allows in a state are the ground truth's feasible ones. Reproducible.
+  allows in a state are the ground truth's feasible ones, and so is its yes to the learner's
+  question "is a allowed in s?". Reproducible; its answers are ground-truth labels (the ledger
+  counts them so).
 * :class:`HumanExpert` asks a person at the terminal (Rich panels; see ``terminal.py``).
 * :class:`ScriptedExpert` answers from a list (a test double at the terminal's edge).
 * :class:`LoggedExpert` puts the session log between the loop and an expert: every live answer is
@@ -52,6 +54,10 @@ class Expert(Protocol):
         """Every action allowed in ``state`` (sorted); ``believed`` are those the current theory allows,
         shown so that the expert only strikes the wrong ones and adds the missing ones."""
 
+    def judge(self, state: Sequence[str], action: str, predicted: bool) -> bool:
+        """The learner's question: is ``action`` allowed in ``state``? (``predicted``: what the
+        current theory says, shown to a person.) One yes/no answer."""
+
 
 class OracleExpert:
     """Answers from the ground-truth theory (shortest-plan reachability of the goal)."""
@@ -95,6 +101,9 @@ class OracleExpert:
 
     def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:
         return sorted(feasible_actions(state, self.truth))
+
+    def judge(self, state: Sequence[str], action: str, predicted: bool) -> bool:
+        return action in feasible_actions(state, self.truth)
 
 
 class ScriptedExpert:
@@ -140,6 +149,16 @@ class ScriptedExpert:
             raise BadInputError(f"expected a list of actions or agree in the script, got {answer!r}")
         return sorted(answer)
 
+    def judge(self, state: Sequence[str], action: str, predicted: bool) -> bool:
+        answer = self._next()
+        if answer is None:
+            if self.fallback is None:
+                raise BadInputError("the script has no answer left")
+            return self.fallback.judge(state, action, predicted)
+        if answer not in ("yes", "no"):
+            raise BadInputError(f"expected yes or no in the script, got {answer!r}")
+        return answer == "yes"
+
 
 class ReplayDivergedError(WorkbenchError):
     """A resumed session asked a question the log did not record at that place."""
@@ -167,7 +186,7 @@ class LoggedExpert:
             raise ReplayDivergedError(f"the resumed session asked {question} of {action or 'an action'} "
                                       f"where the log has {entry.get('question')} of {entry.get('action')}",
                                       self.source)
-        expected: type = {"review": bool, "allowed": list}.get(question, str)
+        expected: type = {"review": bool, "allowed": list, "judge": bool}.get(question, str)
         answer: Any = entry.get("answer")
         if not isinstance(answer, expected) or (isinstance(answer, list) and not all(isinstance(a, str) for a in answer)):
             raise ReplayDivergedError(f"a logged {question} answer is not a {expected.__name__}: "
@@ -191,6 +210,15 @@ class LoggedExpert:
         answer = self.live.alternative(state, forbidden, reason)
         self.append({"type": "answer", "question": "alternative", "state": sorted(state), "reason": reason,
                      "answer": answer, "expert": self.name, **self.context})
+        return answer
+
+    def judge(self, state: Sequence[str], action: str, predicted: bool) -> bool:
+        entry = self._replay("judge", state, action)
+        if entry is not None:
+            return bool(entry["answer"])
+        answer = self.live.judge(state, action, predicted)
+        self.append({"type": "answer", "question": "judge", "state": sorted(state), "action": action,
+                     "predicted": predicted, "answer": answer, "expert": self.name, **self.context})
         return answer
 
     def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:

@@ -12,6 +12,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from workbench.refinement.ledger import expert_answers, offline_run_ledger, session_ledger
 from workbench.refinement.session import open_session, session_domain
 
 __all__ = ["session_history"]
@@ -22,6 +23,7 @@ def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
     """The session's story as one JSON-able object; ``f1_contexts`` > 0 measures each version's F1."""
     session = open_session(folder)
     config = session.config
+    domain = session_domain(config)
     scenarios: dict[str, dict[str, Any]] = {
         name: {"scenario": name, "actions": [], "answers": [], "relearn_calls": [], "goal_reached": None}
         for name in config.scenarios}
@@ -53,14 +55,17 @@ def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
         from workbench.planning import ground_truth
         from workbench.theory import load_theory
 
-        domain = session_domain(config)
         truth = ground_truth(domain)
         for row in theories:
             if progress:
                 progress(f"F1 of {row['theory']} on {f1_contexts} contexts")
             row["f1"] = evaluate(load_theory([folder / row["theory"]], domain), truth, f1_contexts, seed).mean_f1
+    online = session_ledger(config, session.examples(), domain, session.entries())
+    offline = offline_run_ledger(config.offline_run)
+    supervision = {"offline": offline.to_dict(), "online": online.to_dict(), "total": offline.merged(online).to_dict(),
+                   "expert_answers": expert_answers(session.entries(), domain)}
     images = sorted(str(p.relative_to(folder)) for p in (folder / "images").glob("*.png")) \
         if (folder / "images").is_dir() else []
     return {"session": str(folder), "expert": config.expert, "backend": config.backend,
             "start_theory": config.theory, "scenarios": list(scenarios.values()), "theories": theories,
-            "f1_contexts": f1_contexts, "images": images}
+            "f1_contexts": f1_contexts, "images": images, "supervision": supervision}

@@ -35,7 +35,8 @@ from typing import Any
 from workbench.domain import Domain
 from workbench.errors import NoResultError, WorkbenchError
 from workbench.learner import Example, write_task
-from workbench.evaluation import random_contexts
+from workbench.learner.feasibility import SearchState
+from workbench.streams import TRAIN, random_contexts
 from workbench.planning import effects_of, feasible_actions, goal_holds, plan
 from workbench.refinement.backends import Backend
 from workbench.refinement.examples import (EffectExample, alternative_example, approved_example,
@@ -97,7 +98,8 @@ class SessionResult:
     origin_theory: Path
     domain: Domain | None = None  # the session's domain (None: the default one)
     feedback: str = "action"  # the expert's protocol (SessionConfig.feedback)
-    queries: int = 0  # questions about unvisited states per scenario
+    queries: int = 0  # questions about unvisited states per scenario (query feedback: the budget)
+    question_seconds: list[float] = field(default_factory=list)  # query feedback: relearning + next choice
 
     @property
     def actions(self) -> int:
@@ -135,6 +137,12 @@ class RefinementLoop:
         self.counter = 0
         self.learners: Learners = {}  # one incremental learner per label and task file
         self.state_feedback = config.feedback == "state"
+        # The expert's answers label (state, action) pairs (state feedback, the learner's questions):
+        # transitions are then complete examples of every effect slot, and the offline examples only
+        # break ties (their weight, OFFLINE_WEIGHT; docs/refinement.md).
+        self.complete_effects = config.feedback in ("state", "query")
+        self.offline_weight = OFFLINE_WEIGHT if self.complete_effects else None
+        self.search_states: dict[str, SearchState] = {}  # the last search of each relearned label
         self.reviewed: dict[frozenset[str], list[str]] = {}  # the expert's allowed actions per state
         self.transitions: dict[EffectSlot, list[Example]] = {}  # state feedback: per effect slot
         self.query_states: list[tuple[str, ...]] | None = None
@@ -177,8 +185,11 @@ class RefinementLoop:
         calls: list[dict[str, Any]] = []
         for kind in kinds:
             self.progress(f"{scenario}: relearning {kind}")
+            searched: list[SearchState] = []
             task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners,
-                                         self.domain, OFFLINE_WEIGHT if self.state_feedback else None)
+                                         self.domain, self.offline_weight, searched)
+            if searched:
+                self.search_states[kind] = searched[0]
             task_path = self.session.new_file(kind, ".las", write_task(task), under="tasks")
             if result.status == "optimal":
                 self.knowledge.preconditions[kind] = [with_commas(r) for r in result.hypothesis]
@@ -204,7 +215,7 @@ class RefinementLoop:
                   f"session: {self.session.folder}", f"starting theory: {self.session.config.theory}",
                   f"relearned: {', '.join([*kinds, *(f'{k} effect {h}' for k, h in slots)])} after {why} in {scenario}"]
         added: list[str] = []
-        if not self.state_feedback:  # with state feedback the effects are relearned per slot instead
+        if not self.complete_effects:  # with complete answers the effects are relearned per slot instead
             with tempfile.TemporaryDirectory(prefix="wb-refine-") as scratch:
                 staged = Path(scratch) / "staged.lp"
                 staged.write_text(self.knowledge.text(header, self.domain), encoding="utf-8")
@@ -278,6 +289,9 @@ class RefinementLoop:
 
     def _effects(self, scenario: str, state: tuple[str, ...], action: str,
                  after: tuple[str, ...]) -> list[EffectExample]:
+        """The transition's effect examples; the transition itself is logged once (the ledger counts it)."""
+        self.session.append_once({"type": "transition", "scenario": scenario, "number": self.counter + 1,
+                                  "state": list(state), "action": action, "after": list(after)})
         examples = effect_examples(self.counter + 1, state, action, after)
         self.counter += len(examples)
         for effect in examples:
@@ -288,7 +302,7 @@ class RefinementLoop:
     def _learn_transition(self, scenario: str, state: tuple[str, ...], action: str, after: tuple[str, ...]) -> bool:
         """State feedback: the transition as an example of every effect slot of the action's kind;
         relearn the slots the theory does not reproduce. True when the theory changed."""
-        if not self.state_feedback:
+        if not self.complete_effects:
             return False
         examples = transition_examples(self._next_id("tr"), state, action, after, self.domain)
         for slot, example in examples.items():
@@ -308,7 +322,7 @@ class RefinementLoop:
             return []
         if self.query_states is None:
             self.query_states = [tuple(s) for s in random_contexts(
-                count * len(self.session.config.scenarios), QUERY_SEED, self.domain, purpose="training")]
+                count * len(self.session.config.scenarios), QUERY_SEED, self.domain, purpose=TRAIN)]
         index = list(self.session.config.scenarios).index(scenario)
         return [(index * count + k, self.query_states[index * count + k]) for k in range(count)]
 

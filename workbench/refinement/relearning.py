@@ -36,7 +36,7 @@ from clingo import ast
 
 from workbench.errors import BadInputError, Position
 from workbench.learner import Example, LearningResult, LearningTask, read_task
-from workbench.learner.feasibility import FeasibilityLearner, learn_feasibility
+from workbench.learner.feasibility import FeasibilityLearner, SearchState, learn_feasibility
 from workbench.pipeline.cdpi import bias_path, read_bias
 from workbench.domain import Domain, load_domain
 from workbench.pipeline.effects import fluent_signature, lift
@@ -48,7 +48,8 @@ from workbench.textio import read_text
 from workbench.theory import DEFINITION, TheoryRule, load_theory
 
 __all__ = ["Knowledge", "Learners", "body_kinds", "precondition_task", "relearn_label", "update_effects",
-           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "offline_weighted", "weighted_key", "run_rule_length"]
+           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "offline_weighted", "weighted_key", "run_rule_length",
+           "label_learner"]
 
 #: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
 #: ``max_rule_length`` were learned with 5) and for relearning from the bare bias.
@@ -192,7 +193,8 @@ def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Exam
 
 def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example],
                   learners: Learners | None = None, domain: Domain | None = None,
-                  offline_weight: int | None = None) -> tuple[LearningTask, LearningResult]:
+                  offline_weight: int | None = None,
+                  state: list[SearchState] | None = None) -> tuple[LearningTask, LearningResult]:
     """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
 
     The offline task (read once), its hypothesis space (generated once, with the run's own rule-length
@@ -202,7 +204,8 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
     as ``learn_feasibility()`` on the whole task. Without ``learners`` the whole task
     is learned from scratch. ``offline_weight``: the offline examples' penalty (:data:`OFFLINE_WEIGHT`
     with state feedback; ``None`` keeps ρ·100). The returned task is the one without the space (as
-    ILASP would read it).
+    ILASP would read it). ``state`` (with ``learners``) receives the search's
+    :class:`~workbench.learner.feasibility.SearchState` (what the learner's questions read).
     """
     started = time.perf_counter()
     domain = domain or load_domain()
@@ -211,17 +214,23 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
         task = precondition_task(kind, offline_run, online, domain, offline_weight)
         result = learn_feasibility(task, max_rule_length=run_rule_length(offline_run))
     else:
-        key = weighted_key(f"{kind}:{source}", offline_weight)
-        learner = learners.get(key)
-        if learner is None:
-            learner = learners[key] = FeasibilityLearner(offline_weighted(_base_task(kind, source, domain),
-                                                                          offline_weight),
-                                                         max_rule_length=run_rule_length(offline_run))
+        learner = label_learner(kind, offline_run, learners, domain, offline_weight)
         base = learner.task
         task = replace(base, examples=tuple(base.examples) + tuple(online), source=str(source))
-        result = learner.learn(online)
+        result = learner.learn(online, state)
     result.seconds = time.perf_counter() - started
     return task, result
+
+
+def label_learner(kind: str, offline_run: Path | None, learners: Learners, domain: Domain,
+                  offline_weight: int | None) -> FeasibilityLearner:
+    """The session's learner of ``kind`` (made on first use, as :func:`relearn_label` makes it)."""
+    source = _task_source(kind, offline_run, domain)
+    key = weighted_key(f"{kind}:{source}", offline_weight)
+    if key not in learners:
+        learners[key] = FeasibilityLearner(offline_weighted(_base_task(kind, source, domain), offline_weight),
+                                           max_rule_length=run_rule_length(offline_run))
+    return learners[key]
 
 
 def _slot(example: EffectExample, domain: Domain) -> tuple[str, str]:

@@ -9,6 +9,7 @@ from pathlib import Path
 from workbench.domain import DEFAULT_DOMAIN, Domain, load_domain
 from workbench.errors import BadInputError, Position
 from workbench.planning import check_theory
+from workbench.refinement.asking import QUESTIONS, QuestionLoop
 from workbench.refinement.backends import BACKENDS, make_backend
 from workbench.refinement.choices import EXPERTS
 from workbench.refinement.examples import ONLINE_PENALTY
@@ -20,7 +21,7 @@ from workbench.refinement.summary import newest_offline_theory, offline_run_of
 from workbench.scenarios import load_scenario
 from workbench.theory import load_theory
 
-__all__ = ["EXPERTS", "make_expert", "start_session", "resume_session"]
+__all__ = ["EXPERTS", "make_expert", "start_session", "resume_session", "loop_of"]
 
 
 
@@ -38,14 +39,15 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
                   session: Path | None, root: Path, max_actions: int = 60,
                   progress: Callable[[str], None] | None = None,
                   observer: Observer | None = None, domain: Domain | None = None,
-                  feedback: str = "action", queries: int = 0) -> SessionResult:
+                  feedback: str = "action", queries: int = 0, seed: int = 0) -> SessionResult:
     """A new session over ``scenarios`` from ``theory`` (default: the newest offline A_sem theory);
-    ``feedback`` is the expert's protocol (:data:`~workbench.refinement.session.FEEDBACK`)."""
+    ``feedback`` is the expert's protocol (:data:`~workbench.refinement.session.FEEDBACK`); with
+    ``query`` the learner asks ``queries`` questions (``seed``: its pool and draws) and no scenario runs."""
     check_feedback(feedback, queries)
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
     domain = domain or load_domain()
-    names = tuple(load_scenario(s, domain).name for s in scenarios)
+    names = (QUESTIONS,) if feedback == "query" else tuple(load_scenario(s, domain).name for s in scenarios)
     start = theory.resolve() if theory is not None else newest_offline_theory(root, domain)
     if not start.is_file():
         raise BadInputError.missing_file(start, "theory file")
@@ -55,11 +57,16 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
     run = offline_run_of(start)
     config = SessionConfig(names, live.name, backend, str(start), str(run) if run else None, ONLINE_PENALTY,
                            max_actions, created, domain=None if domain.reference == DEFAULT_DOMAIN else domain.reference,
-                           feedback=feedback, queries=queries)
+                           feedback=feedback, queries=queries, seed=seed)
     world = make_backend(backend, domain)  # a backend that cannot serve the domain: before the folder is made
     folder = session or default_session_dir(root)
     handle = create_session(folder, config)
-    return RefinementLoop(handle, live, world, progress, observer).run()
+    return loop_of(handle.config)(handle, live, world, progress, observer).run()
+
+
+def loop_of(config: SessionConfig) -> type[RefinementLoop]:
+    """The loop a session runs: the learner's questions, or the scenarios."""
+    return QuestionLoop if config.feedback == "query" else RefinementLoop
 
 
 def resume_session(folder: Path, expert: str | Expert | None = None,
@@ -78,4 +85,4 @@ def resume_session(folder: Path, expert: str | Expert | None = None,
         live = make_expert(expert or handle.config.expert, domain)
     else:
         live = expert
-    return RefinementLoop(handle, live, make_backend(handle.config.backend, domain), progress, observer).run()
+    return loop_of(handle.config)(handle, live, make_backend(handle.config.backend, domain), progress, observer).run()

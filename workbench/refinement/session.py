@@ -88,23 +88,31 @@ class SessionConfig:
     #: The domain (:attr:`workbench.domain.Domain.reference`); ``None``: the default domain.
     domain: str | None = None
     #: What the expert answers: ``action`` (approve or forbid each proposed action, the paper's
-    #: protocol) or ``state`` (also which actions are allowed in every visited state).
+    #: protocol), ``state`` (also which actions are allowed in every visited state) or ``query`` (the
+    #: learner's own yes/no questions, :mod:`workbench.refinement.asking`).
     feedback: str = "action"
     #: With state feedback: per scenario, how many states the robot has not visited the expert is also
-    #: asked about (random legal states of the training stream, never an evaluation context).
+    #: asked about (random legal states of the training stream, never a test state); with query
+    #: feedback: the budget of questions (yes/no answers) of the whole session.
     queries: int = 0
+    #: With query feedback: the seed of the pool of training states and of the draw among equally
+    #: disputed questions.
+    seed: int = 0
 
 
 #: The feedback modes (:attr:`SessionConfig.feedback`).
-FEEDBACK = ("action", "state")
+FEEDBACK = ("action", "state", "query")
 
 
 def check_feedback(feedback: str, queries: int) -> None:
     """Refuse a feedback mode or a query count a session cannot run (before anything is made)."""
     if feedback not in FEEDBACK:
         raise BadInputError(f"unknown feedback {feedback!r} (choose one of {', '.join(FEEDBACK)})")
-    if queries and feedback != "state":
-        raise BadInputError("--queries asks the expert which actions are allowed: it needs --feedback state")
+    if queries and feedback == "action":
+        raise BadInputError("--queries asks the expert which actions are allowed in unvisited states, or sets the "
+                            "budget of the learner's questions: it needs --feedback state or query")
+    if feedback == "query" and not queries:
+        raise BadInputError("--feedback query asks the learner's questions: give their budget with --queries B")
 
 
 def session_domain(config: SessionConfig) -> Domain:
@@ -260,6 +268,8 @@ def create_session(folder: Path, config: SessionConfig) -> Session:
     payload = asdict(config)
     if payload["domain"] is None:  # the default domain's sessions are written as before
         del payload["domain"]
+    if config.feedback != "query":  # the seed draws only the learner's questions
+        del payload["seed"]
     write_text_atomic(folder / "config.json", json.dumps(payload, indent=2, sort_keys=True) + "\n")
     return Session(folder, config)
 
@@ -314,8 +324,10 @@ def _config(path: Path) -> SessionConfig:
 
 _FIELD_TYPES: dict[str, Any] = {"scenarios": list, "expert": str, "backend": str, "theory": str,
                                 "offline_run": (str, type(None)), "penalty": int, "max_actions": int,
-                                "created": str, "extra": dict, "domain": (str, type(None)), "feedback": str, "queries": int}
+                                "created": str, "extra": dict, "domain": (str, type(None)), "feedback": str, "queries": int,
+                                "seed": int}
 _DESCRIBED = {"scenarios": "a non-empty list of scenario names", "expert": "a string", "backend": "a string",
               "theory": "a path", "offline_run": "a path or null", "penalty": "a positive integer",
               "max_actions": "a positive integer", "created": "a string", "extra": "an object",
-              "domain": "a domain name or folder, or null", "feedback": "action or state", "queries": "an integer from 0 to 10000"}
+              "domain": "a domain name or folder, or null", "feedback": "action, state or query",
+              "queries": "an integer from 0 to 10000", "seed": "an integer"}

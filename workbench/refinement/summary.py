@@ -49,6 +49,7 @@ def summarize(result: SessionResult, contexts: int = 1000, seed: int = 0,
     """
     truth = truth or truth_on_random(ground_truth(result.domain), contexts, seed)
     domain = truth.theory.domain
+    ledger = _session_ledger(result.session, domain)
     start, final = load_theory([result.start_theory], domain), load_theory([result.final_theory], domain)
     before = evaluate(start, truth)
     after = evaluate(final, truth)
@@ -90,7 +91,25 @@ def summarize(result: SessionResult, contexts: int = 1000, seed: int = 0,
         "start_theory": str(result.start_theory),
         "final_theory": str(result.final_theory),
         "session": str(result.session),
+        "stream": truth.stream,
+        "question_seconds": [round(s, 4) for s in result.question_seconds],
+        "question_spread": spread(result.question_seconds),
+        **ledger,
     }
+
+
+def _session_ledger(folder: Path, domain: Domain) -> dict[str, Any]:
+    """The session's supervision (offline run, online, total) and the expert's answers, from its files."""
+    from workbench.refinement.ledger import expert_answers, offline_run_ledger, session_ledger
+    from workbench.refinement.session import open_session
+
+    session = open_session(folder)
+    config, entries = session.config, session.entries()
+    online = session_ledger(config, session.examples(), domain, session.entries())
+    offline = offline_run_ledger(config.offline_run)
+    return {"supervision": {"offline": offline.to_dict(), "online": online.to_dict(),
+                            "total": offline.merged(online).to_dict()},
+            "supervision_summary": online.summary(), "expert_answers": expert_answers(entries, domain)}
 
 
 def _agree_mean(evaluation: Evaluation) -> float | None:

@@ -100,6 +100,22 @@ class HumanExpert:
             raise ExpertQuit()
         return key == "a"
 
+    def judge(self, state: Sequence[str], action: str, predicted: bool) -> bool:
+        """The learner's question, answered with one key: y (allowed), n (not allowed), q (quit)."""
+        from rich.panel import Panel
+        from rich.prompt import Prompt
+
+        self.console.print(self._context(state))
+        belief = "allows" if predicted else "does not allow"
+        self.console.print(Panel(f"Is [bold]{action}[/bold] allowed in this state?\n"
+                                 f"(the current theory {belief} it)", title="the learner asks", expand=False),
+                           markup=True, highlight=False)
+        with _input_ends():
+            key = Prompt.ask("\\[y]es, \\[n]o or \\[q]uit (resumable)", choices=["y", "n", "q"], console=self.console)
+        if key == "q":
+            raise ExpertQuit()
+        return key == "y"
+
     def _show(self, renderable: Any) -> int:
         """Print ``renderable``; the lines it took."""
         lines = len(self.console.render_lines(renderable, self.console.options, pad=False))

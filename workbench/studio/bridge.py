@@ -25,8 +25,9 @@ QUIT = object()
 
 @dataclass(frozen=True)
 class Question:
-    """One question the loop asks: ``review`` an action, name an ``alternative``, or say which actions
-    are ``allowed`` in ``state`` (``believed``: those the current theory allows, sorted)."""
+    """One question the loop asks: ``review`` an action, name an ``alternative``, say which actions
+    are ``allowed`` in ``state`` (``believed``: those the current theory allows, sorted), or
+    ``judge`` whether ``action`` is allowed (the learner's own question)."""
 
     kind: str
     state: tuple[str, ...]
@@ -35,6 +36,7 @@ class Question:
     refused: frozenset[str] = field(default_factory=frozenset)
     reason: str = ""
     believed: tuple[str, ...] = ()
+    predicted: bool = False  # a ``judge`` question: what the current theory says of ``action``
 
 
 class ScreenExpert:
@@ -69,6 +71,10 @@ class ScreenExpert:
 
     def alternative(self, state: Sequence[str], forbidden: set[str], reason: str) -> str:
         return str(self._wait(Question("alternative", tuple(state), refused=frozenset(forbidden), reason=reason)))
+
+    def judge(self, state: Sequence[str], action: str, predicted: bool) -> bool:
+        """The learner's question (query feedback), answered yes (True) or no (False) with one key."""
+        return bool(self._wait(Question("judge", tuple(state), action, predicted=predicted)))
 
     def allowed(self, state: Sequence[str], believed: Sequence[str]) -> list[str]:
         value = self._wait(Question("allowed", tuple(state), believed=tuple(sorted(believed))))

@@ -1,0 +1,108 @@
+"""The learner asks (``wb refine --feedback query --queries B``): B yes/no questions of its own choosing.
+
+Instead of following scenarios, the session draws a pool of random legal states of the training
+stream (:data:`~workbench.refinement.questions.POOL_STATES`, seeded by the session's ``seed``) and
+asks, B times, the question its candidates dispute most (:mod:`workbench.refinement.questions`):
+"is action a allowed in state s?". The answer is one example of a's label (mandatory weight); the
+label is relearned from its offline task (every offline example weighing ``OFFLINE_WEIGHT``) plus
+every answer so far, written as a new theory version, and the label's next question is chosen.
+Effects are never asked: after a yes the robot executes a from s on the backend and observes the
+transition, which teaches every effect slot of a's kind as with state feedback (the sim backend's
+camera is the simulator's own observation; the symbolic backend's transitions are the ground
+truth's, and the ledger counts them so).
+
+Everything is deterministic given the answers (the pool, the seeded draws, the learner), so a
+resumed session replays the logged answers and relearning calls and asks the same questions.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+from pathlib import Path
+
+from workbench.learner.feasibility import SearchState
+from workbench.refinement.experts import ExpertQuit
+from workbench.refinement.loop import RefinementLoop, ScenarioOutcome, SessionResult
+from workbench.refinement.questions import POOL_STATES, LabelQuestions, Question, answer_example
+from workbench.refinement.relearning import label_learner, relearn_label
+from workbench.streams import TRAIN, random_contexts
+
+__all__ = ["QuestionLoop", "QUESTIONS"]
+
+#: The name the session's questions are logged under (in place of a scenario's).
+QUESTIONS = "questions"
+
+
+class QuestionLoop(RefinementLoop):
+    """A session of the learner's questions (see the module docstring)."""
+
+    def __init__(self, *args: object, **kwargs: object) -> None:
+        super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+        self.question_seconds: list[float] = []  # per question: relearning plus choosing the next one
+        self.asked: list[Question] = []
+
+    def _state_of(self, kind: str) -> SearchState:
+        """The label's last search (relearning fills it; a replayed relearning does not: search again)."""
+        found = self.search_states.get(kind)
+        if found is None:
+            searched: list[SearchState] = []
+            relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners, self.domain,
+                          self.offline_weight, searched)
+            found = self.search_states[kind] = searched[0]
+        return found
+
+    def _observe(self, question: Question) -> None:
+        """The robot executes an allowed action from the question's state and learns its effects."""
+        start = tuple(sorted(self.backend.reset(question.state)))
+        after = self._execute(start, question.action)
+        self._effects(QUESTIONS, start, question.action, after)
+        self._learn_transition(QUESTIONS, start, question.action, after)
+
+    def run(self) -> SessionResult:
+        config = self.session.config
+        outcome = ScenarioOutcome(QUESTIONS)
+        try:
+            self.progress(f"drawing {POOL_STATES} training states for the questions")
+            pool = random_contexts(POOL_STATES, config.seed, self.domain, purpose=TRAIN)
+            rng = random.Random(config.seed)
+            labels: dict[str, LabelQuestions] = {}
+            for kind in self.domain.kind_names:
+                self.progress(f"preparing the questions about {kind}")
+                learner = label_learner(kind, self.offline_run, self.learners, self.domain, self.offline_weight)
+                labels[kind] = LabelQuestions(kind, learner, pool, self.domain)
+                labels[kind].update(self._state_of(kind), rng)
+            for number in range(1, config.queries + 1):
+                open_questions = [q.best for q in labels.values() if q.best is not None]
+                if not open_questions:
+                    break
+                question = max(open_questions, key=lambda q: (q.flips, -q.margin, q.kind))
+                self.asked.append(question)
+                self.expert.context = {"scenario": QUESTIONS, "question": number}
+                self.observe({"event": "question", "scenario": QUESTIONS, "step": number, "state": list(question.state),
+                              "action": question.action, "predicted": question.predicted})
+                allowed = self.expert.judge(question.state, question.action, question.predicted)
+                outcome.answers += 1
+                started = time.perf_counter()
+                self._example(QUESTIONS, answer_example(self._next_id("q"), question.state, question.action, allowed),
+                              question.kind)
+                self.search_states.pop(question.kind, None)
+                self._relearn(QUESTIONS, [question.kind], [], f"the expert's answer to question {number}")
+                labels[question.kind].update(self._state_of(question.kind), rng)
+                self.question_seconds.append(time.perf_counter() - started)
+                if allowed:
+                    self.progress(f"question {number}: executing {question.action} to observe its effects")
+                    self._observe(question)
+                    outcome.actions.append(question.action)
+            outcome.relearns = len(self.relearn_seconds)
+            self.session.append_once({"type": "scenario_end", "scenario": QUESTIONS, "actions": len(outcome.actions),
+                                      "goal_reached": False})
+        except ExpertQuit as stop:
+            stop.session = self.session.folder  # the place to resume from
+            raise
+        finally:
+            self.backend.close()
+        return SessionResult([outcome], self.relearn_seconds, len(self.relearn_seconds), self.effect_rules_added,
+                             self.start_theory, self.theory, self.session.folder, self.expert.replayed,
+                             Path(config.theory), self.domain, config.feedback, config.queries,
+                             list(self.question_seconds))
