@@ -67,10 +67,13 @@ def eval_command(
     csv_path: Annotated[Optional[Path], typer.Option("--csv", dir_okay=False, help="Also write the table as CSV.")] = None,
     both_empty: Annotated[str, typer.Option("--both-empty", help="A context where neither side has an action of a head: "
                                             "'skip' it, or count it as 'agree' (F1 = 1).")] = "skip",
+    stream: Annotated[str, typer.Option("--stream", metavar="test|validation", help=(
+        "The stream of states scored: test (what reports score), or validation (where knobs are chosen).")) ] = "test",
     domain_name: DomainOption = None,
 ) -> None:
     """Compare a theory's feasible actions and effects with the ground truth: micro-averaged F1 (the
-    headline), the paper's Table 2 protocol, and per-context medians (docs/evaluation.md)."""
+    headline), the paper's Table 2 protocol, and per-context medians (docs/evaluation.md). The states
+    are distinct states of the test stream, none that the theory was trained on."""
     from workbench.errors import BadInputError
     from workbench.evaluation import evaluate
     from workbench.io import write_text_atomic
@@ -80,8 +83,14 @@ def eval_command(
 
     if csv_path is not None and csv_path.exists():
         raise BadInputError("refusing to overwrite an existing file", None, str(csv_path))
+    from workbench.streams import TEST, VALIDATION
+    from workbench.trained_on import theory_ledger, training_states
+
+    if stream not in (TEST, VALIDATION):
+        raise BadInputError(f"unknown --stream {stream!r} (choose test or validation; the train stream is never scored)")
     domain = domain_of(domain_name)
-    result = evaluate(load_theory([theory], domain), ground_truth(domain), contexts, seed, both_empty)
+    result = evaluate(load_theory([theory], domain), ground_truth(domain), contexts, seed, both_empty, stream,
+                      training_states([theory]))
     if csv_path is not None:
         buffer = io.StringIO()
         writer = csv.writer(buffer)
@@ -95,12 +104,13 @@ def eval_command(
                                  m["recall"], m["f1"], m["tp"], m["fp"], m["fn"]])
         write_text_atomic(csv_path, buffer.getvalue())
     if json_:
-        emit_json({"theory": str(theory), **result.as_dict()})
+        emit_json({"theory": str(theory), **result.as_dict(), "supervision": theory_ledger(theory)})
         return
     console = stdout()
     micro, paper = result.micro, result.paper
-    console.print(_micro_table(f"Micro-averaged scores of {theory.name} vs ground truth ({contexts} contexts, seed "
-                               f"{seed}): actions feasible one step ahead", micro["per_head"], "action"))
+    console.print(_micro_table(f"Micro-averaged scores of {theory.name} vs ground truth ({contexts} distinct states "
+                               f"of the {stream} stream, seed {seed}; {result.avoided} trained-on states skipped): "
+                               "actions feasible one step ahead", micro["per_head"], "action"))
     console.print(_micro_table("Effects (initiated and terminated merged), micro-averaged", micro["effects"], "fluent"))
     console.print(f"micro F1, mean over the action heads: {micro['mean_f1']}; over the effect fluents: "
                   f"{micro['effects_mean_f1']}")

@@ -78,7 +78,7 @@ class QuestionLoop(RefinementLoop):
                     break
                 question = max(open_questions, key=lambda q: (q.flips, -q.margin, q.kind))
                 self.asked.append(question)
-                self.expert.context = {"scenario": QUESTIONS, "question": number}
+                self.expert.context = {"scenario": QUESTIONS, "number": number}
                 self.observe({"event": "question", "scenario": QUESTIONS, "step": number, "state": list(question.state),
                               "action": question.action, "predicted": question.predicted})
                 allowed = self.expert.judge(question.state, question.action, question.predicted)

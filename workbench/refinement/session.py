@@ -32,7 +32,7 @@ from workbench.learner import Example
 from workbench.textio import read_text
 
 __all__ = ["FEEDBACK", "check_feedback", "SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
-           "lock_session", "release_session", "session_domain"]
+           "lock_session", "release_session", "session_domain", "read_config"]
 
 LOCK_FILE = "session.lock"
 
@@ -286,6 +286,11 @@ def open_session(folder: Path) -> Session:
         raise BadInputError(f"the session's offline run {config.offline_run} is missing (restore it to resume)",
                             Position(str(path)))
     return Session(folder, config)
+
+
+def read_config(folder: Path) -> SessionConfig:
+    """A session's ``config.json``, read without taking its lock (for readers that change nothing)."""
+    return _config(folder / "config.json")
 
 
 def _config(path: Path) -> SessionConfig:

@@ -1,0 +1,128 @@
+"""The learner's own questions (``wb refine --feedback query``): what is asked, where it comes from,
+what reaches the learner, and that a resumed session asks the same questions."""
+
+from __future__ import annotations
+
+import json
+import random
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from workbench.cli.app import app
+from workbench.domain import load_domain
+from workbench.errors import BadInputError
+from workbench.learner import read_task
+from workbench.learner.feasibility import FeasibilityLearner, SearchState
+from workbench.planning import feasible_actions, ground_truth
+from workbench.refinement.asking import QUESTIONS, QuestionLoop
+from workbench.refinement.experts import OracleExpert, ScriptedExpert
+from workbench.refinement.questions import LabelQuestions, answer_example
+from workbench.refinement.relearning import offline_weighted
+from workbench.refinement.session import SessionConfig, create_session, open_session
+from workbench.streams import TRAIN, context_purpose, random_contexts
+from workbench.theory import load_theory
+
+from tests.refinement.conftest import RecordingBackend
+
+EXAMPLE_RUN = Path(__file__).resolve().parents[2] / "examples" / "refinement" / "runs" / "002-sem"
+
+
+def _config(budget: int, seed: int = 0, expert: str = "oracle") -> SessionConfig:
+    return SessionConfig((QUESTIONS,), expert, "symbolic", str(EXAMPLE_RUN / "theory-002.lp"), str(EXAMPLE_RUN),
+                         100, 60, feedback="query", queries=budget, seed=seed)
+
+
+def test_a_question_is_about_a_training_state_and_disputed_by_the_candidates(tmp_path: Path) -> None:
+    domain = load_domain()
+    pool = random_contexts(40, 3, domain, purpose=TRAIN)
+    learner = FeasibilityLearner(offline_weighted(read_task(EXAMPLE_RUN / "move_ring.las"), 1), max_rule_length=4)
+    questions = LabelQuestions("move_ring", learner, pool, domain)
+    searched: list[SearchState] = []
+    learner.learn([], searched)
+    question = questions.update(searched[0], random.Random(0))
+    assert question is not None and question.kind == "move_ring"
+    assert question.state in pool and context_purpose(question.state) == TRAIN
+    assert question.action in domain.groundings("move_ring")
+    assert 0 < question.flips <= 500  # the share of the weight on the losing side, in thousandths
+    # Answering it against the current optimum's prediction changes that prediction there.
+    answer = answer_example("q1", question.state, question.action, not question.predicted)
+    searched = []
+    learner.learn([answer], searched)
+    believes = set(feasible_actions(question.state, [_theory_of(searched[0], tmp_path)]))
+    assert (question.action in believes) == (not question.predicted)
+
+
+def _theory_of(state: SearchState, folder: Path) -> Path:
+    """The search's chosen rules, with the bias's definitions they may use, as a theory file."""
+    from workbench.learner.feasibility import render_candidate
+    from workbench.pipeline.theory import background_definitions
+
+    rules = [render_candidate(state.language.rules[state.language.listed[c].rule], state.language.listed[c].kind)
+             for c in state.chosen]
+    definitions = background_definitions([state.language.task.background], load_domain().static_signatures)
+    path = folder / "searched.lp"
+    path.write_text("\n".join([*definitions, *rules]) + "\n", encoding="utf-8")
+    return path
+
+
+def test_a_session_of_questions_logs_each_answer_and_counts_every_label(tmp_path: Path) -> None:
+    folder = tmp_path / "session"
+    backend = RecordingBackend()
+    result = QuestionLoop(create_session(folder, _config(4)), OracleExpert(), backend).run()
+    entries = open_session(folder).entries()
+    asked = [e for e in entries if e.get("type") == "answer"]
+    assert [e["question"] for e in asked] == ["judge"] * 4
+    truth = ground_truth()
+    for entry in asked:
+        assert context_purpose(entry["state"]) == TRAIN  # never a test or validation state
+        assert entry["answer"] == (entry["action"] in feasible_actions(entry["state"], truth))
+    # Every yes was executed to observe its effects (and nothing else was).
+    yes = [(frozenset(e["state"]), e["action"]) for e in asked if e["answer"]]
+    assert backend.executed == yes
+    assert sum(1 for e in entries if e.get("type") == "transition") == len(yes)
+    # The final theory agrees with every answer.
+    final = load_theory([result.final_theory])
+    for entry in asked:
+        assert (entry["action"] in feasible_actions(entry["state"], final)) == entry["answer"]
+    # The ledger: four judgements of the oracle (the ground truth's) and the symbolic backend's transitions.
+    payload = json.loads(CliRunner().invoke(app, ["session", "show", str(folder), "--json"]).stdout)
+    online = {(r["source"], r["via"]): r for r in payload["supervision"]["online"]["rows"]}
+    assert online[("ground truth", "oracle expert")]["positive"] + online[("ground truth", "oracle expert")]["negative"] == 4
+    assert online[("ground truth", "transitions of the symbolic backend")]["transitions"] == len(yes)
+    assert payload["supervision"]["expert_answers"] == 4
+    assert payload["supervision"]["offline"]["totals"]["recordings"]["judgements"] > 1000
+    assert len(result.question_seconds) == 4
+
+
+def test_a_resumed_session_asks_the_same_questions(tmp_path: Path) -> None:
+    whole = QuestionLoop(create_session(tmp_path / "whole", _config(3, seed=1)), OracleExpert(), RecordingBackend()).run()
+    oracle = OracleExpert()
+    first = [e for e in open_session(tmp_path / "whole").entries() if e.get("type") == "answer"]
+    script = ScriptedExpert(["yes" if first[0]["answer"] else "no"])  # one answer, then the script runs out
+    with pytest.raises(BadInputError, match="no answer left"):
+        QuestionLoop(create_session(tmp_path / "cut", _config(3, seed=1, expert="scripted")), script,
+                     RecordingBackend()).run()
+    resumed = QuestionLoop(open_session(tmp_path / "cut"), oracle, RecordingBackend()).run()
+    again = [e for e in open_session(tmp_path / "cut").entries() if e.get("type") == "answer"]
+    assert [(e["state"], e["action"], e["answer"]) for e in again] == [(e["state"], e["action"], e["answer"])
+                                                                        for e in first]
+    assert load_theory([resumed.final_theory]).rules == load_theory([whole.final_theory]).rules
+    assert resumed.replayed_answers == 1
+
+
+def test_the_command_line_asks_questions_without_scenarios(tmp_path: Path) -> None:
+    runner = CliRunner()
+    theory = str(EXAMPLE_RUN / "theory-002.lp")
+    result = runner.invoke(app, ["refine", "--feedback", "query", "--queries", "2", "--expert", "oracle", "--backend",
+                                 "symbolic", "--theory", theory, "--session", str(tmp_path / "s"), "--json"])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    assert payload["feedback"] == "query" and payload["expert_answers"] == 2
+    assert payload["stream"] == "test" and len(payload["question_seconds"]) == 2
+    refused = runner.invoke(app, ["refine", "--feedback", "query", "--scenario", "1", "--queries", "2", "--expert",
+                                  "oracle", "--theory", theory, "--json"])
+    assert refused.exit_code == 2 and "no --scenario" in json.loads(refused.stdout)["error"]
+    missing = runner.invoke(app, ["refine", "--feedback", "query", "--expert", "oracle", "--theory", theory, "--json"])
+    assert missing.exit_code == 2 and "budget" in json.loads(missing.stdout)["error"]
