@@ -14,12 +14,12 @@ import itertools
 from collections.abc import Callable, Iterable, Sequence
 from typing import TypeVar
 
-from clingo import ast
+from clingo import Symbol, SymbolType, ast
 
 from workbench.learner.syntax import (Atom, BodyLiteral, Comparison, Rule, SyntaxProblem, Term, parse_rule,
                                       render_literal, render_rule)
 
-__all__ = ["canonical_rule", "with_commas"]
+__all__ = ["canonical_rule", "with_commas", "ilasp_text"]
 
 T = TypeVar("T")
 
@@ -126,3 +126,69 @@ def with_commas(rule: str) -> str:
     if not body:
         return f"{head}."
     return f"{'' if head == '#false' else head + ' '}:- {body}."
+
+
+_COMPARISON_TEXT = {
+    ast.ComparisonOperator.Equal: "=", ast.ComparisonOperator.NotEqual: "!=",
+    ast.ComparisonOperator.LessThan: "<", ast.ComparisonOperator.LessEqual: "<=",
+    ast.ComparisonOperator.GreaterThan: ">", ast.ComparisonOperator.GreaterEqual: ">=",
+}
+
+
+def _symbol_text(symbol: Symbol) -> str:
+    if symbol.type == SymbolType.Function and symbol.arguments:
+        inner = ", ".join(_symbol_text(argument) for argument in symbol.arguments)
+        return f"{'-' if not symbol.positive else ''}{symbol.name}({inner})"
+    return str(symbol)
+
+
+def _term_text(term: ast.AST) -> str:
+    kind = term.ast_type
+    if kind == ast.ASTType.Function and term.arguments:
+        return f"{term.name}({', '.join(_term_text(argument) for argument in term.arguments)})"
+    if kind == ast.ASTType.SymbolicTerm:
+        return _symbol_text(term.symbol)
+    return str(term)
+
+
+def _literal_text(literal: ast.AST) -> str:
+    if literal.ast_type != ast.ASTType.Literal:
+        return str(literal)
+    sign = {ast.Sign.Negation: "not ", ast.Sign.DoubleNegation: "not not "}.get(literal.sign, "")
+    atom = literal.atom
+    if atom.ast_type == ast.ASTType.SymbolicAtom:
+        return sign + _term_text(atom.symbol)
+    if atom.ast_type == ast.ASTType.Comparison:
+        parts = [_term_text(atom.term)]
+        for guard in atom.guards:
+            parts += [_COMPARISON_TEXT[guard.comparison], _term_text(guard.term)]
+        return sign + " ".join(parts)
+    return str(literal)
+
+
+def ilasp_text(rule: str, reverse_body: bool = False) -> str:
+    """``rule`` as ILASP 4 prints a hypothesis: body literals joined by ``"; "``, arguments by ``", "``.
+
+    ILASP prints a space rule's body last literal first (all four reference logs show it), so the
+    drop-in passes ``reverse_body=True`` for rules of a task's space; text clingo does not read as one
+    rule is an error (``ValueError``), as in :func:`canonical_rule`.
+    """
+    found: list[ast.AST] = []
+    ast.parse_string(rule if rule.rstrip().endswith(".") else rule + ".",
+                     lambda s: found.append(s) if s.ast_type == ast.ASTType.Rule else None)
+    if len(found) != 1:
+        raise ValueError(f"expected one rule, got {len(found)}: {rule!r}")
+    statement = found[0]
+    head = statement.head
+    if head.ast_type == ast.ASTType.Literal and head.atom.ast_type == ast.ASTType.BooleanConstant:
+        head_text = ""
+    elif head.ast_type == ast.ASTType.Literal:
+        head_text = _literal_text(head)
+    else:
+        head_text = str(head)
+    body = [_literal_text(literal) for literal in statement.body]
+    if reverse_body:
+        body.reverse()
+    if not body:
+        return f"{head_text}."
+    return f"{head_text + ' ' if head_text else ''}:- {'; '.join(body)}."

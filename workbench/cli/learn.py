@@ -249,12 +249,15 @@ def _bench_corpus(folder: Path, repeat: int, time_limit: float, json_output: boo
     import shutil
 
     from workbench.learner.corpus import run_builtin, run_fastlas, run_ilasp_binary
+    from workbench.learner.ilasp import FASTLAS_INSTALL, ILASP_INSTALL, find_real_ilasp
 
     tasks = sorted(folder.rglob("*.las"))
     if not tasks:
         raise BadInputError(f"no .las files in {folder}")
-    ilasp = shutil.which("ILASP")
+    ilasp = find_real_ilasp()  # never the workbench's own ILASP drop-in
     fastlas = shutil.which("FastLAS")
+    notes = ([] if ilasp else [f"no ILASP binary: only the builtin engine ran. {ILASP_INSTALL}"]) + \
+        ([] if fastlas else [f"no FastLAS binary. {FASTLAS_INSTALL}"])
     rows: list[dict[str, Any]] = []
     progress = stderr()
     for number, path in enumerate(tasks, 1):
@@ -269,7 +272,7 @@ def _bench_corpus(folder: Path, repeat: int, time_limit: float, json_output: boo
         rows.append(row)
     if json_output:
         emit_json({"corpus": str(folder), "repeat": repeat, "ilasp": ilasp is not None,
-                   "fastlas": fastlas is not None, "tasks": rows})
+                   "fastlas": fastlas is not None, "notes": notes, "tasks": rows})
         return
     from rich.console import Console
     from rich.table import Table
@@ -291,6 +294,8 @@ def _bench_corpus(folder: Path, repeat: int, time_limit: float, json_output: boo
     refused = [r for r in rows if r["status"] == "refused"]
     for row in refused:
         console.print(f"{row['task']}: {row['message']}", markup=False)
+    for note in notes:
+        stderr().print(note, markup=False, soft_wrap=True)
 
 
 def register(app: typer.Typer, bench_app: typer.Typer) -> None:

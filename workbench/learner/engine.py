@@ -127,4 +127,5 @@ def build_result(task: LearningTask, rules: Sequence[Rule | str], outcome: Searc
     penalty = sum(e.penalty or 0 for i, e in enumerate(task.examples) if i not in outcome.covered)
     return LearningResult("optimal", hypothesis, length, penalty, length + penalty, uncovered,
                           len(task.space), seconds, timings, rule_lengths=[lengths[i] for i in outcome.chosen],
-                          penalties={e.id: e.penalty or 0 for e in task.examples if e.id in uncovered})
+                          penalties={e.id: e.penalty or 0 for e in task.examples if e.id in uncovered},
+                          indices=list(outcome.chosen))

@@ -24,7 +24,18 @@ from workbench.learner.syntax import SyntaxProblem, parse_rule, render_rule
 from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, LearningResult, LearningTask
 from workbench.learner.writer import write_task
 
-__all__ = ["IlaspOutput", "IlaspError", "parse_ilasp_output", "find_ilasp", "run_ilasp"]
+__all__ = ["IlaspOutput", "IlaspError", "parse_ilasp_output", "find_ilasp", "find_real_ilasp", "run_ilasp",
+           "render_ilasp_output", "is_dropin", "ILASP_INSTALL", "FASTLAS_INSTALL"]
+
+#: How to get the real binaries (neither is on PyPI): said wherever one is needed and absent.
+ILASP_INSTALL = ("ILASP 4 is a closed binary, not on PyPI: download it from "
+                 "https://github.com/ilaspltd/ILASP-releases/releases (manual: doc.ilasp.com), make it "
+                 "executable and put it on PATH as ILASP (or pass --ilasp-bin PATH); the ILASP command that "
+                 "pip installs with the workbench is its drop-in, which runs the builtin engine")
+FASTLAS_INSTALL = ("FastLAS is open source (MIT): build it from https://github.com/spike-imperial/FastLAS and "
+                   "put it on PATH as FastLAS")
+#: Text in the console script pip writes for the workbench's own ``ILASP`` entry point.
+_DROPIN_MARK = b"workbench.cli.ilasp"
 
 _FOUND = re.compile(r"^%%\s*Found hypothesis:\s*\[([\d,\s]*)\]\s*(\d+)")
 _TIMING = re.compile(r"^%%(\s*)(-\s*)?([A-Za-z][A-Za-z \-]*?)\s*:\s*([\d.]+)s\s*$")
@@ -96,16 +107,37 @@ def parse_ilasp_output(text: str) -> IlaspOutput:
     return IlaspOutput("optimal", rules, score, found, timings)
 
 
+def is_dropin(path: str | Path) -> bool:
+    """Whether ``path`` is the workbench's own ``ILASP`` console script (which must not pass for ILASP)."""
+    try:
+        with open(path, "rb") as stream:
+            return _DROPIN_MARK in stream.read(4096)
+    except OSError:
+        return False
+
+
+def find_real_ilasp() -> str | None:
+    """The first ``ILASP`` on PATH that is not the workbench's drop-in, or ``None``."""
+    for folder in os.environ.get("PATH", "").split(os.pathsep):
+        found = shutil.which("ILASP", path=folder or os.curdir)
+        if found is not None and not is_dropin(found):
+            return found
+    return None
+
+
 def find_ilasp(ilasp_bin: str | Path | None = None) -> str:
-    """The ILASP executable: ``ilasp_bin`` if given, else ``ILASP`` on PATH."""
+    """The ILASP executable: ``ilasp_bin`` if given, else the first real ``ILASP`` on PATH."""
     if ilasp_bin is not None:
         path = Path(ilasp_bin)
         if not path.is_file() or not os.access(path, os.X_OK):
-            raise IlaspError(f"ILASP binary {ilasp_bin} not found or not executable")
+            raise IlaspError(f"ILASP binary {ilasp_bin} not found or not executable. {ILASP_INSTALL}")
+        if is_dropin(path):
+            raise IlaspError(f"{ilasp_bin} is the workbench's drop-in, not ILASP (use --engine builtin). "
+                             f"{ILASP_INSTALL}")
         return str(path)
-    found = shutil.which("ILASP")
+    found = find_real_ilasp()
     if found is None:
-        raise IlaspError("no ILASP binary: put ILASP on PATH or pass --ilasp-bin (the builtin engine needs none)")
+        raise IlaspError(f"no ILASP binary (the builtin engine needs none). {ILASP_INSTALL}")
     return found
 
 
@@ -156,4 +188,42 @@ def run_ilasp(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LEN
     penalty = sum(e.penalty or 0 for e in task.examples if e.id in uncovered)
     return LearningResult("optimal", parsed.hypothesis, length, penalty, length + penalty, uncovered,
                           len(task.space), seconds, parsed.timings, engine="ilasp", rule_lengths=rule_lengths,
-                          penalties={e.id: e.penalty or 0 for e in task.examples if e.id in uncovered})
+                          penalties={e.id: e.penalty or 0 for e in task.examples if e.id in uncovered},
+                          indices=parsed.found[-1][0] if parsed.found else [])
+
+
+_RULE_OF_PERCENTS = "%" * 80
+
+
+def _timing_lines(timings: dict[str, float]) -> list[str]:
+    return [f"%% {label.ljust(40)}: {seconds:.3f}s" for label, seconds in timings.items()]
+
+
+def render_ilasp_output(result: LearningResult, task: LearningTask, quiet: bool = False,
+                        timings: dict[str, float] | None = None) -> str:
+    """What ILASP 4 prints for ``result`` on ``task`` (whose space ``result.indices`` index).
+
+    The final block is ILASP's to the byte (rules as :func:`~workbench.rules.ilasp_text` prints a
+    space rule, ``UNSATISFIABLE`` alone); without ``quiet`` the timing block (our stages) and one
+    ``%% Found hypothesis: [i, j] score`` line come first, as in ILASP's verbose logs, so
+    :func:`parse_ilasp_output` reads the score back. ILASP's iterations and counterexamples are
+    not printed: this learner has none.
+    """
+    from workbench.rules import ilasp_text
+
+    if result.status == "optimal" and len(result.indices) == len(result.hypothesis):
+        rules = [ilasp_text(task.space[i].text, reverse_body=True) for i in result.indices]
+    else:
+        rules = [ilasp_text(rule) for rule in result.hypothesis]
+    lines: list[str] = []
+    if not quiet:
+        lines += _timing_lines(timings or {}) + [_RULE_OF_PERCENTS]
+    if result.status == "unsatisfiable":
+        return "\n".join(lines + ["UNSATISFIABLE"]) + "\n"
+    if quiet:
+        return "\n".join(rules) + "\n\n"
+    indices = ", ".join(str(i) for i in result.indices)
+    lines.append(f"%% Found hypothesis: [{indices}] {result.cost} ")
+    lines += [f"%% {rule} " for rule in rules]
+    lines += ["%%  ", "%%  ", "%% Final Hypothesis: ", "%%  "] + rules + [""]
+    return "\n".join(lines) + "\n"

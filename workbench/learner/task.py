@@ -139,6 +139,8 @@ class LearningResult:
     penalties: dict[str, int] = field(default_factory=dict)  # uncovered example id -> its penalty
     path: str = ""  # the built-in engine's path: "decomposable" or "general"
     path_reason: str = ""  # why that path was taken
+    indices: list[int] = field(default_factory=list)  # the rules' places in the space (0-based, as ILASP's
+    #                                                    ``%% Found hypothesis: [i, j]``)
 
     def to_json(self) -> dict[str, object]:
         """The object ``wb learn --json`` prints (keys exactly as the issue lists them)."""
