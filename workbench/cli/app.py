@@ -48,8 +48,8 @@ def _register() -> None:
     One module per group (``workbench/cli/<group>.py``) defines its commands (and its sub-app,
     e.g. ``sim_app``); this function mounts them, so there is no import cycle and one style.
     """
-    from workbench.cli import (bench, common, data, domain, evaluate, learn, offline, plan, refine, reliability,
-                               report, session, sim, studio)
+    from workbench.cli import (bench, common, data, domain, evaluate, export, learn, offline, plan, refine,
+                               reliability, report, session, sim, studio)
 
     lists = common.LIST_SETTINGS  # commands with a space-separated list option
     offline.register(app, bench.bench_app)
@@ -60,6 +60,7 @@ def _register() -> None:
     app.command("refine", context_settings=lists)(refine.refine_command)
     app.command("studio", context_settings=lists)(studio.studio_command)
     data.register(app)
+    export.register(app)
     report.report_app.command("refine")(refine.refine_report_command)
     bench.bench_app.command("sim", context_settings=lists)(sim.bench_sim)
     bench.bench_app.command("fuzz")(reliability.bench_fuzz_command)
