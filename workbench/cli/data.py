@@ -1,4 +1,4 @@
-"""``wb data fetch``: the command, defined here and attached by :func:`register` from ``workbench/cli/app.py``.
+"""``wb data fetch`` and ``wb data import``: defined here and attached by :func:`register` from ``workbench/cli/app.py``.
 
 Kept apart from the ``wb`` app so tests can mount it on a fresh Typer app. Rich is imported inside
 the command so ``wb --help`` stays fast.
@@ -13,7 +13,7 @@ import typer
 
 from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stderr
 
-__all__ = ["register", "fetch_command"]
+__all__ = ["register", "fetch_command", "import_command"]
 
 
 def fetch_command(
@@ -54,10 +54,43 @@ def fetch_command(
         console.print(f"not available at the source (optional): {', '.join(missing)}")
 
 
+def import_command(
+    source: Annotated[Path, typer.Argument(exists=True, metavar="SOURCE",
+                                           help="A ROS 1 .bag, a ROS 2 bag folder, or a .csv file.")],
+    mapping: Annotated[Path, typer.Option("--mapping", exists=True, dir_okay=False,
+                                          help="TOML file naming the kinematic and annotation streams "
+                                               "(docs/import.md).")],
+    out: Annotated[Path, typer.Option("--out", file_okay=False,
+                                      help="The recording folder to write (fluents.txt, coeffs.npy); never over "
+                                           "existing files.")],
+    source_format: Annotated[str, typer.Option("--format", metavar="auto|rosbag|csv",
+                                               help="The source's kind (auto: by its name).")] = "auto",
+    domain_name: DomainOption = None,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Import a bag or CSV file as a recording that `wb offline --data OUT` learns from."""
+    from collections import Counter
+
+    from workbench.data.importer import import_recording
+
+    domain = domain_of(domain_name)
+    execution = import_recording(source, mapping, out, domain, source_format)
+    kinds = Counter(segment.kind for segment in execution.segments)
+    if json_output:
+        emit_json({"out": str(out), "segments": len(execution.segments), "kinds": dict(kinds),
+                   "end_state": execution.end is not None})
+        return
+    stderr().print(f"wrote {out} ({len(execution.segments)} segments: "
+                   f"{', '.join(f'{k} {n}' for k, n in kinds.items())}); learn with wb offline --data {out}",
+                   markup=False, soft_wrap=True)
+
+
 def register(app: typer.Typer) -> typer.Typer:
-    """Attach ``data fetch`` to ``app`` as the ``data`` group; returns the group."""
-    data_app = typer.Typer(help="Recordings: fetch the public dVRK data into the cache.", no_args_is_help=True)
+    """Attach ``data fetch`` and ``data import`` to ``app`` as the ``data`` group; returns the group."""
+    data_app = typer.Typer(help="Recordings: fetch the public dVRK data into the cache; import a bag or CSV file.",
+                           no_args_is_help=True)
     data_app.command("fetch")(cli_errors(fetch_command))
+    data_app.command("import")(cli_errors(import_command))
     app.add_typer(data_app, name="data")
     return data_app
 
