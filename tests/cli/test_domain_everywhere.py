@@ -32,6 +32,8 @@ COMMANDS = {
     "bench relearn": ["bench", "relearn", "--offline-run", "RUN"],
     "bench guards": ["bench", "guards"],
     "data fetch": ["data", "fetch"],
+    "data import": ["data", "import", "RUN", "--mapping", "THEORY", "--out", "imported"],
+    "export": ["export", "THEORY", "--to", "json"],
 }
 
 
