@@ -100,10 +100,11 @@ def test_ilasp_text_is_the_theory_in_ilasps_print(tmp_path: Path) -> None:
     assert code == 0 and json.loads(out)["content"] == lines[:-1]
 
 
-def test_ground_truth_pddl_parses_and_plans_as_clingo(tmp_path: Path) -> None:
+@pytest.mark.parametrize("name", ["peg_transfer", "blocks"])
+def test_ground_truth_pddl_parses_and_plans_as_clingo(tmp_path: Path, name: str) -> None:
     from pddl import parse_domain, parse_problem
 
-    theory = ground_truth()
+    theory = ground_truth(load_domain(name))
     exported = export_pddl(theory)
     scenarios = list_scenarios(theory.domain)
     assert sorted(exported.problems) == sorted(s.name for s in scenarios)
