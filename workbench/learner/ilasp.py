@@ -30,10 +30,10 @@ __all__ = ["IlaspOutput", "IlaspError", "parse_ilasp_output", "find_ilasp", "fin
 #: How to get the real binaries (neither is on PyPI): said wherever one is needed and absent.
 ILASP_INSTALL = ("ILASP 4 is a closed binary, not on PyPI: download it from "
                  "https://github.com/ilaspltd/ILASP-releases/releases (manual: doc.ilasp.com), make it "
-                 "executable and put it on PATH as ILASP (or pass --ilasp-bin PATH); the ILASP command that "
-                 "pip installs with the workbench is its drop-in, which runs the builtin engine")
+                 "executable and put it on PATH as ILASP; the ILASP command that pip installs with the "
+                 "workbench is its drop-in, which runs the builtin engine.")
 FASTLAS_INSTALL = ("FastLAS is open source (MIT): build it from https://github.com/spike-imperial/FastLAS and "
-                   "put it on PATH as FastLAS")
+                   "put it on PATH as FastLAS.")
 #: Text in the console script pip writes for the workbench's own ``ILASP`` entry point.
 _DROPIN_MARK = b"workbench.cli.ilasp"
 
@@ -137,7 +137,7 @@ def find_ilasp(ilasp_bin: str | Path | None = None) -> str:
         return str(path)
     found = find_real_ilasp()
     if found is None:
-        raise IlaspError(f"no ILASP binary (the builtin engine needs none). {ILASP_INSTALL}")
+        raise IlaspError(f"no ILASP binary (the builtin engine needs none; --ilasp-bin PATH names one). {ILASP_INSTALL}")
     return found
 
 
