@@ -179,3 +179,26 @@ def test_a_kind_without_preconditions_is_left_out_with_a_note(tmp_path: Path) ->
     assert list(exported.actions) == [kind.name for kind in kinds if kind.head.name == "release"]
     (tmp_path / "d.pddl").write_text(exported.domain)
     assert len(parse_domain(tmp_path / "d.pddl").actions) == 1
+
+
+def _example_theories(repo_root: Path) -> list[tuple[Path, str]]:
+    """The learned theories under examples/, with the domain each names in its header."""
+    found = []
+    for path in sorted(repo_root.glob("examples/**/theory-*.lp")):
+        header = [line for line in path.read_text().splitlines() if line.startswith("% domain: ")]
+        found.append((path, header[0].split()[2] if header else "peg_transfer"))
+    assert found, "no learned theory under examples/"
+    return found
+
+
+def test_learned_theories_round_trip_and_parse_as_pddl(repo_root: Path, tmp_path: Path) -> None:
+    from pddl import parse_domain, parse_problem
+
+    for path, name in _example_theories(repo_root):
+        theory = load_theory([path], load_domain(name))
+        assert theory_from_json(theory_to_json(theory), theory.domain).rules == theory.rules, path
+        exported = export_pddl(theory)
+        domain_file, problems = _write(exported, tmp_path)
+        assert len(parse_domain(domain_file).derived_predicates) >= len(theory.defined), path
+        for problem in problems.values():
+            parse_problem(problem)
