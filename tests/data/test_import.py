@@ -189,8 +189,8 @@ def test_a_csv_file_imports(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("bad, message", [
-    ((3, "x0", "fast"), ":3:"),
-    ((2, "action", "fly(psm1)"), ":2:"),
+    ((3, "x0", "fast"), ":3:10: x0 must be a number"),
+    ((2, "action", "fly(psm1)"), ":2:8: fly(psm1) is not a ground action"),
 ])
 def test_bad_csv_cells_are_located(tmp_path: Path, bad: tuple[int, str, str], message: str) -> None:
     domain = load_domain()

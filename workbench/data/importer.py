@@ -137,10 +137,14 @@ def read_csv(path: str | Path, mapping: ImportMapping) -> Streams:
     path = Path(path)
     if mapping.time is None:
         raise BadInputError("[streams] time must name the CSV's time column", Position(str(mapping.path)))
-    rows = list(csv.reader(io.StringIO(read_text(path, "CSV file"))))
+    lines = read_text(path, "CSV file").splitlines(keepends=True)
+    reader = csv.reader(lines)
+    rows: list[tuple[int, list[str]]] = []  # (physical line where the row starts, cells)
+    for row in reader:
+        rows.append((reader.line_num - (sum(cell.count("\n") for cell in row)), row))
     if not rows:
         raise BadInputError("empty CSV file", Position(str(path)))
-    header = [name.strip() for name in rows[0]]
+    header = [name.strip() for name in rows[0][1]]
     wanted = [mapping.time, mapping.action, mapping.fluents]
     for agent in mapping.agents:
         if not agent.position:
@@ -154,7 +158,8 @@ def read_csv(path: str | Path, mapping: ImportMapping) -> Streams:
     streams = Streams()
     samples: dict[str, list[list[float]]] = {agent.name: [] for agent in mapping.agents}
     times: list[float] = []
-    for line, row in enumerate(rows[1:], 2):
+    for line, row in rows[1:]:
+        starts = _cell_columns(lines[line - 1])
         if not any(cell.strip() for cell in row):
             continue
 
@@ -167,7 +172,7 @@ def read_csv(path: str | Path, mapping: ImportMapping) -> Streams:
             try:
                 value = float(text)
             except ValueError:
-                column = sum(len(c) + 1 for c in row[:index[name]]) + 1
+                column = starts[index[name]] if index[name] < len(starts) else None
                 raise BadInputError(f"{name} must be a number, not {text!r}", Position(str(path), line, column)) \
                     from None
             return value
@@ -180,12 +185,23 @@ def read_csv(path: str | Path, mapping: ImportMapping) -> Streams:
             samples[agent.name].append(values)
         for name, into in ((mapping.action, streams.actions), (mapping.fluents, streams.fluents)):
             if cell(name):
-                column = sum(len(c) + 1 for c in row[:index[name]]) + 1
+                column = starts[index[name]] if index[name] < len(starts) else None
                 into.append(Event(time, cell(name), Position(str(path), line, column)))
     clock = np.asarray(times, dtype=float)
     for agent in mapping.agents:
         streams.kinematics[agent.name] = (clock, np.asarray(samples[agent.name], dtype=float).reshape(-1, SIGNALS))
     return streams
+
+
+def _cell_columns(line: str) -> list[int]:
+    """The 1-based column where each cell of a CSV line starts (commas inside quotes are no border)."""
+    starts, quoted = [1], False
+    for offset, char in enumerate(line):
+        if char == '"':
+            quoted = not quoted
+        elif char == "," and not quoted:
+            starts.append(offset + 2)
+    return starts
 
 
 def _pose(message: Any) -> list[float]:
