@@ -122,3 +122,23 @@ def test_no_terminal_is_exit_2_before_any_session_folder(tmp_path: Path) -> None
                           cwd=tmp_path, timeout=60)
     assert done.returncode == 2
     assert "needs a terminal" in done.stderr and not folder.exists() and not (tmp_path / "sessions").exists()
+
+
+def test_a_person_answers_the_learners_questions_with_one_key(tmp_path: Path) -> None:
+    folder = tmp_path / "session"
+    theory = EXAMPLE_THEORY.parents[1] / "002-sem" / "theory-002.lp"
+    terminal = Terminal(["refine", "--feedback", "query", "--queries", "2", "--backend", "symbolic", "--theory",
+                         str(theory), "--session", str(folder)], tmp_path)
+    screen = terminal.read_until(r"\[y/n/q\]: $")
+    assert "the learner asks" in screen and "allowed in this state?" in " ".join(screen.split())
+    assert "context C_t" in screen
+    _fits(screen[screen.rfind("context C_t") - 81:])
+    terminal.answer("n")
+    screen = terminal.read_until(r"\[y/n/q\]: $")  # the second question, after relearning
+    _fits(screen[screen.rfind("context C_t") - 81:])
+    terminal.answer("q")
+    output = terminal.read_until(r"wb refine --resume")
+    assert terminal.close() == 1 and "paused" in output
+    answers = _answers(folder)
+    assert [(e["question"], e["answer"]) for e in answers] == [("judge", False)]
+    assert answers[0]["expert"] == "human"
