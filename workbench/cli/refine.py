@@ -39,7 +39,8 @@ def refine_command(
         "With --feedback state: per scenario, also ask which actions are allowed in this many random legal states "
         "the robot has not visited. With --feedback query: the budget of the learner's questions.")) ] = 0,
     seed: Annotated[int, typer.Option("--seed", min=0, max=2**31 - 1, help=(
-        "With --feedback query: the seed of the pool of training states the questions are chosen among.")) ] = 0,
+        "With --feedback state: shifts the seed of the queried states; with --feedback query: the seed of the pool "
+        "of training states the questions are chosen among.")) ] = 0,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
 ) -> None:
@@ -78,8 +79,9 @@ def refine_command(
                                     "no --scenario")
             if not names and feedback != "query":
                 raise BadInputError("name a scenario: --scenario 2, or --scenarios 1 2 3")
-            if seed and feedback != "query":
-                raise BadInputError("--seed draws the learner's questions: it needs --feedback query")
+            if seed and feedback == "action":
+                raise BadInputError("--seed draws the queried states or the learner's questions: it needs --feedback "
+                                    "state or query")
             if human:
                 result = start_session(names, "human", backend, theory, session, Path.cwd(), max_actions,
                                        progress=lambda m: console.print(f"[dim]{m}[/dim]"), domain=domain,

@@ -196,3 +196,72 @@ def _row(name: str, evaluation: "Evaluation", **extra: object) -> dict[str, obje
     return {"name": name, **extra, "micro_mean_f1": evaluation.micro["mean_f1"],
             "micro_effects_mean_f1": evaluation.micro["effects_mean_f1"], "paper_mean_f1": evaluation.paper["mean_f1"],
             "mean_f1": evaluation.mean_f1, "effects_mean_f1": evaluation.effects_mean_f1}
+
+
+@report_app.command("answers", context_settings=LIST_SETTINGS)
+@cli_errors
+def answers_report_command(
+    ctx: typer.Context,
+    theory: Annotated[Path, typer.Option("--theory", dir_okay=False, exists=True, help=(
+        "The starting theory of every session."))] = Path("examples/refinement/runs/002-sem/theory-002.lp"),
+    seeds: Annotated[Optional[list[str]], typer.Option("--seeds", help=(
+        "Seeds of the protocols with randomness: --seeds 0 1 2 3 4 (the default).")) ] = None,
+    budget: Annotated[int, typer.Option("--budget", min=1, max=10_000, help=(
+        "The learner's questions per session (as wb refine --feedback query --queries B).")) ] = 100,
+    queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
+        "State feedback's queried states per scenario (as wb refine --feedback state --queries K).")) ] = 10,
+    backend: Annotated[str, typer.Option("--backend", metavar="sim|symbolic", help=(
+        "Where actions run: sim (pybullet and its camera) or symbolic (the ground truth's successor).")) ] = "sim",
+    contexts: Annotated[int, typer.Option("--contexts", min=1, max=100_000, help="Test-stream states scored.")] = 1000,
+    runs: Annotated[Path, typer.Option("--runs", file_okay=False, help="Where the sessions are kept.")]
+    = Path("runs/answers"),
+    out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
+        "The Markdown report (the PNG goes beside it); default docs/results/answers.md.")) ] = None,
+    domain_name: DomainOption = None,
+    json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Micro F1 on the test stream against expert answers for the paper's protocol, state feedback and
+    the learner's questions, from one starting theory (docs/results/answers.md and its PNG)."""
+    import datetime as _dt
+
+    from rich.console import Console
+
+    from workbench.errors import BadInputError, Position
+    from workbench.experiments.answers import MARKER, answers_study, render_answers, write_answers_figure
+    from workbench.io import write_text_atomic
+    from workbench.pipeline.theory import portable_path
+    from workbench.refinement.choices import BACKENDS
+    from workbench.reporting import report_path
+
+    if backend not in BACKENDS:
+        raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
+    given = spaced_list(seeds, ctx, "--seeds")
+    numbers: list[int] = []
+    for value in given or ["0", "1", "2", "3", "4"]:
+        if not value.isascii() or not value.isdigit() or int(value) > 2**31 - 1:
+            raise BadInputError(f"--seeds takes whole numbers from 0 to 2147483647, got {value!r}")
+        numbers.append(int(value))
+    domain = domain_of(domain_name)
+    out = out or report_path("answers", domain)
+    old = out.read_text(encoding="utf-8", errors="replace") if out.exists() else None
+    if old is not None and MARKER not in old:
+        raise BadInputError("refusing to overwrite a file that is not a generated report", Position(str(out)))
+    console = Console(stderr=True)
+    with console.status("three protocols") as status:
+        payload = answers_study(theory.resolve(), numbers, budget, queries, backend, runs, contexts, domain,
+                                progress=lambda m: status.update(m))
+    payload["theory"] = portable_path(payload["theory"])
+    for curve in payload["curves"]:
+        curve["session"] = portable_path(curve["session"])
+    command = "wb report answers" + domain_flag(domain) + \
+        (f" --theory {portable_path(theory)}" if theory != Path("examples/refinement/runs/002-sem/theory-002.lp") else "") + \
+        (" --seeds " + " ".join(str(n) for n in numbers) if given else "") + \
+        (f" --budget {budget}" if budget != 100 else "") + (f" --queries {queries}" if queries != 10 else "") + \
+        (f" --backend {backend}" if backend != "sim" else "") + (f" --contexts {contexts}" if contexts != 1000 else "")
+    figure = write_answers_figure(payload, out)
+    created = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    write_text_atomic(out, render_answers(payload, command, figure, created), overwrite=True)
+    if json_:
+        emit_json({"report": str(out), "figure": str(out.with_name(figure)), **payload})
+    else:
+        console.print(f"wrote {out}")

@@ -63,7 +63,8 @@ __all__ = ["ScenarioOutcome", "SessionResult", "RefinementLoop", "SafetyError", 
 Observer = Callable[[dict[str, Any]], None]
 
 
-#: The seed of the questions about unvisited states (the training stream: never an evaluation context).
+#: The seed of the questions about unvisited states (the train stream: never a test state), plus the
+#: session's ``seed``.
 QUERY_SEED = 2
 #: How often the expert is asked for an alternative before the session stops.
 ALTERNATIVE_ATTEMPTS = 5
@@ -322,7 +323,8 @@ class RefinementLoop:
             return []
         if self.query_states is None:
             self.query_states = [tuple(s) for s in random_contexts(
-                count * len(self.session.config.scenarios), QUERY_SEED, self.domain, purpose=TRAIN)]
+                count * len(self.session.config.scenarios), QUERY_SEED + self.session.config.seed, self.domain,
+                purpose=TRAIN)]
         index = list(self.session.config.scenarios).index(scenario)
         return [(index * count + k, self.query_states[index * count + k]) for k in range(count)]
 

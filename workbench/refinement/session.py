@@ -95,8 +95,8 @@ class SessionConfig:
     #: asked about (random legal states of the training stream, never a test state); with query
     #: feedback: the budget of questions (yes/no answers) of the whole session.
     queries: int = 0
-    #: With query feedback: the seed of the pool of training states and of the draw among equally
-    #: disputed questions.
+    #: With state feedback: added to the seed of the queried states; with query feedback: the seed of
+    #: the pool of training states and of the draw among equally disputed questions.
     seed: int = 0
 
 
@@ -268,7 +268,7 @@ def create_session(folder: Path, config: SessionConfig) -> Session:
     payload = asdict(config)
     if payload["domain"] is None:  # the default domain's sessions are written as before
         del payload["domain"]
-    if config.feedback != "query":  # the seed draws only the learner's questions
+    if config.feedback == "action":  # the seed draws only queried states and the learner's questions
         del payload["seed"]
     write_text_atomic(folder / "config.json", json.dumps(payload, indent=2, sort_keys=True) + "\n")
     return Session(folder, config)
