@@ -16,7 +16,8 @@ from workbench.refinement.experts import Expert, OracleExpert
 from workbench.refinement.loop import Observer, RefinementLoop, SessionResult
 from workbench.refinement.session import (SessionConfig, check_feedback, create_session, default_session_dir, open_session,
                                           session_domain)
-from workbench.refinement.summary import newest_offline_theory, offline_run_of
+from workbench.refinement.starting import newest_offline_theory
+from workbench.refinement.summary import offline_run_of
 from workbench.scenarios import load_scenario
 from workbench.theory import load_theory
 
@@ -39,7 +40,8 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
                   progress: Callable[[str], None] | None = None,
                   observer: Observer | None = None, domain: Domain | None = None,
                   feedback: str = "action", queries: int = 0) -> SessionResult:
-    """A new session over ``scenarios`` from ``theory`` (default: the newest offline A_sem theory);
+    """A new session over ``scenarios`` from ``theory`` (default: the newest complete offline A_sem run of
+    ``domain``, :func:`~workbench.refinement.starting.newest_offline_theory`);
     ``feedback`` is the expert's protocol (:data:`~workbench.refinement.session.FEEDBACK`)."""
     check_feedback(feedback, queries)
     if backend not in BACKENDS:
