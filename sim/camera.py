@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as p
+from sim.bullet import pybullet as p
 
 __all__ = ["Camera", "Frame", "back_project"]
 

@@ -46,8 +46,7 @@ class Job:
 
 
 def versions() -> dict[str, str]:
-    import pybullet
-
+    from sim.bullet import pybullet
     from workbench import __version__
 
     return {"workbench": __version__, "pybullet_api": str(pybullet.getAPIVersion()), "numpy": np.__version__,

@@ -60,6 +60,8 @@ def load_scene_module(folder: Path) -> ModuleType:
         name, path, submodule_search_locations=[str(found)] if package else None)
     if spec is None or spec.loader is None:
         raise BadInputError("cannot import the scene file", Position(str(path)))
+    import sim.bullet  # noqa: F401  (pybullet without its banner, before a scene imports it as it likes)
+
     module = importlib.util.module_from_spec(spec)
     sys.modules[name] = module
     try:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Self
 
-import pybullet as p
+from sim.bullet import pybullet as p
 
 __all__ = ["World"]
 

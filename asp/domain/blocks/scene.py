@@ -34,8 +34,8 @@ from typing import Any
 
 import clingo
 import numpy as np
-import pybullet as p
 
+from sim.bullet import pybullet as p
 from sim.camera import Camera, Frame, back_project
 from sim.execution import MotionExecutor
 from sim.interface import ActionRecord, Kinematics, LabelPoint

@@ -12,9 +12,9 @@ from collections.abc import Callable, Iterable
 from typing import Any
 
 import numpy as np
-import pybullet as p
 
 from sim.atoms import parse_atom
+from sim.bullet import pybullet as p
 from sim.camera import Camera, Frame
 from sim.interface import Kinematics, LabelPoint
 from sim.meshes import cylinder_mesh, torus_mesh

@@ -11,8 +11,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pybullet as p
 
+from sim.bullet import pybullet as p
 from sim.meshes import cylinder_mesh
 
 from .geometry import TOOL_RGB, arm_side
