@@ -37,8 +37,21 @@ class TheoryDiff:
         """Heads whose rules were both removed and added: a rule changed rather than appeared."""
         return [head for head, group in self.heads.items() if group["added"] and group["removed"]]
 
+    @property
+    def changes(self) -> list[dict[str, str]]:
+        """Every removed and added rule as ``{head, change, rule}`` (empty for the same rules), so a
+        reader of ``wb diff --json`` need not sift the kept ones out of ``heads``."""
+        return [{"head": head, "change": change, "rule": rule}
+                for head, group in self.heads.items() for change in ("removed", "added") for rule in group[change]]
+
+    @property
+    def kept(self) -> int:
+        """How many rules both theories have (up to renaming and body order)."""
+        return sum(len(group["kept"]) for group in self.heads.values())
+
     def to_json(self) -> dict[str, Any]:
-        return {"first": str(self.first), "second": str(self.second), "heads": self.heads,
+        return {"first": str(self.first), "second": str(self.second), "identical": not self.differs,
+                "changes": self.changes, "kept": self.kept, "heads": self.heads,
                 "contexts": self.contexts, "differing_contexts": self.differing_contexts,
                 "differing_fraction": round(self.differing_contexts / self.contexts, 4)}
 

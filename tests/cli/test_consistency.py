@@ -16,6 +16,7 @@ from typer.testing import CliRunner
 
 from workbench.cli.app import app
 from workbench.domain import load_domain
+from workbench.theory import load_theory
 
 runner = CliRunner()
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "refinement" / "runs" / "001-sem"
@@ -97,6 +98,31 @@ def test_diff_exit_code(truth: Path, tmp_path: Path) -> None:
     assert other.exit_code == 1
     payload = json.loads(other.stdout)
     assert any(group["added"] for group in payload["heads"].values()) and payload["contexts"] == 5
+
+
+def test_diff_of_identical_theories_is_one_line(truth: Path) -> None:
+    """Issue 25, item 12: the same rules say so in one line, not as every rule with an empty change."""
+    text = runner.invoke(app, ["diff", str(truth), str(truth), "--contexts", "5"])
+    assert text.exit_code == 0, text.output
+    assert text.stdout.splitlines() == [f"identical: {truth.name} and {truth.name} have the same "
+                                        f"{len(load_theory([truth]).rules)} rules (up to renaming and body order); "
+                                        "feasible actions differ in 0 of 5 random contexts (0.0%)"]
+    payload = json.loads(runner.invoke(app, ["diff", str(truth), str(truth), "--contexts", "5", "--json"]).stdout)
+    assert payload["identical"] is True and payload["changes"] == []
+
+
+def test_diff_lists_only_the_changed_rules(truth: Path) -> None:
+    payload = json.loads(runner.invoke(app, ["diff", str(EXAMPLE / "theory-001.lp"), str(truth), "--contexts", "5",
+                                             "--json"]).stdout)
+    assert payload["identical"] is False
+    expected = [{"head": head, "change": change, "rule": rule} for head, group in payload["heads"].items()
+                for change in ("removed", "added") for rule in group[change]]
+    assert payload["changes"] == expected and expected
+    text = runner.invoke(app, ["diff", str(EXAMPLE / "theory-001.lp"), str(truth), "--contexts", "5"],
+                         terminal_width=200).stdout
+    kept = sum(len(group["kept"]) for group in payload["heads"].values())
+    assert f"{kept} rules kept (up to renaming and body order)" in text
+    assert all(rule not in text for group in payload["heads"].values() for rule in group["kept"])
 
 
 def test_bench_relearn_reports_seconds() -> None:

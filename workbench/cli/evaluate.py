@@ -15,6 +15,7 @@ if TYPE_CHECKING:
     from rich.table import Table
 
     from workbench.theory import Theory
+    from workbench.theory_diff import TheoryDiff
 
 __all__ = ["eval_command", "diff_command"]
 
@@ -135,27 +136,32 @@ def diff_command(
     from workbench.theory_diff import diff_theories
 
     diff = diff_theories(first, second, contexts, seed, domain_of(domain_name))
-    groups, differing, payload = diff.heads, diff.differing_contexts, diff.to_json()
     if json_:
-        emit_json(payload)
+        emit_json(diff.to_json())
     else:
-        _print_diff(first, second, groups, differing, contexts, payload["differing_fraction"])
+        _print_diff(diff)
     if exit_code and diff.differs:
         raise typer.Exit(code=1)
 
 
-def _print_diff(first: Path, second: Path, groups: dict[str, dict[str, list[str]]], differing: int, contexts: int,
-                fraction: float) -> None:
+def _print_diff(diff: TheoryDiff) -> None:
+    """The removed and added rules (the kept ones counted, not listed); one line for the same rules."""
+    from rich.markup import escape
     from rich.table import Table
 
-    table = Table(title=f"{first.name} → {second.name}")
+    console = stdout()
+    fraction = diff.differing_contexts / diff.contexts
+    behaviour = f"feasible actions differ in {diff.differing_contexts} of {diff.contexts} random contexts ({fraction:.1%})"
+    if not diff.differs:
+        console.print(f"identical: {escape(diff.first.name)} and {escape(diff.second.name)} have the same {diff.kept} "
+                      f"rules (up to renaming and body order); {behaviour}", soft_wrap=True)
+        return
+    table = Table(title=f"{escape(diff.first.name)} → {escape(diff.second.name)}")
     table.add_column("head")
     table.add_column("change")
     table.add_column("rule")
-    for head, g in groups.items():
-        for change, marker in (("removed", "[red]-[/red]"), ("added", "[green]+[/green]"), ("kept", " ")):
-            for rule in g[change]:
-                table.add_row(head, marker, rule.replace("[", "\\["))
-    console = stdout()
+    for change in diff.changes:
+        marker = "[red]-[/red]" if change["change"] == "removed" else "[green]+[/green]"
+        table.add_row(escape(change["head"]), marker, escape(change["rule"]))
     console.print(table)
-    console.print(f"feasible actions differ in {differing} of {contexts} random contexts ({fraction:.1%})")
+    console.print(f"{diff.kept} rules kept (up to renaming and body order); {behaviour}")
