@@ -4,10 +4,11 @@ screen runs the learner, and with the sim backend Refine shows the session's cam
 from __future__ import annotations
 
 import asyncio
+import json
 from pathlib import Path
 
 from rich_pixels import Pixels
-from textual.widgets import DataTable, OptionList
+from textual.widgets import DataTable, OptionList, Select, Static
 
 from tests.studio.conftest import wait_for
 from workbench.learner import learn, read_task
@@ -41,18 +42,36 @@ def test_a_covered_example_opens_on_the_tasks_screen(run_folder: Path) -> None:
     asyncio.run(drive())
 
 
-def test_learn_screen_runs_the_learner(run_folder: Path) -> None:
+def test_learn_screen_learns_as_the_run_did_and_says_so(run_folder: Path) -> None:
+    """By default the Learn screen learns under the planner's semantics, as wb offline learned the run:
+    its rules are the run's; under ILASP's semantics it says they can differ (issue 25, item 13)."""
+    record = json.loads((run_folder / "run.json").read_text(encoding="utf-8"))
+    learned = record["actions"]["extract"]
+
     async def drive() -> None:
         app = StudioApp(open_workspace(run_folder), initial="learn")
-        async with app.run_test(size=(100, 30)) as pilot:
+        async with app.run_test(size=(80, 24)) as pilot:
             pane = app.query_one("#learn-pane", LearnPane)
+            status = pane.query_one("#learn-status", Static)
             assert pane.tasks[0].name == "extract.las"
+            assert "the planner's semantics" in str(status.render())
             await pilot.press("l")
             await wait_for(pilot, lambda: pane.result is not None)
-            assert pane.result is not None
-            expected = learn(read_task(run_folder / "extract.las"))
+            assert pane.result is not None and pane.method == "planner"
+            assert (pane.result.hypothesis, pane.result.cost) == (learned["hypothesis"], learned["cost"])
+            assert "as wb offline learned the run" in str(status.render())
+
+            pane.result = None
+            pane.query_one("#learn-engine", Select).value = "builtin"
+            await pilot.pause()
+            assert "can differ from the run's theory" in str(status.render())
+            await pilot.press("l")
+            await wait_for(pilot, lambda: pane.result is not None)
+            expected = learn(read_task(run_folder / "extract.las"), max_rule_length=record["max_rule_length"])
+            assert pane.result is not None and pane.method == "builtin"
             assert (pane.result.status, pane.result.hypothesis, pane.result.cost) == \
                 (expected.status, expected.hypothesis, expected.cost)
+            assert "ILASP's semantics" in str(status.render())
 
     asyncio.run(drive())
 

@@ -43,7 +43,7 @@ def studio_command(
         "An ILASP binary for the Learn screen (default: ILASP on PATH, if any)."))] = None,
     domain_name: DomainOption = None,
 ) -> None:
-    """Open the studio: Tasks, Theory, Diff, Learn and Refine screens (F1..F5 switch, ctrl+q quits).
+    """Open the studio: Tasks, Theory, Diff, Learn and Refine screens (F1..F5 switch, ? lists the keys, ctrl+q quits).
 
     Open a run to inspect its examples and rules, learn, and start a session (Refine, key s):
     `wb studio examples/refinement/runs/001-sem --scenarios 1 --backend symbolic`.

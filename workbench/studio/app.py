@@ -6,9 +6,11 @@ from pathlib import Path
 
 from textual.app import App, ComposeResult
 from textual.binding import Binding
+from textual.widget import Widget
 from textual.widgets import Footer, Header, TabbedContent, TabPane
 
 from workbench.studio.diff import DiffPane
+from workbench.studio.help import HelpScreen, help_table
 from workbench.studio.learn import LearnPane
 from workbench.studio.refine import RefinePane
 from workbench.studio.tasks import TasksPane
@@ -21,13 +23,19 @@ __all__ = ["StudioApp", "SCREENS"]
 SCREENS = (("tasks", "Tasks"), ("theory", "Theory"), ("diff", "Diff"), ("learn", "Learn"), ("refine", "Refine"))
 
 
+#: The F-keys share one footer entry ("F1 F2 F3 F4 F5 screens"): with the screen's own keys they fit in 80 columns.
+SCREEN_KEYS = Binding.Group("screens")
+
+
 class StudioApp(App[None]):
     """Tasks, Theory, Diff, Learn and Refine over one run or session folder."""
 
     TITLE = "wb studio"
     BINDINGS = [
         Binding("ctrl+q", "quit", "quit", priority=True),
-        *(Binding(f"f{n}", f"show('{ident}')", title, show=False) for n, (ident, title) in enumerate(SCREENS, start=1))]
+        Binding("question_mark", "help", "keys"),
+        *(Binding(f"f{n}", f"show('{ident}')", title, key_display=f"F{n}", group=SCREEN_KEYS)
+          for n, (ident, title) in enumerate(SCREENS, start=1))]
     CSS = """
     TabPane { padding: 0; }
     """
@@ -55,7 +63,8 @@ class StudioApp(App[None]):
                 yield LearnPane(ws.tasks, self.ilasp_bin, id="learn-pane")
             with TabPane("Refine", id="refine"):
                 yield RefinePane(ws, id="refine-pane")
-        yield Footer()
+        # Compact, without the palette's entry (^p still opens it; ? lists it): every F-key fits in 80 columns.
+        yield Footer(compact=True, show_command_palette=False)
 
     def on_mount(self) -> None:
         self._focus_screen(self.initial)
@@ -77,6 +86,20 @@ class StudioApp(App[None]):
     def on_tabbed_content_tab_activated(self, event: TabbedContent.TabActivated) -> None:
         if event.pane.id is not None:
             self._focus_screen(event.pane.id)
+
+    def action_help(self) -> None:
+        """Every key of every screen, in an overlay."""
+        if isinstance(self.screen, HelpScreen):
+            return
+        panes: dict[str, type[Widget]] = {"tasks": TasksPane, "theory": TheoryPane, "diff": DiffPane,
+                                          "learn": LearnPane, "refine": RefinePane}
+        sections = [("everywhere", self.BINDINGS), *((title, panes[ident].BINDINGS) for ident, title in SCREENS)]
+        self.push_screen(HelpScreen(help_table(sections, self.get_key_display)))
+
+    def on_refine_pane_theories_changed(self, event: RefinePane.TheoriesChanged) -> None:
+        # A relearning call wrote a theory version: Theory and Diff show the session's versions.
+        self.query_one("#theory-pane", TheoryPane).set_theories(event.theories)
+        self.query_one("#diff-pane", DiffPane).set_theories(event.theories)
 
     def on_theory_pane_jump(self, event: TheoryPane.Jump) -> None:
         self.action_show("tasks")

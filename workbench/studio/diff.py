@@ -1,5 +1,7 @@
 """Diff screen: two theories side by side (added, removed, changed rules up to renaming) and the
-number of random contexts where their feasible actions differ (``workbench.theory_diff``)."""
+number of random contexts where their feasible actions differ (``workbench.theory_diff``). A running
+session's new theory versions replace the list (:meth:`DiffPane.set_theories`): the first against
+the newest."""
 
 from __future__ import annotations
 
@@ -65,6 +67,25 @@ class DiffPane(Vertical):
         yield Static("", id="diff-summary")
         with VerticalScroll():
             yield Static("", id="diff-body")
+
+    def set_theories(self, theories: list[Path]) -> None:
+        """Compare among these theory files instead (a session relearned): the first against the newest,
+        recomputed now if the screen shows, else when it is next shown."""
+        if theories == self.theories:
+            return
+        self.theories = list(theories)
+        options = [(path.name, str(i)) for i, path in enumerate(self.theories)]
+        self.computed = False
+        for ident, value in (("#diff-first", "0"), ("#diff-second", str(len(self.theories) - 1))):
+            picker = self.query_one(ident, Select)
+            with picker.prevent(Select.Changed):
+                picker.set_options(options)
+                if self.theories:
+                    picker.value = value
+        self.query_one("#diff-summary", Static).update("")
+        self.query_one("#diff-body", Static).update("")
+        if self.is_on_screen:
+            self.refresh_diff()
 
     def on_show(self) -> None:
         # Computed when first shown: the behaviour count solves every context twice.

@@ -1,5 +1,10 @@
-"""Learn screen: run the built-in learner (or ILASP, when a binary is configured) on a task, with
-its progress, then the hypothesis, its cost and the uncovered examples."""
+"""Learn screen: learn a task, then show the hypothesis, its cost and the uncovered examples.
+
+By default a task is learned as ``wb offline`` learned it: the built-in engine under the planner's
+semantics (preconditions and constraints together, ``learn_feasibility``) with the rule length of
+the run's ``run.json``, so the rules match the run's theory. ILASP's semantics (the built-in engine,
+or ILASP when a binary is configured) learns preconditions only: the screen says so, since its
+rules can differ from the theory's."""
 
 from __future__ import annotations
 
@@ -17,7 +22,20 @@ from workbench.errors import WorkbenchError
 from workbench.learner import LearningResult, learn, read_task
 from workbench.learner.engine import ENGINES
 
-__all__ = ["LearnPane", "available_engines", "result_table"]
+__all__ = ["LearnPane", "available_engines", "result_table", "METHODS", "available_methods"]
+
+#: How a task can be learned: (key, label on screen, what the status line says about it).
+METHODS = {
+    "planner": ("planner's semantics",
+                "the planner's semantics: preconditions and constraints together, as wb offline learned the "
+                "run, so the rules match its theory"),
+    "builtin": ("ILASP's, built-in",
+                "ILASP's semantics: preconditions only (no constraint can block one grounding), so the rules can "
+                "differ from the run's theory"),
+    "ilasp": ("ILASP's, by ILASP",
+              "ILASP's semantics, by the ILASP binary: preconditions only, so the rules can differ from the "
+              "run's theory"),
+}
 
 STAGES = {"space": "preparing the hypothesis space…", "coverage": "computing coverage…",
           "search": "searching for an optimal hypothesis…"}
@@ -36,6 +54,11 @@ def available_engines(ilasp_bin: Path | None) -> list[str]:
                 continue
         usable.append(engine)
     return usable
+
+
+def available_methods(ilasp_bin: Path | None) -> list[str]:
+    """The planner's semantics first (what ``wb offline`` uses), then the engines under ILASP's."""
+    return ["planner", *available_engines(ilasp_bin)]
 
 
 def result_table(result: LearningResult) -> Table:
@@ -67,44 +90,64 @@ class LearnPane(Vertical):
         super().__init__(**kwargs)  # type: ignore[arg-type]
         self.tasks = tasks
         self.ilasp_bin = ilasp_bin
-        self.engines = available_engines(ilasp_bin)
+        self.methods = available_methods(ilasp_bin)
         self.result: LearningResult | None = None
+        self.method: str | None = None  # how the shown result was learned
 
     def compose(self) -> ComposeResult:
         with Horizontal(id="learn-pickers"):
             yield Select([(t.name, str(i)) for i, t in enumerate(self.tasks)], allow_blank=not self.tasks,
                          value="0" if self.tasks else Select.NULL, id="learn-task")
-            yield Select([(e, e) for e in self.engines], value=self.engines[0], allow_blank=False, id="learn-engine")
-        yield Static(f"press l to learn ({', '.join(self.engines)} available)", id="learn-status")
+            yield Select([(METHODS[m][0], m) for m in self.methods], value=self.methods[0], allow_blank=False,
+                         id="learn-engine")
+        yield Static(self._ready(self.methods[0]), id="learn-status")
         with VerticalScroll():
             yield Static("", id="learn-result")
 
+    @staticmethod
+    def _ready(method: str) -> str:
+        return f"press l to learn under {METHODS[method][1]}"
+
+    def on_select_changed(self, event: Select.Changed) -> None:
+        if event.select.id == "learn-engine" and isinstance(event.value, str):
+            self.query_one("#learn-status", Static).update(self._ready(event.value))
+
     def action_learn(self) -> None:
         task = self.query_one("#learn-task", Select).value
-        engine = self.query_one("#learn-engine", Select).value
-        if not isinstance(task, str) or not isinstance(engine, str):
+        method = self.query_one("#learn-engine", Select).value
+        if not isinstance(task, str) or not isinstance(method, str):
             self.query_one("#learn-status", Static).update("no task to learn from")
             return
-        self.query_one("#learn-status", Static).update(f"learning {self.tasks[int(task)].name} with {engine}…")
-        self.run_learner(self.tasks[int(task)], engine)
+        self.query_one("#learn-status", Static).update(
+            f"learning {self.tasks[int(task)].name} under {METHODS[method][1].split(':')[0]}…")
+        self.run_learner(self.tasks[int(task)], method)
 
     def _stage(self, stage: str) -> None:
         self.query_one("#learn-status", Static).update(STAGES.get(stage, stage))
 
     @work(thread=True, exclusive=True, group="learn")
-    def run_learner(self, path: Path, engine: str) -> None:
+    def run_learner(self, path: Path, method: str) -> None:
+        from workbench.learner.feasibility import learn_feasibility
+        from workbench.refinement.relearning import run_rule_length
+
         try:
-            result = learn(read_task(path), engine=engine, ilasp_bin=self.ilasp_bin,
-                           progress=lambda stage: self.app.call_from_thread(self._stage, stage))
+            length = run_rule_length(path.parent)  # the run's language (run.json), as relearning uses it
+            task = read_task(path)
+            if method == "planner":
+                result = learn_feasibility(task, max_rule_length=length)
+            else:
+                result = learn(task, max_rule_length=length, engine=method, ilasp_bin=self.ilasp_bin,
+                               progress=lambda stage: self.app.call_from_thread(self._stage, stage))
         except WorkbenchError as error:
             self.app.call_from_thread(self._failed, error.render())
             return
-        self.app.call_from_thread(self._done, path, result)
+        self.app.call_from_thread(self._done, path, method, result)
 
     def _failed(self, message: str) -> None:
         self.query_one("#learn-status", Static).update(Text(f"error: {message}", style="red"))
 
-    def _done(self, path: Path, result: LearningResult) -> None:
-        self.result = result
-        self.query_one("#learn-status", Static).update(f"{path.name}: {result.status} in {result.seconds:.1f} s")
+    def _done(self, path: Path, method: str, result: LearningResult) -> None:
+        self.result, self.method = result, method
+        self.query_one("#learn-status", Static).update(
+            f"{path.name}: {result.status} in {result.seconds:.1f} s under {METHODS[method][1]}")
         self.query_one("#learn-result", Static).update(result_table(result))

@@ -13,6 +13,7 @@ log and files as ``wb refine``.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +23,7 @@ from textual import work
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.message import Message
 from textual.widgets import Input, OptionList, SelectionList, Static
 from textual.widgets.option_list import Option
 from textual.widgets.selection_list import Selection
@@ -33,12 +35,15 @@ from workbench.refinement.experts import ExpertQuit
 from workbench.refinement.loop import SessionResult
 from workbench.refinement.session import default_session_dir
 from workbench.studio.bridge import QUIT, Question, ScreenExpert
-from workbench.studio.workspace import Workspace
+from workbench.studio.workspace import Workspace, theory_versions
 
-__all__ = ["RefinePane", "allowed_text", "camera_view", "no_plan_text"]
+__all__ = ["RefinePane", "allowed_text", "camera_view", "no_plan_text", "plan_text", "resume_hint", "PLAN_LINES"]
 
-PICK_KEYS = "type to filter · ↑↓ · enter picks · esc quits"
-ALLOWED_KEYS = "space unchecks · tab, type and enter add a missing one · ctrl+s confirms · esc quits"
+#: Actions of the remaining plan listed at most; the rest are counted ("+N more"), never cut silently.
+PLAN_LINES = 5
+
+PICK_KEYS = "type to filter · ↑↓ · enter picks · esc pauses"
+ALLOWED_KEYS = "space unchecks · tab, type and enter add a missing one · ctrl+s confirms · esc pauses"
 
 
 def camera_view(path: Path | None, width: int) -> Any:
@@ -64,6 +69,21 @@ def no_plan_text(unreached: list[str], horizon: int) -> Text:
     return text
 
 
+def plan_text(remaining: list[str], lines: int = PLAN_LINES) -> Text:
+    """The remaining plan, the next action marked; beyond ``lines`` actions a last line counts the rest."""
+    shown = remaining if len(remaining) <= lines else remaining[:lines - 1]
+    text = Text(f"remaining plan ({len(remaining)} actions)\n", style="bold")
+    text.append("\n".join(f"{'→' if n == 0 else ' '} {a}" for n, a in enumerate(shown)))
+    if len(shown) < len(remaining):
+        text.append(f"\n  … +{len(remaining) - len(shown)} more", style="dim")
+    return text
+
+
+def resume_hint(folder: Path) -> str:
+    """The command that resumes ``folder``, as typed in the working directory (where ``wb studio`` runs)."""
+    return f"wb refine --resume {os.path.relpath(folder)}"
+
+
 def allowed_text(believed: int, checked: int) -> Text:
     """The allowed-actions question: how many the theory allows, how many are checked, and the keys."""
     text = Text()
@@ -79,14 +99,15 @@ class RefinePane(Vertical):
     can_focus = True
     BINDINGS = [Binding("s", "start", "start/resume"), Binding("a", "approve", "approve"),
                 Binding("f", "forbid", "forbid"), Binding("ctrl+s", "confirm_allowed", "confirm"),
-                Binding("q", "quit_session", "quit session"),
-                Binding("escape", "quit_session", "quit session", show=False)]
+                Binding("q", "quit_session", "pause"),
+                Binding("escape", "quit_session", "pause", show=False)]
     DEFAULT_CSS = """
     RefinePane #scene { width: 38; }
     RefinePane #camera { height: auto; }
     RefinePane #context { height: 1fr; border-top: solid $primary; }
     RefinePane #proposal { height: auto; }
-    RefinePane #plan { height: auto; max-height: 8; border-top: solid $primary; }
+    RefinePane #plan { height: 1fr; border-top: solid $primary; }
+    RefinePane.picking #plan { display: none; }
     RefinePane #alt-filter { display: none; }
     RefinePane #alt-list { display: none; height: 1fr; }
     RefinePane.picking #alt-filter { display: block; }
@@ -96,6 +117,14 @@ class RefinePane(Vertical):
     RefinePane.allowing #plan { display: none; }
     RefinePane #status { height: auto; border-top: solid $primary; }
     """
+
+    class TheoriesChanged(Message):
+        """The session wrote a theory version: ``theories`` (its versions, oldest first) replace the
+        Theory and Diff screens' lists."""
+
+        def __init__(self, theories: list[Path]) -> None:
+            super().__init__()
+            self.theories = theories
 
     def __init__(self, workspace: Workspace, **kwargs: object) -> None:
         super().__init__(**kwargs)  # type: ignore[arg-type]
@@ -110,6 +139,7 @@ class RefinePane(Vertical):
         self.result: SessionResult | None = None
         self.stopped: ExpertQuit | None = None
         self.worker: Worker[SessionResult] | None = None
+        self.versions: list[Path] = list(workspace.theories) if workspace.session is not None else []
 
     def compose(self) -> ComposeResult:
         with Horizontal():
@@ -127,7 +157,11 @@ class RefinePane(Vertical):
 
     def _intro(self) -> str:
         if self.folder is not None:
-            return f"session {self.workspace.relative(self.folder) or self.folder.name}: press s to resume it"
+            name = os.path.relpath(self.folder)
+            if self.workspace.finished:
+                return (f"session {name} is complete: every scenario ran to its end (wb session show {name}); "
+                        "press s to replay its log and see the summary")
+            return f"session {name}: press s to resume it"
         new = self.workspace.new_session
         return (f"press s to start a session: scenarios {' '.join(new.scenarios)}, {new.backend} backend, "
                 f"from {self.workspace.theories[-1].name if self.workspace.theories else 'no theory'}")
@@ -174,11 +208,15 @@ class RefinePane(Vertical):
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
         if event.worker is not self.worker:
             return
+        self.refresh_bindings()  # s, and q for the session, follow whether it runs
         if event.state == WorkerState.SUCCESS:
             result = event.worker.result
             assert result is not None
             self.result = result
             self._clear_question()
+            self.remaining = []  # nothing is left to do
+            self._show_plan()
+            self._sync_theories()
             lines = [f"{o.scenario}: {'goal reached' if o.goal_reached else 'goal NOT reached'} in "
                      f"{len(o.actions)} actions, {o.forbidden} forbidden, {o.expert_choices} chosen by you"
                      for o in result.outcomes]
@@ -187,12 +225,12 @@ class RefinePane(Vertical):
         elif event.state == WorkerState.ERROR:
             error = event.worker.error
             self._clear_question()
+            self._sync_theories()
             if isinstance(error, ExpertQuit):
                 self.stopped = error
-                name = self.workspace.relative(self.folder) if self.folder else ""
+                hint = resume_hint(self.folder) if self.folder else "wb refine --resume SESSION"
                 self.query_one("#proposal", Static).update(Text(
-                    f"session paused: nothing unanswered was logged.\nresume: press s, or wb refine --resume {name}",
-                    style="bold"))
+                    f"session paused: nothing unanswered was logged.\nresume: press s, or {hint}", style="bold"))
                 self._status("paused")
             elif isinstance(error, WorkbenchError):
                 self.query_one("#proposal", Static).update(Text(f"error: {error.render()}", style="bold red"))
@@ -232,14 +270,25 @@ class RefinePane(Vertical):
         if kind == "no_plan":
             self.query_one("#proposal", Static).update(no_plan_text(event["unreached"], DEFAULT_MAX_STEPS))
         self._show_plan()
+        self._sync_theories()
 
     def _show_plan(self) -> None:
-        if self.remaining:
-            lines = [f"{'→' if n == 0 else ' '} {a}" for n, a in enumerate(self.remaining)]
-            self.query_one("#plan", Static).update(Text(f"remaining plan ({len(self.remaining)} actions)\n",
-                                                        style="bold") + Text("\n".join(lines)))
-        else:
-            self.query_one("#plan", Static).update("")
+        plan = self.query_one("#plan", Static)
+        room = plan.content_size.height - 1  # below the heading
+        plan.update(plan_text(self.remaining, max(room, PLAN_LINES)) if self.remaining else "")
+
+    def on_resize(self) -> None:
+        self.call_after_refresh(self._show_plan)  # as many plan actions as the new height holds
+
+    def _sync_theories(self) -> None:
+        """Tell the app when the session folder holds a new theory version (after a relearning call);
+        a new session's own copy of its starting theory alone changes nothing."""
+        if self.folder is None or not self.folder.is_dir():
+            return
+        versions = theory_versions(self.folder)
+        if versions != self.versions and (len(versions) > 1 or self.workspace.session is not None):
+            self.versions = versions
+            self.post_message(self.TheoriesChanged(versions))
 
     def ask(self, question: Question) -> None:
         self.question = question
@@ -251,7 +300,7 @@ class RefinePane(Vertical):
             why = "\n".join(question.rules) if question.rules else "(no learned precondition rule matches)"
             proposal.update(Group(Text("proposed action: ", style="bold") + Text(str(question.action), style="bold cyan"),
                                   Text("allowed by: ", style="dim") + Text(why),
-                                  Text("a approve · f forbid · q quit", style="dim")))
+                                  Text("a approve · f forbid · q pause (resumable)", style="dim")))
             self.focus()
             return
         box = self.query_one("#alt-filter", Input)
@@ -310,7 +359,10 @@ class RefinePane(Vertical):
 
     def _clear_question(self) -> None:
         self.question = None
+        focused = self.app.focused
         self.remove_class("picking", "allowing")
+        if focused is None or (focused.id in ("alt-filter", "alt-list", "allowed-list") and self in focused.ancestors):
+            self.focus()  # the hidden filter or list kept the focus, and with it the keys (s did nothing)
         self.refresh_bindings()
 
     def _answer(self, value: object) -> None:
@@ -328,9 +380,17 @@ class RefinePane(Vertical):
             self._answer(False)
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        # ctrl+s (confirm) is in the footer only while the allowed actions are asked.
+        # The footer shows the keys that do something now: ctrl+s while the allowed actions are asked,
+        # a and f at a review, s while no session runs, q while one does.
+        kind = self.question.kind if self.question is not None else None
         if action == "confirm_allowed":
-            return self.question is not None and self.question.kind == "allowed"
+            return kind == "allowed"
+        if action in ("approve", "forbid"):
+            return kind == "review"
+        if action == "start":
+            return not self.running
+        if action == "quit_session":
+            return self.running
         return True
 
     def action_confirm_allowed(self) -> None:

@@ -17,8 +17,11 @@ __all__ = ["TasksPane", "example_matches"]
 
 def example_matches(row: ExampleRow, text: str) -> bool:
     """Whether ``text`` names the example: its id, its kind (pos/neg), the label of its
-    inclusions/exclusions, or an atom of its context (a substring of any of them)."""
+    inclusions/exclusions, or an atom of its context (a substring of any of them); ``=ID`` is
+    that id exactly (``=ex1`` is not ``ex10``: how a jump from the Theory screen filters)."""
     text = text.strip()
+    if text.startswith("="):
+        return row.id == text[1:].strip()
     if not text:
         return True
     haystack = [row.id, row.kind, row.task, *row.inclusions, *row.exclusions, row.context]
@@ -58,7 +61,7 @@ class TasksPane(Vertical):
         self.shown: list[ExampleRow] = []
 
     def compose(self) -> ComposeResult:
-        yield Input(placeholder="filter: id, label or atom", id="filter")
+        yield Input(placeholder="filter: id, label or atom (=ex1: that id only)", id="filter")
         with Horizontal():
             yield OptionList(*[Option(t.stem, id=str(i)) for i, t in enumerate(self.tasks)], id="task-list")
             with Vertical():
@@ -100,7 +103,7 @@ class TasksPane(Vertical):
         """Show example ``ident`` of task ``task`` (from the Theory screen)."""
         for index, path in enumerate(self.tasks):
             if path.stem == task:
-                self.query_one("#filter", Input).value = ident
+                self.query_one("#filter", Input).value = f"={ident}"
                 self.select_task(index)
                 exact = [n for n, row in enumerate(self.shown) if row.id == ident]
                 if exact:

@@ -1,5 +1,6 @@
-"""Theory screen: the rules of a theory by head, with provenance and coverage, and a jump from a
-covered or violated example to the Tasks screen."""
+"""Theory screen: the rules of a theory by head (wrapped, never cut), with provenance and coverage,
+and a jump from a covered or violated example to the Tasks screen. A running session's new theory
+versions replace the list (:meth:`TheoryPane.set_theories`), newest shown."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from textual import work
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
 from textual.message import Message
-from textual.widgets import OptionList, Select, Static, Tree
+from textual.widgets import OptionList, Select, Static
 from textual.widgets.option_list import Option
 
 from workbench.domain import Domain
@@ -33,7 +34,7 @@ class TheoryPane(Vertical):
     """A theory's rules grouped by head; the selected rule's provenance and coverage."""
 
     DEFAULT_CSS = """
-    TheoryPane #rules { width: 1fr; }
+    TheoryPane #rules { width: 1fr; height: 1fr; }
     TheoryPane #rule-side { width: 1fr; }
     TheoryPane #rule-detail { height: auto; max-height: 50%; }
     TheoryPane #rule-examples { height: 1fr; }
@@ -61,7 +62,7 @@ class TheoryPane(Vertical):
         yield Select(options, value=str(len(self.theories) - 1) if self.theories else Select.NULL,
                      allow_blank=not self.theories, id="theory-file")
         with Horizontal():
-            yield Tree("rules", id="rules")
+            yield OptionList(id="rules")
             with Vertical(id="rule-side"):
                 yield Static("select a rule", id="rule-detail")
                 yield OptionList(id="rule-examples")
@@ -74,27 +75,36 @@ class TheoryPane(Vertical):
 
     def load(self, index: int) -> None:
         _header, self.rules = read_theory(self.theories[index], self.domain)
-        tree = self.query_one("#rules", Tree)
-        tree.clear()
-        tree.root.set_label(self.theories[index].name)
-        tree.show_root = False
+        listing = self.query_one("#rules", OptionList)
+        listing.clear_options()
         groups: dict[str, list[int]] = {}
         for number, rule in enumerate(self.rules):
             groups.setdefault(rule.group, []).append(number)
-        for group, numbers in groups.items():
-            branch = tree.root.add(f"{group} ({len(numbers)})", expand=True)
-            for number in numbers:
-                branch.add_leaf(Text(self.rules[number].text), data=number)
-        tree.root.expand()
+        options: list[Option] = []
+        for group, numbers in groups.items():  # a head's line is a heading, not a rule to pick
+            options.append(Option(Text(f"{group} ({len(numbers)})", style="bold"), disabled=True))
+            options.extend(Option(Text(self.rules[number].text), id=str(number)) for number in numbers)
+        listing.add_options(options)
+
+    def set_theories(self, theories: list[Path]) -> None:
+        """Show these theory files instead (a session relearned: a new version), the newest selected."""
+        if theories == self.theories:
+            return
+        self.theories = list(theories)
+        picker = self.query_one("#theory-file", Select)
+        picker.set_options([(path.name, str(i)) for i, path in enumerate(self.theories)])
+        if self.theories:
+            picker.value = str(len(self.theories) - 1)
+            self.load(len(self.theories) - 1)
 
     def on_select_changed(self, event: Select.Changed) -> None:
         if event.select.id == "theory-file" and isinstance(event.value, str):
             self.load(int(event.value))
 
-    def on_tree_node_highlighted(self, event: Tree.NodeHighlighted[int]) -> None:
-        if event.node.data is None:
+    def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
+        if event.option_list.id != "rules" or event.option.id is None:
             return
-        rule = self.rules[event.node.data]
+        rule = self.rules[int(event.option.id)]
         self.selected = rule
         detail = _detail(rule)
         examples = self.query_one("#rule-examples", OptionList)

@@ -14,18 +14,25 @@ from pathlib import Path
 
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, Position
-from workbench.refinement.session import open_session, session_domain
+from workbench.refinement.session import Session, open_session, session_domain
 
-__all__ = ["Workspace", "open_workspace", "NewSession"]
+__all__ = ["Workspace", "open_workspace", "NewSession", "theory_versions", "session_finished"]
 
 
-def _versions(folder: Path) -> list[Path]:
-    """``theory-NNN.lp`` (and other ``*.lp`` theories) of a folder, oldest first."""
+def theory_versions(folder: Path) -> list[Path]:
+    """``theory-NNN.lp`` (and other ``theory*.lp`` files) of a folder, oldest first."""
     def key(path: Path) -> tuple[int, str]:
         found = re.search(r"(\d+)", path.stem)
         return (int(found.group(1)) if found else 0, path.name)
 
     return sorted((p for p in folder.glob("theory*.lp") if p.is_file()), key=key)
+
+
+def session_finished(session: Session) -> bool:
+    """Whether every scenario of the session has run to its end (its log has their ``scenario_end``):
+    such a session has nothing left to resume."""
+    ended = {e.get("scenario") for e in session.entries() if e.get("type") == "scenario_end"}
+    return bool(session.config.scenarios) and set(session.config.scenarios) <= ended
 
 
 @dataclass(frozen=True)
@@ -51,6 +58,8 @@ class Workspace:
     new_session: NewSession = NewSession()
     #: The domain: a session's own (its config.json), else the one given (``wb studio --domain``).
     domain: Domain = field(default_factory=load_domain)
+    #: A session whose every scenario has ended (nothing to resume).
+    finished: bool = False
 
     @property
     def title(self) -> str:
@@ -83,9 +92,10 @@ def open_workspace(path: Path, new_session: NewSession | None = None, domain: Do
         tasks = sorted((path / "tasks").glob("*.las"))
         if not tasks and session.config.offline_run:
             tasks = sorted(Path(session.config.offline_run).glob("*.las"))
-        return Workspace(path, tasks, _versions(path), path, new, session_domain(session.config))
+        return Workspace(path, tasks, theory_versions(path), path, new, session_domain(session.config),
+                         session_finished(session))
     tasks = sorted(path.glob("*.las"))
-    theories = _versions(path)
+    theories = theory_versions(path)
     if not tasks and not theories:
         raise BadInputError("no .las tasks, theory-*.lp files or session config.json here", Position(str(path)))
     return Workspace(path, tasks, theories, None, new, domain)
