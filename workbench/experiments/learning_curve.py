@@ -172,8 +172,9 @@ def write_curve_figure(payload: dict[str, Any], out: Path, target: float = TARGE
                            [(p.executions, p.evaluation.micro["mean_f1"]) for p in points],
                            "micro F1, effects (mean over the fluents)":
                            [(p.executions, p.evaluation.micro["effects_mean_f1"]) for p in points]},
-                          {"target": target}, path, xlabel="simulated executions N (besides the real recordings)",
-                          ylabel="micro F1", steps=False)
+                          {f"target: micro F1 {target:g} (issue 11)": target}, path,
+                          xlabel="simulated executions N (besides the real recordings)", ylabel="micro F1", steps=False,
+                          title="Offline learning curve: micro F1 against the simulated executions N")
     return {"curve": path.name}
 
 

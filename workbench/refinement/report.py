@@ -33,7 +33,8 @@ def write_refine_figures(payload: dict[str, Any], paper: dict[str, PaperRow], be
     references = {f"{row.name}: {num(row.evaluation.micro['mean_f1'])}": row.evaluation.micro["mean_f1"]
                   for row in paper.values()}
     curve_path = out.with_name(f"{out.stem}-learning-curve.png")
-    learning_curve_figure({"ours: theory after each relearning call": curve}, references, curve_path)
+    learning_curve_figure({"ours: theory after each relearning call": curve}, references, curve_path,
+                          title="Refinement: micro F1 after each expert answer")
 
     def scores(evaluation: Evaluation) -> dict[str, float | None]:
         return {h: s["f1"] for h, s in {**evaluation.micro["per_head"], **evaluation.micro["effects"]}.items()}
@@ -46,7 +47,8 @@ def write_refine_figures(payload: dict[str, Any], paper: dict[str, PaperRow], be
         panels[1][1]["paper's published refined rules"] = scores(paper["refined"].evaluation)
     head_path = out.with_name(f"{out.stem}-per-head.png")
     action_heads, fluent_heads, _ = heads({"domain": domain})
-    per_head_figure(panels, [*action_heads, *fluent_heads], head_path, head_labels(action_heads, fluent_heads))
+    per_head_figure(panels, [*action_heads, *fluent_heads], head_path, head_labels(action_heads, fluent_heads),
+                    title="Refinement: micro F1 per head before and after")
     return {"learning_curve": curve_path.name, "per_head": head_path.name}
 
 
