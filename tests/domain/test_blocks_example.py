@@ -60,3 +60,78 @@ def test_the_refine_command_reproduces_the_readme(readme: str, tmp_path: Path) -
     session = tmp_path / "session"
     assert json.loads((session / "config.json").read_text(encoding="utf-8"))["backend"] == "sim"
     assert (session / "images" / "tower-000.png").is_file()
+
+
+def _block(readme: str, command: str) -> str:
+    """The text after ``command``'s line up to the next command's section."""
+    return readme.split(command, 1)[1].split("\n## ", 1)[0]
+
+
+def test_the_plan_command_reproduces_the_readme(readme: str) -> None:
+    args = _command(readme, "wb plan --domain blocks")
+    payload = json.loads(runner.invoke(app, [*args, "--json"]).stdout)
+    rows = re.findall(r"^│ +(\d+) │ (\S+) +│", _block(readme, "wb plan --domain blocks"), re.MULTILINE)
+    assert [action for _, action in rows] == payload["plan"] and f"{payload['length']} actions in" in readme
+
+
+def test_the_sim_run_command_reproduces_the_readme(readme: str) -> None:
+    args = _command(readme, "wb sim run --domain blocks")
+    result = runner.invoke(app, [*args, "--json"])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    shown = dict(line.split(None, 1) for line in _block(readme, "wb sim run --domain blocks").split("```")[2].split("\n")
+                 if line.strip())
+    for key in ("goal_reached", "steps", "perception_agreement", "states_matching_theory", "noise", "seed"):
+        assert shown[key].strip() == str(payload[key]), key
+
+
+def test_the_eval_command_reproduces_the_readme(readme: str) -> None:
+    args = _command(readme, "wb eval examples/blocks/")
+    payload = json.loads(runner.invoke(app, [*args, "--json"]).stdout)
+    micro, quoted = payload["micro"], _block(readme, "wb eval examples/blocks/")
+    assert f"mean over the action heads: {micro['mean_f1']}; over the effect fluents: {micro['effects_mean_f1']}" \
+        in " ".join(quoted.split())
+    assert f"mean F1 of the seven medians: {payload['paper']['mean_f1']}" in quoted
+    rows = {head: tuple(map(int, counts)) for head, *counts in
+            re.findall(r"^│ (\S+) +│ +[\d.–]+ │ +[\d.–]+ │ +[\d.–]+ │ +(\d+) │ +(\d+) │ +(\d+) │", quoted, re.MULTILINE)}
+    scored = {**micro["per_head"], **micro["effects"]}
+    assert rows and rows == {head: (scored[head]["tp"], scored[head]["fp"], scored[head]["fn"]) for head in rows}
+    assert len(rows) == len(scored)
+
+
+def _quoted_json(block: str) -> dict[str, float]:
+    return {key: float(value) for key, value in re.findall(r'^"(\w+)": ([\d.]+),?$', block, re.MULTILINE)}
+
+
+@pytest.fixture
+def in_tmp(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """The reports run in tmp_path (the refinement report's session goes to sessions/ of the working
+    directory) and write there instead of docs/results."""
+    monkeypatch.chdir(tmp_path)
+    return tmp_path
+
+
+def test_the_offline_report_reproduces_the_readme(readme: str, in_tmp: Path) -> None:
+    """About two minutes: seven variants learned and evaluated."""
+    args = _command(readme, "wb report offline --domain blocks")
+    result = runner.invoke(app, [*args, "--out", str(in_tmp / "blocks-offline.md"), "--runs", str(in_tmp / "runs")])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    quoted = _block(readme, "wb report offline --domain blocks")
+    assert _quoted_json(quoted)["segments"] == payload["segments"]
+    for variant in payload["variants"]:
+        line = next(line for line in quoted.splitlines() if f'{{"name": "{variant["name"]}",' in line)
+        for key in ("phi_accuracy", "micro_mean_f1", "micro_effects_mean_f1", "paper_mean_f1"):
+            assert f'"{key}": {round(variant[key], 4)},' in line, (variant["name"], key)
+    assert len(payload["variants"]) == quoted.count('{"name": ')
+
+
+def test_the_refine_report_reproduces_the_readme(readme: str, repo_root: Path, in_tmp: Path) -> None:
+    """About a minute: the oracle over scenarios 1, 2, 3 with state feedback, then the held-out runs."""
+    args = _command(readme, "wb report refine --domain blocks")
+    args[args.index("--theory") + 1] = str(repo_root / args[args.index("--theory") + 1])
+    result = runner.invoke(app, [*args, "--out", str(in_tmp / "blocks-refine.md")])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    numbers = _quoted_json(_block(readme, "wb report refine --domain blocks"))
+    assert len(numbers) >= 10 and numbers == {key: payload[key] for key in numbers}
