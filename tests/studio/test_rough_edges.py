@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 from textual.binding import Binding
+from textual.pilot import Pilot
 from textual.widgets import OptionList, Select, Static
 from textual.widgets._footer import FooterKey
 from typer.testing import CliRunner
@@ -39,6 +40,16 @@ def _footer(app: StudioApp) -> dict[str, FooterKey]:
     return {key.key: key for key in app.query(FooterKey)}
 
 
+def _truth_app(truth_run: Path, tmp_path: Path) -> StudioApp:
+    """A new session from the ground truth: its first question reviews the first of an 8-action plan."""
+    return StudioApp(open_workspace(truth_run, NewSession(("1",), "symbolic", tmp_path / "s")), initial="refine")
+
+
+async def _first_question(pilot: Pilot[None], app: StudioApp) -> None:
+    await pilot.press("s")
+    await wait_for(pilot, lambda: app.refine.question is not None)
+
+
 def test_pause_hint_names_the_folder_wb_refine_resumes(truth_run: Path, tmp_path: Path,
                                                        monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(tmp_path)
@@ -47,8 +58,7 @@ def test_pause_hint_names_the_folder_wb_refine_resumes(truth_run: Path, tmp_path
     async def drive() -> None:
         app = StudioApp(open_workspace(truth_run, NewSession(("1",), "symbolic", folder)), initial="refine")
         async with app.run_test(size=SMALL) as pilot:
-            await pilot.press("s")
-            await wait_for(pilot, lambda: app.refine.question is not None)
+            await _first_question(pilot, app)
             await pilot.press("q")
             await wait_for(pilot, lambda: not app.refine.running)
             assert f"resume: press s, or wb refine --resume {os.path.join('sessions', '002')}" in \
@@ -136,10 +146,9 @@ def test_the_plan_beyond_its_room_is_counted() -> None:
 
 def test_the_whole_plan_or_its_count_shows_at_80x24(truth_run: Path, tmp_path: Path) -> None:
     async def drive() -> None:
-        app = StudioApp(open_workspace(truth_run, NewSession(("1",), "symbolic", tmp_path / "s")), initial="refine")
+        app = _truth_app(truth_run, tmp_path)
         async with app.run_test(size=SMALL) as pilot:
-            await pilot.press("s")
-            await wait_for(pilot, lambda: app.refine.question is not None)
+            await _first_question(pilot, app)
             await pilot.pause()
             plan = app.refine.query_one("#plan", Static)
             lines = [line for line in screen_text(plan) if line.strip() and set(line.strip()) != {"─"}]
@@ -155,10 +164,9 @@ def test_the_whole_plan_or_its_count_shows_at_80x24(truth_run: Path, tmp_path: P
 
 def test_the_alternatives_after_a_forbid_show_at_80x24(truth_run: Path, tmp_path: Path) -> None:
     async def drive() -> None:
-        app = StudioApp(open_workspace(truth_run, NewSession(("1",), "symbolic", tmp_path / "s")), initial="refine")
+        app = _truth_app(truth_run, tmp_path)
         async with app.run_test(size=SMALL) as pilot:
-            await pilot.press("s")
-            await wait_for(pilot, lambda: app.refine.question is not None)
+            await _first_question(pilot, app)
             await pilot.press("f")
             await wait_for(pilot, lambda: app.refine.question is not None and app.refine.question.kind == "alternative")
             await pilot.pause()

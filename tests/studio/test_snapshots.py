@@ -90,3 +90,14 @@ def test_refine_no_plan(snap_compare, run_folder: Path, tmp_path: Path,  # type:
         await pilot.press(*"release")
 
     assert snap_compare(app, terminal_size=size, run_before=no_plan)
+
+
+@pytest.mark.parametrize("size", SIZES, ids=lambda s: f"{s[0]}x{s[1]}")
+def test_help(snap_compare, run_folder: Path, size: tuple[int, int]) -> None:  # type: ignore[no-untyped-def]
+    """``?``: every key, over the Refine screen."""
+    app = StudioApp(open_workspace(run_folder), initial="refine")
+
+    async def help_overlay(pilot: Pilot) -> None:  # type: ignore[type-arg]
+        await pilot.press("question_mark")
+
+    assert snap_compare(app, terminal_size=size, run_before=help_overlay)
