@@ -66,13 +66,6 @@ class Workspace:
         kind = "session" if self.session is not None else "run"
         return f"{kind} {self.root.name}"
 
-    def relative(self, path: Path) -> str:
-        """``path`` as shown on screen: relative to the opened folder where it lies inside it."""
-        try:
-            return str(path.relative_to(self.root))
-        except ValueError:
-            return path.name
-
 
 def open_workspace(path: Path, new_session: NewSession | None = None, domain: Domain | None = None) -> Workspace:
     """The workspace of ``path`` (a run or a session folder, or one .las / .lp file)."""
