@@ -71,9 +71,10 @@ def no_plan_text(unreached: list[str], horizon: int) -> Text:
 
 def plan_text(remaining: list[str], lines: int = PLAN_LINES) -> Text:
     """The remaining plan, the next action marked; beyond ``lines`` actions a last line counts the rest."""
-    shown = remaining if len(remaining) <= lines else remaining[:lines - 1]
-    text = Text(f"remaining plan ({len(remaining)} actions)\n", style="bold")
-    text.append("\n".join(f"{'→' if n == 0 else ' '} {a}" for n, a in enumerate(shown)))
+    shown = remaining if len(remaining) <= lines else remaining[:max(lines - 1, 0)]
+    text = Text(f"remaining plan ({len(remaining)} actions)", style="bold")
+    for number, action in enumerate(shown):
+        text.append(f"\n{'→' if number == 0 else ' '} {action}")
     if len(shown) < len(remaining):
         text.append(f"\n  … +{len(remaining) - len(shown)} more", style="dim")
     return text
@@ -274,8 +275,8 @@ class RefinePane(Vertical):
 
     def _show_plan(self) -> None:
         plan = self.query_one("#plan", Static)
-        room = plan.content_size.height - 1  # below the heading
-        plan.update(plan_text(self.remaining, max(room, PLAN_LINES)) if self.remaining else "")
+        room = plan.content_size.height - 1  # below the heading (0 before the first layout)
+        plan.update(plan_text(self.remaining, room if room > 0 else PLAN_LINES) if self.remaining else "")
 
     def on_resize(self) -> None:
         self.call_after_refresh(self._show_plan)  # as many plan actions as the new height holds
@@ -361,7 +362,9 @@ class RefinePane(Vertical):
         self.question = None
         focused = self.app.focused
         self.remove_class("picking", "allowing")
-        if focused is None or (focused.id in ("alt-filter", "alt-list", "allowed-list") and self in focused.ancestors):
+        hidden = focused is not None and focused.id in ("alt-filter", "alt-list", "allowed-list") \
+            and self in focused.ancestors
+        if hidden or (focused is None and self.is_on_screen):
             self.focus()  # the hidden filter or list kept the focus, and with it the keys (s did nothing)
         self.refresh_bindings()
 
