@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 from textual.binding import Binding
 from textual.pilot import Pilot
-from textual.widgets import OptionList, Select, Static
+from textual.widgets import Input, OptionList, Select, Static
 from textual.widgets._footer import FooterKey
 from typer.testing import CliRunner
 
@@ -236,5 +236,20 @@ def test_question_mark_lists_every_key(run_folder: Path) -> None:
             assert all(title in titles for _, title in SCREENS)
             await pilot.press("escape")
             assert not isinstance(app.screen, HelpScreen)
+
+    asyncio.run(drive())
+
+
+def test_tasks_opens_on_the_examples_with_help_in_the_footer_and_typing_filters(run_folder: Path) -> None:
+    async def drive() -> None:
+        app = StudioApp(open_workspace(run_folder), initial="tasks")
+        async with app.run_test(size=SMALL) as pilot:
+            await pilot.pause()
+            tasks = app.query_one("#tasks-pane", TasksPane)
+            assert app.focused is tasks.query_one("#examples") and "question_mark" in _footer(app)
+            await pilot.press("e", "x", "4")
+            await pilot.pause()
+            assert tasks.query_one("#filter", Input).value == "ex4"
+            assert [row.id for row in tasks.shown] == ["ex4", "ex40", "ex45", "ex48"]
 
     asyncio.run(drive())

@@ -80,6 +80,8 @@ class StudioApp(App[None]):
     def _focus_screen(self, ident: str) -> None:
         if ident == "refine":
             self.refine.focus()
+        elif ident == "tasks":  # the examples, not the filter: the footer keeps ? (typing still filters)
+            self.query_one("#tasks-pane", TasksPane).query_one("#examples").focus()
         elif ident == "learn":
             self.query_one("#learn-pane", LearnPane).query_one("#learn-task").focus()
 

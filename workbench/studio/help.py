@@ -17,7 +17,7 @@ __all__ = ["HelpScreen", "help_table", "WIDGET_KEYS"]
 #: Keys a screen's widgets handle themselves (no binding to read them from): (screen, key, what).
 WIDGET_KEYS: tuple[tuple[str, str, str], ...] = (
     ("everywhere", "^p", "the command palette (every action by name)"),
-    ("Tasks", "type", "filter the examples by id, label or atom (=ex1: that id only)"),
+    ("Tasks", "type", "filter the examples by id, label or atom (=ex1: that id only), from anywhere on the screen"),
     ("Tasks", "↑ ↓ / tab", "move through the examples / to the next list"),
     ("Theory", "↑ ↓", "pick a rule: its provenance and the examples it covers or violates"),
     ("Theory", "tab, enter", "to the examples list; enter shows that example on Tasks"),

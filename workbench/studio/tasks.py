@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from rich.text import Text
+from textual import events
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.widgets import DataTable, Input, OptionList, Static
@@ -61,7 +62,7 @@ class TasksPane(Vertical):
         self.shown: list[ExampleRow] = []
 
     def compose(self) -> ComposeResult:
-        yield Input(placeholder="filter: id, label or atom (=ex1: that id only)", id="filter")
+        yield Input(placeholder="filter: id, label or atom (=ex1: that id only)", id="filter", select_on_focus=False)
         with Horizontal():
             yield OptionList(*[Option(t.stem, id=str(i)) for i, t in enumerate(self.tasks)], id="task-list")
             with Vertical():
@@ -117,6 +118,14 @@ class TasksPane(Vertical):
             if self.tasks[index].stem != (self.rows[0].task if self.rows else None):
                 self.rows = example_rows([self.tasks[index]])
                 self.refilter()
+
+    def on_key(self, event: events.Key) -> None:
+        # Typed on the lists, a character goes to the filter (``?`` stays the help key).
+        box = self.query_one("#filter", Input)
+        if event.is_printable and event.character not in (None, "?") and self.app.focused is not box:
+            box.focus()
+            box.insert_text_at_cursor(event.character)
+            event.stop()
 
     def on_input_changed(self, event: Input.Changed) -> None:
         if event.input.id == "filter":
