@@ -79,8 +79,8 @@ def test_the_sim_run_command_reproduces_the_readme(readme: str) -> None:
     result = runner.invoke(app, [*args, "--json"])
     assert result.exit_code == 0, result.output
     payload = json.loads(result.stdout)
-    shown = dict(line.split(None, 1) for line in _block(readme, "wb sim run --domain blocks").split("```")[2].split("\n")
-                 if line.strip())
+    output = _block(readme, "wb sim run --domain blocks").split("```")[2]
+    shown = dict(line.split(None, 1) for line in output.split("\n") if line.strip())
     for key in ("goal_reached", "steps", "perception_agreement", "states_matching_theory", "noise", "seed"):
         assert shown[key].strip() == str(payload[key]), key
 
@@ -92,8 +92,8 @@ def test_the_eval_command_reproduces_the_readme(readme: str) -> None:
     assert f"mean over the action heads: {micro['mean_f1']}; over the effect fluents: {micro['effects_mean_f1']}" \
         in " ".join(quoted.split())
     assert f"mean F1 of the seven medians: {payload['paper']['mean_f1']}" in quoted
-    rows = {head: tuple(map(int, counts)) for head, *counts in
-            re.findall(r"^│ (\S+) +│ +[\d.–]+ │ +[\d.–]+ │ +[\d.–]+ │ +(\d+) │ +(\d+) │ +(\d+) │", quoted, re.MULTILINE)}
+    row = r"^│ (\S+) +│ +[\d.–]+ │ +[\d.–]+ │ +[\d.–]+ │ +(\d+) │ +(\d+) │ +(\d+) │"
+    rows = {head: tuple(map(int, counts)) for head, *counts in re.findall(row, quoted, re.MULTILINE)}
     scored = {**micro["per_head"], **micro["effects"]}
     assert rows and rows == {head: (scored[head]["tp"], scored[head]["fp"], scored[head]["fn"]) for head in rows}
     assert len(rows) == len(scored)

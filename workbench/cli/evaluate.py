@@ -151,7 +151,8 @@ def _print_diff(diff: TheoryDiff) -> None:
 
     console = stdout()
     fraction = diff.differing_contexts / diff.contexts
-    behaviour = f"feasible actions differ in {diff.differing_contexts} of {diff.contexts} random contexts ({fraction:.1%})"
+    behaviour = (f"feasible actions differ in {diff.differing_contexts} of {diff.contexts} random contexts "
+                 f"({fraction:.1%})")
     if not diff.differs:
         console.print(f"identical: {escape(diff.first.name)} and {escape(diff.second.name)} have the same {diff.kept} "
                       f"rules (up to renaming and body order); {behaviour}", soft_wrap=True)

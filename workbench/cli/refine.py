@@ -22,8 +22,8 @@ def refine_command(
         "--scenarios", help="Several scenarios in order: --scenarios 1 2 3.")] = None,
     expert: Annotated[Optional[str], typer.Option(
         "--expert", help="Who answers: " + " or ".join(EXPERTS) + " (default human: you, at the terminal).")] = None,
-    theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False,
-                                                   help="Starting theory (default: the newest complete runs/offline/NNN-sem of the domain).")] = None,
+    theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False, help=(
+        "Starting theory (default: the newest complete runs/offline/NNN-sem of the domain)."))] = None,
     backend: Annotated[str, typer.Option("--backend", help="Where actions run: " + " or ".join(BACKENDS) + (
         " (pybullet + camera, or ground-truth transitions).")) ] = "sim",
     session: Annotated[Optional[Path], typer.Option("--session", file_okay=False,
@@ -115,8 +115,8 @@ def _print(payload: dict[str, Any]) -> None:
 @cli_errors
 def refine_report_command(
     backend: Annotated[str, typer.Option("--backend", help="sim (pybullet + camera) or symbolic.")] = "sim",
-    theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False,
-                                                   help="Starting theory (default: the newest complete runs/offline/NNN-sem of the domain).")] = None,
+    theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False, help=(
+        "Starting theory (default: the newest complete runs/offline/NNN-sem of the domain)."))] = None,
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
         "The Markdown report (figures go beside it); default docs/results/refine.md, for another domain "
         "docs/results/NAME-refine.md."))] = None,
