@@ -14,7 +14,7 @@ from workbench.planning import ground_truth
 from workbench.refinement.loop import SessionResult
 from workbench.theory import load_theory
 
-__all__ = ["summarize", "spread", "newest_offline_theory", "offline_run_of", "f1_with_truth_constraints",
+__all__ = ["summarize", "spread", "offline_run_of", "f1_with_truth_constraints",
            "learning_curve"]
 
 
@@ -152,32 +152,6 @@ def learning_curve(session: Path, truth: TruthOn, progress: Callable[[str], None
         point.update(micro=scored[key].micro["mean_f1"], micro_effects=scored[key].micro["effects_mean_f1"],
                      paper=scored[key].paper["mean_f1"])
     return points
-
-
-def newest_offline_theory(root: Path, domain: Domain | None = None) -> Path:
-    """The newest ``runs/offline/*-sem/theory-*.lp`` under ``root``, or a message saying how to make one.
-
-    For a domain other than the default one, only theories whose header names it (``% domain: NAME``,
-    written by ``wb offline --domain``) are candidates."""
-    candidates = sorted(root.glob("runs/offline/*-sem/theory-*.lp"), key=lambda p: (p.stat().st_mtime, str(p)))
-    if domain is not None and not domain.is_default:
-        candidates = [p for p in candidates if _names_domain(p, domain)]
-    if not candidates:
-        raise BadInputError("no offline A_sem theory under runs/offline/ — run `wb offline --phi sem` first "
-                            "(or pass --theory THEORY.lp)", Position(str(root)))
-    return candidates[-1].resolve()
-
-
-def _names_domain(theory: Path, domain: Domain) -> bool:
-    """Whether the theory's header has the line ``% domain: NAME (...)`` of ``domain``."""
-    from workbench.textio import read_text
-
-    for line in read_text(theory, "theory file").splitlines():
-        if not line.startswith("%"):
-            return False
-        if line.startswith(f"% domain: {domain.name} (") or line.strip() == f"% domain: {domain.name}":
-            return True
-    return False
 
 
 def offline_run_of(theory: Path) -> Path | None:
