@@ -8,7 +8,6 @@ from pathlib import Path
 from typing import Any
 
 from workbench.domain import Domain
-from workbench.errors import BadInputError, Position
 from workbench.evaluation import Evaluation, TruthOn, evaluate, evaluate_with_truth_constraints, truth_on_random
 from workbench.planning import ground_truth
 from workbench.refinement.loop import SessionResult
