@@ -35,10 +35,11 @@ def studio_command(
     session: Annotated[Optional[Path], typer.Option("--session", file_okay=False, help=(
         "Folder of a new session (default: the first free sessions/NNN here)."))] = None,
     max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
-    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state", help=(
+    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state|query", help=(
         "What you answer in a new session, as wb refine --feedback.")) ] = "action",
     queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
-        "With --feedback state: questions about unvisited states per scenario, as wb refine --queries.")) ] = 0,
+        "With --feedback state: questions about unvisited states per scenario; with --feedback query: the budget "
+        "of the learner's questions (as wb refine --queries).")) ] = 0,
     ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", dir_okay=False, help=(
         "An ILASP binary for the Learn screen (default: ILASP on PATH, if any)."))] = None,
     domain_name: DomainOption = None,

@@ -99,7 +99,8 @@ class RefinePane(Vertical):
 
     can_focus = True
     BINDINGS = [Binding("s", "start", "start/resume"), Binding("a", "approve", "approve"),
-                Binding("f", "forbid", "forbid"), Binding("ctrl+s", "confirm_allowed", "confirm"),
+                Binding("f", "forbid", "forbid"), Binding("y", "judge(True)", "yes, allowed"),
+                Binding("n", "judge(False)", "no"), Binding("ctrl+s", "confirm_allowed", "confirm"),
                 Binding("q", "quit_session", "pause"),
                 Binding("escape", "quit_session", "pause", show=False)]
     DEFAULT_CSS = """
@@ -296,6 +297,15 @@ class RefinePane(Vertical):
         self.asked += 1
         self.refresh_bindings()
         proposal = self.query_one("#proposal", Static)
+        if question.kind == "judge":
+            self.remove_class("picking")
+            belief = "allows" if question.predicted else "does not allow"
+            proposal.update(Group(Text("the learner asks: is ", style="bold") + Text(str(question.action), style="bold cyan")
+                                  + Text(" allowed in this state?", style="bold"),
+                                  Text(f"(the current theory {belief} it)", style="dim"),
+                                  Text("y yes · n no · q pause (resumable)", style="dim")))
+            self.focus()
+            return
         if question.kind == "review":
             self.remove_class("picking")
             why = "\n".join(question.rules) if question.rules else "(no learned precondition rule matches)"
@@ -382,6 +392,10 @@ class RefinePane(Vertical):
         if self.question is not None and self.question.kind == "review":
             self._answer(False)
 
+    def action_judge(self, allowed: bool) -> None:
+        if self.question is not None and self.question.kind == "judge":
+            self._answer(bool(allowed))
+
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         # The footer shows the keys that do something now: ctrl+s while the allowed actions are asked,
         # a and f at a review, s while no session runs, q while one does.
@@ -390,6 +404,8 @@ class RefinePane(Vertical):
             return kind == "allowed"
         if action in ("approve", "forbid"):
             return kind == "review"
+        if action == "judge":
+            return kind == "judge"
         if action == "start":
             return not self.running
         if action == "quit_session":
