@@ -15,7 +15,7 @@ import platform
 import re
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -28,6 +28,8 @@ from workbench.pipeline.theory import portable_path
 from workbench.experiments.truth_labelled import TRUTH_CONTEXTS, TRUTH_SEED
 from workbench.planning import ground_truth
 from workbench.reference import PAPER_THEORIES, Published, paper_theory, published
+from workbench.supervision import Ledger
+from workbench.trained_on import training_states
 from workbench.theory import load_theory
 
 __all__ = ["VARIANTS", "VariantResult", "PaperRow", "offline_report", "paper_rows", "render_offline",
@@ -80,6 +82,12 @@ class VariantResult:
     eval_seconds: float
     rules: list[str]
     evaluation: Evaluation
+    ledger: Ledger = field(default_factory=Ledger)  # the labels that reached the learner, by source
+
+
+def ledger_cell(ledger: Ledger) -> str:
+    """A report's ledger column: per source its judgements and transitions (``–``: none)."""
+    return ledger.summary().replace("; ", "<br>") if ledger.rows else "–"
 
 
 @dataclass
@@ -176,12 +184,9 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
 
     if max_rule_length is None:
         max_rule_length = int(inspect.signature(run_offline).parameters["max_rule_length"].default)
-    if progress:
-        progress(f"the ground truth on {contexts} contexts")
     domain = domain or load_domain()
     with_paper = with_paper and bool(domain.paper_fluents)
-    truth = truth_on_random(ground_truth(domain), contexts, seed)
-    variants: list[VariantResult] = []
+    learned: list[tuple[str, str, bool, OfflineResult]] = []
     segments = 0
     runs_to_do: list[tuple[str, str, bool, str, str]] = list(VARIANTS)
     if truth_contexts:
@@ -197,13 +202,20 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
             result = run_offline(data, phi=phi, baseline=baseline, out=runs, max_rule_length=max_rule_length,
                                  domain=domain, naming=naming, others=others)
             segments = result.segments
+        learned.append((name, phi, baseline, result))
+    if progress:
+        progress(f"the ground truth on {contexts} test-stream states none of the theories was trained on")
+    truth = truth_on_random(ground_truth(domain), contexts, seed,
+                            avoid=training_states([result.theory for *_, result in learned]))
+    variants: list[VariantResult] = []
+    for name, phi, baseline, result in learned:
         if progress:
             progress(f"evaluating {name}")
         started = time.perf_counter()
         evaluation = evaluate(load_theory([result.theory], domain), truth)
         variants.append(VariantResult(name, phi, baseline, portable_path(result.theory), result.phi_accuracy,
                                       result.seconds, time.perf_counter() - started, _rules(result.theory, domain),
-                                      evaluation))
+                                      evaluation, result.ledger))
     if progress:
         progress("evaluating the paper's published theories and the evidence rows")
     folder = truth.theory.domain.folder
@@ -221,6 +233,7 @@ def offline_report(data: Sequence[str | Path], runs: str | Path, contexts: int =
         "segments": segments,
         "contexts": contexts,
         "seed": seed,
+        "avoided": truth.avoided,
         "max_rule_length": max_rule_length,
         "truth_seed": TRUTH_SEED,
         "variants": variants,
@@ -321,8 +334,11 @@ def render_offline(payload: dict[str, Any], command: str, simulated: dict[str, A
         f"# Offline learning: {title}",
         "",
         f"Generated on {payload['created']} by `{command}` (workbench {payload['version']}, Python "
-        f"{payload['python']}); {payload['contexts']} random legal contexts, seed {payload['seed']}; rules of at "
-        f"most {payload['max_rule_length']} literals. Rerun the command to regenerate every number and figure below. "
+        f"{payload['python']}); {payload['contexts']} distinct random legal states of the test stream, seed "
+        f"{payload['seed']} ({payload.get('avoided', 0)} states a theory below was trained on skipped); rules of at "
+        f"most {payload['max_rule_length']} literals. The last column but two is the ledger of supervision: every "
+        "label that reached the learner, by its source (docs/evaluation.md); a row whose labels come from the "
+        "ground truth is a diagnostic, not honest supervision. Rerun the command to regenerate every number and figure below. "
         "The metrics are defined in [docs/evaluation.md](../evaluation.md).",
         "",
         section(offline_sections(False)[0]),
@@ -346,27 +362,32 @@ def _summary_table(payload: dict[str, Any]) -> list[str]:
     paper: list[PaperRow] = payload["paper"]
     if not paper:  # a domain without a published table: no column of printed numbers
         lines = ["| theory | Φ accuracy | **micro F1, actions** | micro F1, effects | paper's protocol, mean F1 | "
-                 "mean of per-context medians (skip) | learning s | evaluation s |", "|---|---|---|---|---|---|---|---|"]
+                 "mean of per-context medians (skip) | labels that reached the learner | learning s | evaluation s |",
+                 "|---|---|---|---|---|---|---|---|---|"]
         for v in variants:
             accuracy = "– (no Φ)" if v.phi == "truth" else f"{v.phi_accuracy:.3f}"
             e = v.evaluation
             lines.append(f"| {v.name} | {accuracy} | **{num(e.micro['mean_f1'])}** | {num(e.micro['effects_mean_f1'])} "
-                         f"| {num(e.paper['mean_f1'])} | {num(e.mean_f1)} | {v.learn_seconds:.1f} | {v.eval_seconds:.1f} |")
+                         f"| {num(e.paper['mean_f1'])} | {num(e.mean_f1)} | {ledger_cell(v.ledger)} | "
+                         f"{v.learn_seconds:.1f} | {v.eval_seconds:.1f} |")
         return lines
     lines = [
         "| theory | Φ accuracy | **micro F1, actions** | micro F1, effects | paper's protocol, mean F1 (11 rows) | "
-        "mean F1 printed in the paper | mean of per-context medians (skip) | learning s | evaluation s |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "mean F1 printed in the paper | mean of per-context medians (skip) | labels that reached the learner | "
+        "learning s | evaluation s |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for v in variants:
         accuracy = "– (no Φ)" if v.phi == "truth" else f"{v.phi_accuracy:.3f}"
         e = v.evaluation
         lines.append(f"| {v.name} | {accuracy} | **{num(e.micro['mean_f1'])}** | {num(e.micro['effects_mean_f1'])} | "
-                     f"{num(e.paper['mean_f1'])} | – | {num(e.mean_f1)} | {v.learn_seconds:.1f} | {v.eval_seconds:.1f} |")
+                     f"{num(e.paper['mean_f1'])} | – | {num(e.mean_f1)} | {ledger_cell(v.ledger)} | "
+                     f"{v.learn_seconds:.1f} | {v.eval_seconds:.1f} |")
     for p in paper:
         e = p.evaluation
         lines.append(f"| {p.name} | – | **{num(e.micro['mean_f1'])}** | {num(e.micro['effects_mean_f1'])} | "
-                     f"{num(e.paper['mean_f1'])} | {p.published.mean_f1:.2f} | {num(e.mean_f1)} | – | – |")
+                     f"{num(e.paper['mean_f1'])} | {p.published.mean_f1:.2f} | {num(e.mean_f1)} | "
+                     "– (handwritten by the paper's authors) | – | – |")
     return lines
 
 

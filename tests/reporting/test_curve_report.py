@@ -102,7 +102,7 @@ def test_the_exploration_curve_learns_what_wb_offline_explore_learns(repo_root: 
     assert rows[1]["recording"].endswith("-sim1x-s0-recordings")
     assert rows[1]["segments"] - rows[0]["segments"] > 3  # several traces per visited state
     text = out.read_text()
-    assert "against the number of simulated explorations" in text
+    assert "against the number of simulated oracle explorations (labelled by the ground truth)" in text
     assert f"Regenerate with `wb report curve --oracle-explore --sizes 0 1 --contexts 50 --data {data}`" in text
     assert "`wb offline --phi sem --sim-executions N --oracle-explore --seed 0`" in text
     offline = runner.invoke(app, ["offline", "--phi", "sem", "--sim-executions", "1", "--oracle-explore", "--seed", "0",

@@ -48,7 +48,7 @@ from workbench.textio import read_text
 from workbench.theory import DEFINITION, TheoryRule, load_theory
 
 __all__ = ["Knowledge", "Learners", "body_kinds", "precondition_task", "relearn_label", "update_effects",
-           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "offline_weighted", "weighted_key", "run_rule_length",
+           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "QUERY_PRIOR", "OfflineWeight", "offline_weighted", "weighted_key", "run_rule_length",
            "label_learner"]
 
 #: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
@@ -56,18 +56,43 @@ __all__ = ["Knowledge", "Learners", "body_kinds", "precondition_task", "relearn_
 MAX_RULE_LENGTH = 5
 #: The penalty of each offline example when relearning with state feedback (see the module text).
 OFFLINE_WEIGHT = 1
+#: With the learner's questions, each offline example is split in two: its inclusions (the actions the
+#: recordings show done, through Φ) weigh the first number, its exclusions (the policy assumption:
+#: what was not done is not allowed) the second. Chosen on the validation stream (docs/refinement.md).
+QUERY_PRIOR = (100, 1)
+
+#: How offline examples weigh when relearning: as they are (None), all alike (an int), or split into
+#: their inclusions and their exclusions, each part with its own weight (a pair).
+OfflineWeight = int | tuple[int, int] | None
 
 
-def offline_weighted(task: LearningTask, weight: int | None) -> LearningTask:
-    """``task`` with every example that has a penalty weighing ``weight`` (``None``: as it is)."""
+def offline_weighted(task: LearningTask, weight: OfflineWeight) -> LearningTask:
+    """``task`` with every example that has a penalty weighing ``weight`` (``None``: as it is; a pair
+    (inclusions, exclusions): each example split into its inclusions and its exclusions, with the
+    ids ``<id>_in`` and ``<id>_ex``)."""
     if weight is None:
         return task
-    return replace(task, examples=tuple(e if e.penalty is None else replace(e, penalty=weight) for e in task.examples))
+    if isinstance(weight, int):
+        return replace(task, examples=tuple(e if e.penalty is None else replace(e, penalty=weight)
+                                            for e in task.examples))
+    included, excluded = weight
+    examples: list[Example] = []
+    for e in task.examples:
+        if e.penalty is None or e.kind != "pos":
+            examples.append(e)
+            continue
+        if e.inclusions:
+            examples.append(replace(e, id=f"{e.id}_in", penalty=included, exclusions=()))
+        if e.exclusions and excluded > 0:
+            examples.append(replace(e, id=f"{e.id}_ex", penalty=excluded, inclusions=()))
+    return replace(task, examples=tuple(examples))
 
 
-def weighted_key(key: str, weight: int | None) -> str:
+def weighted_key(key: str, weight: OfflineWeight) -> str:
     """A session's learner key for a task learned with ``weight`` (:func:`offline_weighted`)."""
-    return key if weight is None else f"{key}@{weight}"
+    if weight is None:
+        return key
+    return f"{key}@{weight}" if isinstance(weight, int) else f"{key}@{weight[0]}/{weight[1]}"
 
 
 def run_rule_length(offline_run: Path | None) -> int:
@@ -182,7 +207,7 @@ def _base_task(kind: str, source: Path, domain: Domain) -> LearningTask:
 
 
 def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Example],
-                      domain: Domain | None = None, offline_weight: int | None = None) -> LearningTask:
+                      domain: Domain | None = None, offline_weight: OfflineWeight = None) -> LearningTask:
     """The offline task of ``kind`` (or its bare bias; its examples weighing ``offline_weight``,
     :func:`offline_weighted`) with the online examples appended."""
     domain = domain or load_domain()
@@ -193,7 +218,7 @@ def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Exam
 
 def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example],
                   learners: Learners | None = None, domain: Domain | None = None,
-                  offline_weight: int | None = None,
+                  offline_weight: OfflineWeight = None,
                   state: list[SearchState] | None = None) -> tuple[LearningTask, LearningResult]:
     """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
 
@@ -223,7 +248,7 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
 
 
 def label_learner(kind: str, offline_run: Path | None, learners: Learners, domain: Domain,
-                  offline_weight: int | None) -> FeasibilityLearner:
+                  offline_weight: OfflineWeight) -> FeasibilityLearner:
     """The session's learner of ``kind`` (made on first use, as :func:`relearn_label` makes it)."""
     source = _task_source(kind, offline_run, domain)
     key = weighted_key(f"{kind}:{source}", offline_weight)
