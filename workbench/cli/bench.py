@@ -120,3 +120,37 @@ def bench_relearn_command(
     console.print(f"median: old {summary['old_median_s']:.3f} s, new {summary['new_median_s']:.3f} s; "
                   f"after the first call (which builds the learner): old {summary['old_median_after_first_s']:.3f} s, "
                   f"new {summary['new_median_after_first_s']:.3f} s")
+
+
+@bench_app.command("questions")
+@cli_errors
+def bench_questions_command(
+    budget: Annotated[int, typer.Option("--budget", min=1, max=10_000, help="Questions to ask.")] = 30,
+    seed: Annotated[int, typer.Option("--seed", min=0, max=2**31 - 1, help="Seed of the questions' pool.")] = 0,
+    theory: Annotated[Path, typer.Option("--theory", dir_okay=False, exists=True, help="The starting theory.")]
+    = Path("examples/refinement/runs/002-sem/theory-002.lp"),
+    domain_name: DomainOption = None,
+    json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """The learner's questions (wb refine --feedback query): seconds per question, the relearning of its
+    label plus the choice of the next question, over a session with the oracle on the symbolic backend."""
+    import tempfile
+
+    from workbench.refinement.run import start_session
+    from workbench.refinement.summary import spread
+
+    domain = domain_of(domain_name)
+    started = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="wb-bench-questions-") as scratch:
+        result = start_session((), "oracle", "symbolic", theory.resolve(), Path(scratch) / "session", Path(scratch),
+                               domain=domain, feedback="query", queries=budget, seed=seed)
+    seconds = result.question_seconds
+    middle = spread(seconds)
+    total = round(time.perf_counter() - started, 2)
+    if json_:
+        emit_json({"questions": len(seconds), "seconds": [round(s, 4) for s in seconds], "spread": middle,
+                   "total_seconds": total})
+        return
+    median, iqr = middle["median"] or 0.0, middle["iqr"] or 0.0
+    stdout().print(f"{len(seconds)} questions: median {median:.3f} s per question (relearning plus the next choice), "
+                   f"IQR {iqr:.3f} s; whole session {total} s (setup, answers and the observed effects included)")
