@@ -129,28 +129,68 @@ def bench_questions_command(
     seed: Annotated[int, typer.Option("--seed", min=0, max=2**31 - 1, help="Seed of the questions' pool.")] = 0,
     theory: Annotated[Path, typer.Option("--theory", dir_okay=False, exists=True, help="The starting theory.")]
     = Path("examples/refinement/runs/002-sem/theory-002.lp"),
+    prior: Annotated[Optional[str], typer.Option("--prior", metavar="N|IN/EX|rho", help=(
+        "The offline examples' weight while the learner asks: N each, IN for their inclusions and EX for their "
+        "exclusions, or rho (their own ρ·100); default the shipped choice, relearning.QUERY_PRIOR.")) ] = None,
+    temperature: Annotated[Optional[float], typer.Option("--temperature", min=0.01, max=100.0, help=(
+        "T of the alternatives' weight exp(-ΔΓ/T); default the shipped choice, questions.TEMPERATURE.")) ] = None,
+    score: Annotated[int, typer.Option("--score", min=0, max=100_000, help=(
+        "Also score the final theory on this many states of the VALIDATION stream (where knobs are chosen; "
+        "0: do not score).")) ] = 0,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """The learner's questions (wb refine --feedback query): seconds per question, the relearning of its
-    label plus the choice of the next question, over a session with the oracle on the symbolic backend."""
+    label plus the choice of the next question, over a session with the oracle on the symbolic backend;
+    with --score, the final theory's micro F1 on the validation stream (how the knobs were chosen)."""
     import tempfile
 
     from workbench.refinement.run import start_session
     from workbench.refinement.summary import spread
 
+    extra: dict[str, object] = {}
+    if prior is not None:
+        extra["prior"] = _prior(prior)
+    if temperature is not None:
+        extra["temperature"] = temperature
     domain = domain_of(domain_name)
     started = time.perf_counter()
+    validation: dict[str, Any] | None = None
     with tempfile.TemporaryDirectory(prefix="wb-bench-questions-") as scratch:
         result = start_session((), "oracle", "symbolic", theory.resolve(), Path(scratch) / "session", Path(scratch),
-                               domain=domain, feedback="query", queries=budget, seed=seed)
+                               domain=domain, feedback="query", queries=budget, seed=seed, extra=extra)
+        if score:
+            from workbench.evaluation import evaluate
+            from workbench.planning import ground_truth
+            from workbench.streams import VALIDATION
+            from workbench.theory import load_theory
+
+            scored = evaluate(load_theory([result.final_theory], domain), ground_truth(domain), score, 0,
+                              stream=VALIDATION)
+            validation = {"states": score, "micro_actions": scored.micro["mean_f1"],
+                          "micro_effects": scored.micro["effects_mean_f1"],
+                          "per_head": {h: v["f1"] for h, v in scored.micro["per_head"].items()}}
     seconds = result.question_seconds
     middle = spread(seconds)
     total = round(time.perf_counter() - started, 2)
     if json_:
         emit_json({"questions": len(seconds), "seconds": [round(s, 4) for s in seconds], "spread": middle,
-                   "total_seconds": total})
+                   "total_seconds": total, "prior": extra.get("prior", "default"),
+                   "temperature": extra.get("temperature", "default"), "validation": validation})
         return
     median, iqr = middle["median"] or 0.0, middle["iqr"] or 0.0
     stdout().print(f"{len(seconds)} questions: median {median:.3f} s per question (relearning plus the next choice), "
                    f"IQR {iqr:.3f} s; whole session {total} s (setup, answers and the observed effects included)")
+    if validation is not None:
+        stdout().print(f"validation stream ({score} states): micro F1 actions {validation['micro_actions']}, "
+                       f"effects {validation['micro_effects']}")
+
+
+def _prior(text: str) -> object:
+    """``--prior``: ``rho`` (None), ``N`` or ``IN/EX`` (ASCII digits only)."""
+    if text == "rho":
+        return None
+    parts = text.split("/")
+    if len(parts) in (1, 2) and all(p.isascii() and p.isdigit() and int(p) <= 2**31 - 1 for p in parts):
+        return int(parts[0]) if len(parts) == 1 else [int(parts[0]), int(parts[1])]
+    raise BadInputError(f"--prior takes N, IN/EX (whole numbers) or rho, got {text!r}")

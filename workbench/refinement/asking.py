@@ -24,7 +24,8 @@ from pathlib import Path
 from workbench.learner.feasibility import SearchState
 from workbench.refinement.experts import ExpertQuit
 from workbench.refinement.loop import RefinementLoop, ScenarioOutcome, SessionResult
-from workbench.refinement.questions import POOL_STATES, LabelQuestions, Question, answer_example
+from workbench.errors import BadInputError, Position
+from workbench.refinement.questions import POOL_STATES, TEMPERATURE, LabelQuestions, Question, answer_example
 from workbench.refinement.relearning import label_learner, relearn_label
 from workbench.streams import TRAIN, random_contexts
 
@@ -52,6 +53,14 @@ class QuestionLoop(RefinementLoop):
             found = self.search_states[kind] = searched[0]
         return found
 
+    def _temperature(self) -> float:
+        """exp(−ΔΓ / T) weighs the alternatives: the session's ``extra["temperature"]``, else the default."""
+        value = self.session.config.extra.get("temperature", TEMPERATURE)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.01 <= value <= 100:
+            raise BadInputError(f"bad session config: extra.temperature = {value!r} is not a number from 0.01 to 100",
+                                Position(str(self.session.folder / "config.json")))
+        return float(value)
+
     def _observe(self, question: Question) -> None:
         """The robot executes an allowed action from the question's state and learns its effects."""
         start = tuple(sorted(self.backend.reset(question.state)))
@@ -70,7 +79,7 @@ class QuestionLoop(RefinementLoop):
             for kind in self.domain.kind_names:
                 self.progress(f"preparing the questions about {kind}")
                 learner = label_learner(kind, self.offline_run, self.learners, self.domain, self.offline_weight)
-                labels[kind] = LabelQuestions(kind, learner, pool, self.domain)
+                labels[kind] = LabelQuestions(kind, learner, pool, self.domain, self._temperature())
                 labels[kind].update(self._state_of(kind), rng)
             for number in range(1, config.queries + 1):
                 open_questions = [q.best for q in labels.values() if q.best is not None]

@@ -46,7 +46,7 @@ from workbench.refinement.explain import rules_allowing
 from workbench.pipeline.theory import background_definitions
 from workbench.refinement.effect_relearning import (EffectSlot, relearn_effect, slot_of_rule, transition_examples,
                                                     uncovered_slots)
-from workbench.refinement.relearning import (OFFLINE_WEIGHT, QUERY_PRIOR, Knowledge, Learners, OfflineWeight,
+from workbench.refinement.relearning import (OFFLINE_WEIGHT, Knowledge, Learners, OfflineWeight, query_prior,
                                             relearn_label, run_rule_length, update_effects)
 from workbench.refinement.safety import ForbiddenPairs
 from workbench.refinement.session import Session, session_domain
@@ -142,8 +142,8 @@ class RefinementLoop:
         # transitions are then complete examples of every effect slot, and the offline examples only
         # break ties (their weight, OFFLINE_WEIGHT; docs/refinement.md).
         self.complete_effects = config.feedback in ("state", "query")
-        self.offline_weight: OfflineWeight = (QUERY_PRIOR if config.feedback == "query" else OFFLINE_WEIGHT) \
-            if self.complete_effects else None
+        self.offline_weight: OfflineWeight = (query_prior(config.extra) if config.feedback == "query"
+                                              else OFFLINE_WEIGHT) if self.complete_effects else None
         self.search_states: dict[str, SearchState] = {}  # the last search of each relearned label
         self.reviewed: dict[frozenset[str], list[str]] = {}  # the expert's allowed actions per state
         self.transitions: dict[EffectSlot, list[Example]] = {}  # state feedback: per effect slot

@@ -32,12 +32,14 @@ from workbench.learner.feasibility import CONSTRAINT, PRECONDITION, FeasibilityL
 from workbench.learner.syntax import render_term
 from workbench.refinement.examples import context_text
 
-__all__ = ["Question", "LabelQuestions", "answer_example", "ANSWER_PENALTY", "POOL_STATES"]
+__all__ = ["Question", "LabelQuestions", "answer_example", "ANSWER_PENALTY", "POOL_STATES", "TEMPERATURE"]
 
 #: The penalty of an answered question: far above any offline task's total, as a state answer's.
 ANSWER_PENALTY = 1_000_000
 #: How many training-stream states the questions are chosen among (per session).
 POOL_STATES = 300
+#: The alternatives' weight exp(−ΔΓ / T): chosen on the validation stream (docs/refinement.md).
+TEMPERATURE = 1.0
 
 
 @dataclass(frozen=True)
@@ -72,7 +74,7 @@ class LabelQuestions:
     """One label's pool and, after each search, the cheapest change of its optimum."""
 
     def __init__(self, kind: str, learner: FeasibilityLearner, pool: Sequence[tuple[str, ...]], domain: Domain,
-                 temperature: float = 1.0) -> None:
+                 temperature: float = TEMPERATURE) -> None:
         self.kind = kind
         self.pool = [tuple(s) for s in pool]
         groundings = domain.groundings(kind)

@@ -48,7 +48,7 @@ from workbench.textio import read_text
 from workbench.theory import DEFINITION, TheoryRule, load_theory
 
 __all__ = ["Knowledge", "Learners", "body_kinds", "precondition_task", "relearn_label", "update_effects",
-           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "QUERY_PRIOR", "OfflineWeight", "offline_weighted", "weighted_key", "run_rule_length",
+           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "QUERY_PRIOR", "OfflineWeight", "offline_weighted", "query_prior", "weighted_key", "run_rule_length",
            "label_learner"]
 
 #: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
@@ -64,6 +64,21 @@ QUERY_PRIOR = (100, 1)
 #: How offline examples weigh when relearning: as they are (None), all alike (an int), or split into
 #: their inclusions and their exclusions, each part with its own weight (a pair).
 OfflineWeight = int | tuple[int, int] | None
+
+
+def query_prior(extra: dict[str, object]) -> OfflineWeight:
+    """A query session's offline weight: its config's ``extra["prior"]`` (an int, a pair, or null for
+    ρ·100, as ``wb bench questions --prior`` sets it), else :data:`QUERY_PRIOR`."""
+    if "prior" not in extra:
+        return QUERY_PRIOR
+    value = extra["prior"]
+    if value is None or (isinstance(value, int) and not isinstance(value, bool) and value >= 0):
+        return value
+    if isinstance(value, list) and len(value) == 2 and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0
+                                                           for v in value):
+        return (int(value[0]), int(value[1]))
+    raise BadInputError(f"bad session config: extra.prior = {json.dumps(value)[:40]} is not an integer, a pair "
+                        "of integers or null")
 
 
 def offline_weighted(task: LearningTask, weight: OfflineWeight) -> LearningTask:

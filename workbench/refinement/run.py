@@ -40,7 +40,8 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
                   session: Path | None, root: Path, max_actions: int = 60,
                   progress: Callable[[str], None] | None = None,
                   observer: Observer | None = None, domain: Domain | None = None,
-                  feedback: str = "action", queries: int = 0, seed: int = 0) -> SessionResult:
+                  feedback: str = "action", queries: int = 0, seed: int = 0,
+                  extra: dict[str, object] | None = None) -> SessionResult:
     """A new session over ``scenarios`` from ``theory`` (default: the newest complete offline A_sem run of
     ``domain``, :func:`~workbench.refinement.starting.newest_offline_theory`); ``feedback`` is the
     expert's protocol (:data:`~workbench.refinement.session.FEEDBACK`); with ``query`` the learner
@@ -59,7 +60,7 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
     run = offline_run_of(start)
     config = SessionConfig(names, live.name, backend, str(start), str(run) if run else None, ONLINE_PENALTY,
                            max_actions, created, domain=None if domain.reference == DEFAULT_DOMAIN else domain.reference,
-                           feedback=feedback, queries=queries, seed=seed)
+                           feedback=feedback, queries=queries, seed=seed, extra=dict(extra or {}))
     world = make_backend(backend, domain)  # a backend that cannot serve the domain: before the folder is made
     folder = session or default_session_dir(root)
     handle = create_session(folder, config)
