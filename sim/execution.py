@@ -15,7 +15,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from sim.interface import ActionRecord
+from sim.interface import ActionRecord, Fault
 from sim.motion import Trajectory
 from workbench.errors import BadInputError
 
@@ -62,6 +62,7 @@ class MotionExecutor(ABC):
                 tip, roll, jaw = trajectory.at(t)
                 self.pose(agent, tip, roll, jaw)
             scene.step()
+            self.sense()
             if self.on_step is not None:
                 self.on_step(scene)
         end = scene.time
@@ -75,11 +76,16 @@ class MotionExecutor(ABC):
             seconds *= 1.0 + self.noise * self.rng.uniform(-0.4, 0.8)
         for _ in range(int(round(seconds * self.scene.physics_hz))):
             self.scene.step()
+            self.sense()
             if self.on_step is not None:
                 self.on_step(self.scene)
 
-    def done(self, action: str, agents: tuple[str, ...], start: float, end: float) -> ActionRecord:
-        """Record an executed action in the history."""
-        record = ActionRecord(action, agents, start, end)
+    def sense(self) -> None:
+        """After every physics step: the domain's executor may read its contact sensors here."""
+
+    def done(self, action: str, agents: tuple[str, ...], start: float, end: float,
+             failure: str | None = None, faults: tuple[Fault, ...] = ()) -> ActionRecord:
+        """Record an executed (or, with ``failure``, an impossible) action in the history."""
+        record = ActionRecord(action, agents, start, end, failure, faults)
         self.history.append(record)
         return record

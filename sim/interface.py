@@ -10,14 +10,14 @@ the grounding relations and how a ground action moves the agents lives there; ``
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
 from sim.camera import Camera, Frame
 
-__all__ = ["Kinematics", "ActionRecord", "ActionExecutor", "DomainScene", "SceneFile", "LabelPoint"]
+__all__ = ["Kinematics", "Fault", "FAULT_KINDS", "ActionRecord", "Look", "ActionExecutor", "DomainScene", "SceneFile", "LabelPoint"]
 
 #: A point to mark on a picture for a person: (world point, kind), kind ``"agent"`` or an object's.
 LabelPoint = tuple[np.ndarray, str]
@@ -34,13 +34,49 @@ class Kinematics:
 
 
 @dataclass(frozen=True)
+class Fault:
+    """Something an attempt did that its kind is not for, as the scene sensed it: a fact of the log.
+
+    ``kind`` is one of :data:`FAULT_KINDS`; ``agent`` and ``subject`` (``kind:name``, e.g. ``ring:red``)
+    name who and what ("" when none), ``detail`` is a line for people."""
+
+    kind: str
+    agent: str
+    subject: str
+    detail: str
+
+    def as_dict(self) -> dict[str, str]:
+        return asdict(self)
+
+
+#: contact: an agent (or what it holds) touched an object the action does not target; slipped: a
+#: held object was held back and slipped out of the grasp; fell: an object no agent holds dropped;
+#: displaced: an object left its support without being carried; empty_grasp: the jaws closed on nothing.
+FAULT_KINDS = ("contact", "slipped", "fell", "displaced", "empty_grasp")
+
+
+@dataclass(frozen=True)
 class ActionRecord:
-    """One executed action: its label and when the agents moved for it (seconds of simulated time)."""
+    """One executed action: its label and when the agents moved for it (seconds of simulated time).
+
+    ``failure`` says why the motion primitive could not run at all (a target beyond an agent's
+    workspace, or not in the scene): nothing moved. ``faults`` are what the agents' contact sensing
+    found during the motion (the camera's faults come from :meth:`DomainScene.faults`)."""
 
     action: str
     arms: tuple[str, ...]
     start: float
     end: float
+    failure: str | None = None
+    faults: tuple[Fault, ...] = ()
+
+
+@dataclass(frozen=True)
+class Look:
+    """What the robot senses at one moment: the camera's frame and each agent's kinematics."""
+
+    frame: Frame
+    kinematics: Mapping[str, Kinematics]
 
 
 class ActionExecutor(Protocol):
@@ -103,6 +139,11 @@ class DomainScene(Protocol):
 
     def goal_reached(self) -> bool:
         """The domain's goal on the true state."""
+        ...
+
+    def faults(self, action: str, before: Look, after: Look) -> tuple[Fault, ...]:
+        """What the camera and the kinematics show went wrong between two looks around ``action``
+        (an object fell or left its support without being carried, jaws closed on nothing)."""
         ...
 
     def labels(self) -> dict[str, LabelPoint]:

@@ -77,12 +77,16 @@ def test_plans_executed_as_motion_reach_the_goal_as_the_theory_predicts(name: st
     assert [a.action for a in result.actions] == list(found.actions)
 
 
-def test_actions_outside_the_domain_or_the_scene_are_bad_input() -> None:
+def test_actions_outside_the_domain_are_bad_input_and_the_others_run() -> None:
     with scene_module().open_scene() as scene:
         scene.set_state(["on(red,table,left)"])
         executor = scene.executor(0.0, np.random.default_rng(0))
-        for action in ("fly(arm1)", "move(arm2,block,red)", "move(arm1,block,green)", "lift(arm1,block,red)"):
+        for action in ("fly(arm1)", "move(arm2,block,red)"):
             with pytest.raises(BadInputError):
                 executor.execute(action)
+        missing = executor.execute("move(arm1,block,green)")  # no green block: nothing moves
+        assert missing.failure is not None and "no green block" in missing.failure
+        empty = executor.execute("lift(arm1,block,red)")  # lifting with empty jaws moves the gripper only
+        assert empty.failure is None and scene.held is None
         with pytest.raises(BadInputError, match="not a fluent"):
             scene.set_state(["on(purple,table,left)"])

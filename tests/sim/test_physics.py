@@ -54,10 +54,14 @@ def test_jaws_closing_far_from_a_ring_hold_nothing() -> None:
         assert abs(scene.ring_position("red")[2] - TUBE_RADIUS) < 0.0003
 
 
-def test_actions_outside_the_domain_or_the_scene_are_bad_input() -> None:
+def test_actions_outside_the_domain_are_bad_input_and_a_missing_target_a_failure() -> None:
     with Scene() as scene:
         scene.set_state(LOOSE_RED)
         executor = Executor(scene)
-        for action in ("fly(psm1)", "move(psm3,ring,red)", "move(psm1,ring,purple)", "move(psm1,ring,blue)"):
+        for action in ("fly(psm1)", "move(psm3,ring,red)", "move(psm1,ring,purple)"):
             with pytest.raises(BadInputError):
                 executor.execute(action)
+        tip = scene.tools["psm1"].tip.copy()
+        record = executor.execute("move(psm1,ring,blue)")  # no blue ring here: nothing moves
+        assert record.failure is not None and "no blue ring" in record.failure
+        assert np.allclose(scene.tools["psm1"].tip, tip)

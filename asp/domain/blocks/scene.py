@@ -38,7 +38,7 @@ import pybullet as p
 
 from sim.camera import Camera, Frame, back_project
 from sim.execution import MotionExecutor
-from sim.interface import ActionRecord, Kinematics, LabelPoint
+from sim.interface import ActionRecord, Fault, Kinematics, LabelPoint, Look
 from sim.motion import Trajectory, plan_jaw, plan_move
 from sim.perception import classify
 from sim.world import World
@@ -68,10 +68,13 @@ CLEARANCE = 0.015  # a carried block hangs this far above what it is over
 CARRY_HEIGHT = HALF + 0.03  # centre of a block carried over a free spot
 JAW_OPEN = 0.06  # gap between the jaws (wider than a cube)
 JAW_HOLDING = EDGE
+JAW_EMPTY = 0.0  # jaws closing on nothing close all the way
 CLOSED_GAP = EDGE + 0.002  # a gap at most this wide is a closed gripper
 RR = 0.01  # the tip is at a block within 10 mm of its centre
 XY_GATE = 0.02  # in the table plane: a block is on a spot / block, an arm is over it
 Z_GATE = 0.01
+FALL = 0.01  # a block no arm holds whose centre dropped this far (onto anything) fell
+DISPLACEMENT = 0.01  # a block nothing carried that moved this far in the table plane was displaced
 MIN_PIXELS = 30
 FINGER = 0.05  # the jaws' length: the reported jaw angle is the fingers' opening for a gap
 GRASP_REACH = RR  # jaws closing with the tip within this of a block's centre take it
@@ -154,9 +157,18 @@ class BlocksScene(World):
                       self._tool_part([0.003, 0.012, 0.012])]
         self._pose_tool()
 
+    @property
+    def tool_parts(self) -> tuple[int, ...]:
+        """The gripper's bodies (rod and jaws): collision shapes in no collision group, for sensing only."""
+        return tuple(self._tool)
+
     def _tool_part(self, half: list[float]) -> int:
-        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[*TOOL_RGB, 1], physicsClientId=self.client)
-        return p.createMultiBody(0, -1, vis, [0, 0, 1], physicsClientId=self.client)
+        c = self.client
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[*TOOL_RGB, 1], physicsClientId=c)
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+        body = p.createMultiBody(0, col, vis, [0, 0, 1], physicsClientId=c)
+        p.setCollisionFilterGroupMask(body, -1, 0, 0, physicsClientId=c)  # pushes nothing
+        return body
 
     def _pose_tool(self) -> None:
         """Rod above the tip, two jaws either side of it along the gripper's x, ``gap`` apart."""
@@ -263,7 +275,8 @@ class BlocksScene(World):
         if at is not None and at not in centres:
             raise BadInputError(f"the arm is at block {at}, which is nowhere in this state")
         tip = centres[at].copy() if at is not None else HOME_TIP.copy()
-        self.pose(tip, 0.0, JAW_HOLDING if closed else JAW_OPEN)
+        holds = at is not None and closed
+        self.pose(tip, 0.0, JAW_OPEN if not closed else JAW_HOLDING if holds else JAW_EMPTY)
         if at is not None and closed:  # the block in the closed jaws is held (lifted or not)
             self.hold(at)
         for _ in range(int(round(settle_seconds * self.physics_hz))):
@@ -316,6 +329,33 @@ class BlocksScene(World):
 
         return goal_holds(sorted(self.true_fluents()), domain())
 
+    def faults(self, action: str, before: Look, after: Look) -> tuple[Fault, ...]:
+        """From the two looks' perceived blocks and the arm's kinematics: a block the arm does not hold
+        that dropped fell; one nothing carried that moved was displaced; jaws that closed all the way
+        during the action closed on nothing."""
+        _parse([action], domain().actions, "an action")
+        was, now = perceive_blocks(before.frame), perceive_blocks(after.frame)
+
+        def held(blocks: dict[str, np.ndarray], look: Look) -> set[str]:
+            k = look.kinematics[ARM]
+            return {b for b, c in blocks.items() if jaw_gap(float(k.jaw)) <= CLOSED_GAP
+                    and np.linalg.norm(np.asarray(k.tip) - c) < RR}
+
+        carried = held(was, before) | held(now, after)
+        faults: list[Fault] = []
+        for block, centre in sorted(now.items()):
+            if block not in was or block in held(now, after):
+                continue
+            drop, shift = float(was[block][2] - centre[2]), float(math.hypot(*(centre[:2] - was[block][:2])))
+            if drop > FALL:
+                faults.append(Fault("fell", "", f"block:{block}", f"block {block} fell {1000 * drop:.0f} mm"))
+            elif block not in carried and shift > DISPLACEMENT:
+                faults.append(Fault("displaced", "", f"block:{block}",
+                                    f"block {block} moved {1000 * shift:.0f} mm without being carried"))
+        if jaw_gap(float(after.kinematics[ARM].jaw)) < EDGE / 2 <= jaw_gap(float(before.kinematics[ARM].jaw)):
+            faults.append(Fault("empty_grasp", ARM, "", f"{ARM}'s jaws closed on nothing"))
+        return tuple(faults)
+
     def labels(self) -> dict[str, LabelPoint]:
         points: dict[str, LabelPoint] = {spot: (np.array([x, y - HALF - 0.012, 0.0]), "spot")
                                          for spot, (x, y) in SPOTS.items()}
@@ -325,9 +365,20 @@ class BlocksScene(World):
 
 
 class BlocksExecutor(MotionExecutor):
-    """The seven actions of the domain as gripper motion (see the module docstring)."""
+    """The seven actions of the domain as gripper motion (see the module docstring), in any state:
+    a grasp closes on whatever block is at the tip (all the way on none), lift, carry and place
+    move the gripper with what it really holds (nothing, or a block still standing on another), a
+    release lets gravity act. Only a target block that is not in the scene stops a move (``failure``).
+    While the gripper moves, what it or its block touches that the action does not target is
+    recorded as contact faults."""
 
     scene: BlocksScene
+
+    def __init__(self, scene: BlocksScene, noise: float = 0.0, rng: np.random.Generator | None = None,
+                 on_step: Callable[[Any], None] | None = None) -> None:
+        super().__init__(scene, noise, rng, on_step)
+        self._allowed: frozenset[str] | None = None  # None: nothing is watched
+        self._touched: set[str] = set()
 
     def pose(self, agent: str, tip: np.ndarray, roll: float, jaw: float) -> None:
         self.scene.pose(tip, roll, jaw)
@@ -336,66 +387,95 @@ class BlocksExecutor(MotionExecutor):
         arm = self.scene.arm
         return plan_move(arm.tip, goal, arm.gap, self.noise, self.rng)
 
-    def _centre(self, block: str, action: str) -> np.ndarray:
-        if block not in self.scene.blocks:
-            raise BadInputError(f"{action}: there is no {block} block in this scene")
-        return self.scene.block_centres()[block]
-
-    def _held_offset(self, action: str) -> tuple[np.ndarray, np.ndarray]:
-        """The held block's centre and the tip minus it."""
-        held = self.scene.held
+    def _offset(self) -> tuple[np.ndarray, np.ndarray]:
+        """The held block's centre and the tip minus it (the tip and zero when nothing is held)."""
+        held, tip = self.scene.held, self.scene.arm.tip
         if held is None:
-            raise BadInputError(f"{action}: the gripper holds no block")
-        centre = self._centre(held, action)
-        return centre, self.scene.arm.tip - centre
+            return tip.copy(), np.zeros(3)
+        centre = self.scene.block_centres()[held]
+        return centre, tip - centre
 
-    def _support(self, held: str, centre: np.ndarray) -> float:
+    def _support(self, held: str | None, centre: np.ndarray) -> float:
         """The height of the top of what is below the held block: the highest block under it, else the table."""
         below = [c for b, c in self.scene.block_centres().items()
                  if b != held and math.hypot(*(c[:2] - centre[:2])) < XY_GATE and c[2] < centre[2]]
         return max(c[2] for c in below) + HALF if below else 0.0
 
+    def _at_tip(self) -> str | None:
+        """The block whose centre is within the grasp reach of the tip (the nearest)."""
+        tip = self.scene.arm.tip
+        near = {b: float(np.linalg.norm(tip - c)) for b, c in self.scene.block_centres().items()}
+        near = {b: d for b, d in near.items() if d < GRASP_REACH}
+        return min(near, key=near.__getitem__) if near else None
+
+    def _targets(self, name: str, args: list[str]) -> frozenset[str]:
+        """The blocks the action may touch: the one it names, the held one, and what the named or
+        held block stands on (a lift or a place touches it)."""
+        scene = self.scene
+        centres = scene.block_centres()
+        named = {args[2]} if len(args) > 2 and args[2] in centres else set()
+        if scene.held is not None:
+            named.add(scene.held)
+        under = {b for b, c in centres.items() for n in named
+                 if b != n and math.hypot(*(c[:2] - centres[n][:2])) < XY_GATE and c[2] < centres[n][2]}
+        return frozenset(named | (under if name in ("lift", "place", "grasp") else set()))
+
+    def sense(self) -> None:
+        """Record blocks the gripper's jaws, or the block it holds, touch outside the action's targets."""
+        if self._allowed is None:
+            return
+        scene = self.scene
+        held = scene.blocks.get(scene.held) if scene.held is not None else None
+        for block, body in scene.blocks.items():
+            if block in self._allowed or block in self._touched or body == held:
+                continue
+            if any(p.getClosestPoints(part, body, 0.0, physicsClientId=scene.client) for part in scene.tool_parts) \
+                    or (held is not None and p.getContactPoints(held, body, physicsClientId=scene.client)):
+                self._touched.add(block)
+
     def execute(self, action: str) -> ActionRecord:
-        """Perform one ground action; BadInputError for one outside the domain or this scene."""
+        """Perform one ground action; BadInputError only for one outside the domain's vocabulary."""
         symbol = _parse([action], domain().actions, "an action")[0]
         name, args = symbol.name, [str(a) for a in symbol.arguments]
         scene = self.scene
+        arm = scene.arm
         dwell = DWELL
+        centres = scene.block_centres()
+        target = args[2] if name == "move" and args[1] in ("block", "over") else None
+        if target is not None and target not in centres:
+            self.dwell(DWELL)
+            return self.done(str(symbol), (ARM,), scene.time, scene.time, f"there is no {target} block to move to")
+        self._allowed, self._touched = self._targets(name, args), set()
+        at_end: Callable[[], None] | None = None
         if name == "move" and args[1] == "block":
-            start, end = self.run({ARM: self._move(self._centre(args[2], action))})
-        elif name == "grasp":
-            block = args[2]
-            centre = self._centre(block, action)
-
-            def take() -> None:
-                if np.linalg.norm(scene.arm.tip - centre) < GRASP_REACH:
-                    scene.hold(block)
-
-            arm = scene.arm
-            start, end = self.run({ARM: plan_jaw(arm.tip, arm.gap, JAW_HOLDING, self.noise, self.rng)}, at_end=take)
+            trajectory = self._move(centres[args[2]])
+        elif name == "grasp":  # the jaws close on the block at the tip, all the way on none
+            block = self._at_tip() if scene.held is None else None
+            trajectory = plan_jaw(arm.tip, arm.gap, JAW_HOLDING if block is not None or scene.held else JAW_EMPTY,
+                                  self.noise, self.rng)
+            if block is not None:
+                at_end = functools.partial(scene.hold, block)
         elif name == "lift":
-            centre, offset = self._held_offset(action)
-            start, end = self.run({ARM: self._move(HOME_TIP + offset)})
+            trajectory = self._move(HOME_TIP + self._offset()[1])
         elif name == "move" and args[1] == "over":
-            _, offset = self._held_offset(action)
-            target = self._centre(args[2], action) + np.array([0.0, 0.0, EDGE + CLEARANCE])
-            start, end = self.run({ARM: self._move(target + offset)})
+            trajectory = self._move(centres[args[2]] + np.array([0.0, 0.0, EDGE + CLEARANCE]) + self._offset()[1])
         elif name == "move":  # over a spot
-            _, offset = self._held_offset(action)
             x, y = SPOTS[args[2]]
-            start, end = self.run({ARM: self._move(np.array([x, y, CARRY_HEIGHT]) + offset)})
+            trajectory = self._move(np.array([x, y, CARRY_HEIGHT]) + self._offset()[1])
         elif name == "place":
-            centre, offset = self._held_offset(action)
-            drop = self._support(str(scene.held), centre) + HALF + PLACE_GAP - centre[2]
-            start, end = self.run({ARM: self._move(scene.arm.tip + np.array([0.0, 0.0, drop]))})
+            centre, _ = self._offset()
+            drop = self._support(scene.held, centre) + HALF + PLACE_GAP - centre[2]
+            trajectory = self._move(scene.arm.tip + np.array([0.0, 0.0, drop]))
         else:  # release
             scene.let_go()
-            arm = scene.arm
             trajectory = plan_jaw(arm.tip, arm.gap, JAW_OPEN, self.noise, self.rng, np.array([0.0, 0.0, RELEASE_RISE]))
-            start, end = self.run({ARM: trajectory})
             dwell = RELEASE_DWELL
+        start, end = self.run({ARM: trajectory}, at_end)
         self.dwell(dwell)
-        return self.done(str(symbol), (ARM,), start, end)
+        faults = tuple(Fault("contact", ARM, f"block:{b}", f"{ARM} touched block {b}, which {symbol} does not target")
+                       for b in sorted(self._touched))
+        self._allowed = None
+        return self.done(str(symbol), (ARM,), start, end, None, faults)
 
 
 def open_scene(physics_hz: int = 240) -> BlocksScene:

@@ -5,24 +5,34 @@ two simultaneous tool trajectories from :mod:`sim.motion`, stepped with real phy
 holds follows through its grasp constraint, a released ring falls and settles. The targets come from
 the true ring poses, as a teleoperator sees the scene. Between actions the tools rest a moment, like
 an operator does, which is also what lets the segmentation find action boundaries from speed alone.
+
+Any action of the signature runs, whatever the state, and physics decides what it does: a grasp
+closes the jaws on whatever ring is between them (all the way when there is none), a release opens
+them and lets gravity act, a move carries what is really held (a ring still on its peg is dragged
+against it), an extraction lifts whatever the jaws hold. A move whose target is not in the scene
+or beyond an arm's workspace (:func:`geometry.in_workspace`) does not run: its record says why
+(``failure``). While the tools move, what they or their rings touch that the action does not target
+is recorded as contact faults.
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import pybullet as p
 
 from sim.atoms import parse_atom
 from sim.execution import MotionExecutor
-from sim.interface import ActionRecord
+from sim.interface import ActionRecord, Fault
 from sim.motion import Trajectory, plan_jaw, plan_move
 from workbench.errors import BadInputError
 
 from .geometry import (ARMS, PEG_HEIGHT, PEGS, RING_COLORS, RING_RADIUS, TUBE_RADIUS, arm_side, center_tip,
-                       grasp_point, other_arm, peg_tip)
-from .instruments import JAW_HOLDING, JAW_OPEN, tool_orientation
+                       grasp_point, in_workspace, other_arm, peg_tip)
+from .instruments import JAW_CLOSED, JAW_HOLDING, JAW_OPEN, tool_orientation
 
 if TYPE_CHECKING:
     from .board import Scene
@@ -35,6 +45,8 @@ PEG_APPROACH = 0.0045  # ring centre above the peg tip before a release onto it
 DWELL = 0.25
 RELEASE_DWELL = 0.6
 HANDOVER_RETRACT = 0.008  # after a handover the giving tip backs off 8 mm: away from the ring
+SENSING_RANGE = 0.04  # contact sensing looks at objects within 40 mm of a tool tip in the board plane
+SLIP = 0.005  # a held ring lagging 5 mm behind the grasp slips out of the jaws (carrying, noisy extractions: <= 3 mm)
 
 
 def parse_action(action: str) -> tuple[str, str, tuple[str, ...]]:
@@ -69,6 +81,11 @@ class Executor(MotionExecutor):
     ) -> None:
         super().__init__(scene, noise, rng, on_step)
         self.retract_after_handover = retract_after_handover
+        self._watching: tuple[str, ...] = ()  # the tools whose contacts are sensed now
+        self._allowed: frozenset[str] = frozenset()
+        self._touched: set[tuple[str, str]] = set()
+        self._names: dict[int, str] = {}
+        self._slipped: list[tuple[str, str]] = []
 
     def pose(self, agent: str, tip: np.ndarray, roll: float, jaw: float) -> None:
         self.scene.tools[agent].pose(tip, tool_orientation(agent, roll), jaw)
@@ -79,34 +96,36 @@ class Executor(MotionExecutor):
 
     # -- actions ------------------------------------------------------------------------------
     def execute(self, action: str) -> ActionRecord:
-        """Perform one action of the plan; raise BadInputError for an action outside the domain."""
+        """Play out one action of the domain's signature in whatever state the scene is in (see the
+        module docstring); BadInputError only for an action outside the domain's vocabulary."""
         name, arm, rest = parse_action(action)
         scene = self.scene
-        if name != "release" and rest[0] in ("ring", "center") and rest[1] not in scene.rings:
-            raise BadInputError(f"{action}: there is no {rest[1]} ring in this scene")
         tool = scene.tools[arm]
-        arms: tuple[str, ...] = (arm,)
+        moves: dict[str, Trajectory] = {}
+        at_end: Callable[[], None] | None = None
         dwell = DWELL
+        failure: str | None = None
+        targets = self._targets(name, rest)  # before a release lets go of its ring
         if name == "move" and rest[0] == "ring":
-            start, end = self.run({arm: self._move(arm, grasp_point(scene.ring_position(rest[1]), arm))})
+            if rest[1] in scene.rings:
+                moves[arm] = self._move(arm, grasp_point(scene.ring_position(rest[1]), arm))
+            else:
+                failure = f"there is no {rest[1]} ring to move to"
         elif name == "move" and rest[0] == "peg":
-            offset = self._held_offset(arm)
-            goal = peg_tip(rest[1]) + np.array([0.0, 0.0, PEG_APPROACH]) + offset
-            start, end = self.run({arm: self._move(arm, goal)})
-        elif name == "move":
+            goal = peg_tip(rest[1]) + np.array([0.0, 0.0, PEG_APPROACH]) + self._held_offset(arm)
+            moves[arm] = self._move(arm, goal)
+        elif name == "move":  # to the centre with what the arm holds; the other arm comes to its far side
             other = other_arm(arm)
             goal = center_tip(arm)
             ring_goal = goal - self._held_offset(arm)
-            first = self._move(arm, goal)
-            second = self._move(other, grasp_point(ring_goal, other), duration=first.duration * 1.05)
-            arms = (arm, other)
-            start, end = self.run({arm: first, other: second})
-        elif name == "grasp":
-            color = rest[1]
-            start, end = self.run(
-                {arm: plan_jaw(tool.tip, tool.jaw, JAW_HOLDING, self.noise, self.rng)},
-                at_end=lambda: self._take(arm, color),
-            )
+            moves[arm] = self._move(arm, goal)
+            moves[other] = self._move(other, grasp_point(ring_goal, other), duration=moves[arm].duration * 1.05)
+        elif name == "grasp":  # the jaws close on whatever ring is between them, else all the way
+            between = self._between(arm)
+            jaw = JAW_HOLDING if between is not None else JAW_CLOSED
+            moves[arm] = plan_jaw(tool.tip, tool.jaw, jaw, self.noise, self.rng)
+            if between is not None and tool.held is None:
+                at_end = functools.partial(tool.attach, between, scene.rings[between])
         elif name == "release":
             held = tool.detach()
             shift = None
@@ -115,14 +134,27 @@ class Executor(MotionExecutor):
                 if scene.holder(held) is not None and self.retract_after_handover:
                     # The other arm has the ring: back off from it, staying at the centre.
                     shift = np.array([0.0, arm_side(arm) * HANDOVER_RETRACT, 0.0])
-            trajectory = plan_jaw(tool.tip, tool.jaw, JAW_OPEN, self.noise, self.rng, shift)
-            start, end = self.run({arm: trajectory})
+            moves[arm] = plan_jaw(tool.tip, tool.jaw, JAW_OPEN, self.noise, self.rng, shift)
             dwell = RELEASE_DWELL
-        else:  # extract
-            lift = max(0.0, PEG_HEIGHT + EXTRACT_CLEARANCE - scene.ring_position(rest[1])[2])
-            start, end = self.run({arm: self._move(arm, tool.tip + np.array([0.0, 0.0, lift]))})
+        else:  # extract: lift what the jaws hold (else the named ring, else the tip) clear of the pegs
+            ring = tool.held or (rest[1] if rest[1] in scene.rings else None)
+            height = scene.ring_position(ring)[2] if ring is not None else tool.tip[2]
+            lift = max(0.0, PEG_HEIGHT + EXTRACT_CLEARANCE - height)
+            moves[arm] = self._move(arm, tool.tip + np.array([0.0, 0.0, lift]))
+        failure = failure or next((f"{agent}'s tip cannot reach {_mm(t.goal)}: beyond its workspace"
+                                   for agent, t in moves.items() if not in_workspace(agent, t.goal)), None)
+        if failure is not None:
+            self.dwell(DWELL)
+            return self.done(action, (arm,), scene.time, scene.time, failure)
+        self._watch(tuple(moves), targets)
+        begin, end = self.run(moves, at_end)
         self.dwell(dwell)
-        return self.done(action, arms, start, end)
+        faults = tuple(Fault("contact", agent, subject, f"{agent} touched {subject.replace(':', ' ')}, "
+                             f"which {action} does not target") for agent, subject in sorted(self._touched)) \
+            + tuple(Fault("slipped", agent, f"ring:{ring}", f"ring {ring} was held back and slipped out of {agent}'s jaws")
+                    for agent, ring in self._slipped)
+        self._watching = ()
+        return self.done(action, tuple(moves), begin, end, None, faults)
 
     def _held_offset(self, arm: str) -> np.ndarray:
         """Tip minus centre of the ring the arm holds (the grasp point offset if it holds none)."""
@@ -131,11 +163,63 @@ class Executor(MotionExecutor):
             return np.array([0.0, arm_side(arm) * RING_RADIUS, 0.0])
         return tool.tip - self.scene.ring_position(tool.held)
 
-    def _take(self, arm: str, color: str) -> None:
-        """Close on the ring if the jaws are around its tube, as the magic grasp of a simulator does."""
-        ring = self.scene.ring_position(color)
+    def _between(self, arm: str) -> str | None:
+        """The ring whose tube is between the arm's jaws (the nearest within the grasp distance)."""
         tip = self.scene.tools[arm].tip
-        radial = float(np.linalg.norm((tip - ring)[:2])) - RING_RADIUS
-        if np.hypot(radial, (tip - ring)[2]) < GRASP_DISTANCE + TUBE_RADIUS:
-            self.scene.tools[arm].attach(color, self.scene.rings[color])
+        gaps = {}
+        for color in self.scene.rings:
+            ring = self.scene.ring_position(color)
+            radial = float(np.linalg.norm((tip - ring)[:2])) - RING_RADIUS
+            gaps[color] = float(np.hypot(radial, (tip - ring)[2]))
+        near = [c for c, gap in gaps.items() if gap < GRASP_DISTANCE + TUBE_RADIUS]
+        return min(near, key=gaps.__getitem__) if near else None
 
+    # -- contact sensing ------------------------------------------------------------------------
+    def _targets(self, name: str, rest: tuple[str, ...]) -> frozenset[str]:
+        """What the action may touch: the objects it names, the rings the tools hold, and for a grasp
+        or an extraction the peg the named ring sits on (not so for a move: that drags it)."""
+        scene = self.scene
+        targets = {f"{rest[0]}:{rest[1]}"} if rest and rest[0] in ("ring", "peg") else set()
+        if name == "move" and rest and rest[0] == "center":
+            targets.add(f"ring:{rest[1]}")
+        targets.update(f"ring:{t.held}" for t in scene.tools.values() if t.held is not None)
+        if name in ("grasp", "extract") and rest[1] in scene.rings:
+            ring = scene.ring_position(rest[1])
+            targets.update(f"peg:{peg}" for peg, (x, y) in PEGS.items() if np.hypot(ring[0] - x, ring[1] - y) < 0.010)
+        return frozenset(targets)
+
+    def _watch(self, arms: tuple[str, ...], targets: frozenset[str]) -> None:
+        scene = self.scene
+        self._watching = arms
+        self._allowed = targets
+        self._touched = set()
+        self._slipped = []
+        self._names = {**{body: f"ring:{c}" for c, body in scene.rings.items()},
+                       **{body: f"peg:{peg}" for peg, body in scene.pegs.items()}}
+
+    def sense(self) -> None:
+        """Let a grasp that lags too far slip; record what the watched tools, or the rings they hold,
+        touch that the action does not target."""
+        scene = self.scene
+        for agent, tool in scene.tools.items():
+            if tool.lag() > SLIP:
+                ring = tool.detach()
+                if ring is not None:
+                    scene.let_sleep(ring)
+                    self._slipped.append((agent, ring))
+        for arm in self._watching:
+            tool = scene.tools[arm]
+            held = scene.rings.get(tool.held) if tool.held is not None else None
+            for body, subject in self._names.items():
+                if subject in self._allowed or body == held or (arm, subject) in self._touched:
+                    continue
+                position = np.array(p.getBasePositionAndOrientation(body, physicsClientId=scene.client)[0])
+                if np.linalg.norm((position - tool.tip)[:2]) > SENSING_RANGE:
+                    continue
+                if any(p.getClosestPoints(part, body, 0.0, physicsClientId=scene.client) for part in tool.bodies) \
+                        or (held is not None and p.getContactPoints(held, body, physicsClientId=scene.client)):
+                    self._touched.add((arm, subject))
+
+
+def _mm(point: np.ndarray) -> str:
+    return "(" + ", ".join(f"{1000 * v:.0f}" for v in point) + ") mm"

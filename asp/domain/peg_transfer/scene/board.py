@@ -16,12 +16,12 @@ import pybullet as p
 
 from sim.atoms import parse_atom
 from sim.camera import Camera, Frame
-from sim.interface import Kinematics, LabelPoint
+from sim.interface import Fault, Kinematics, LabelPoint, Look
 from sim.meshes import cylinder_mesh, torus_mesh
 from sim.world import World
 from workbench.errors import BadInputError
 
-from .actions import PEG_APPROACH, Executor
+from .actions import PEG_APPROACH, Executor, parse_action
 from .geometry import (
     ARMS,
     BOARD_HALF,
@@ -44,14 +44,16 @@ from .geometry import (
     other_arm,
     peg_tip,
 )
-from .grounding import ArmState, ground, ground_state
-from .instruments import JAW_HOLDING, JAW_OPEN, Instrument
+from .grounding import CLOSED_JAW, RR, ArmState, ground, ground_state
+from .instruments import JAW_CLOSED, JAW_HOLDING, JAW_OPEN, Instrument
 from .perception import Percept, perceive
 
-__all__ = ["Scene", "CAMERA", "label_points"]
+__all__ = ["Scene", "CAMERA", "label_points", "FALL", "DISPLACEMENT"]
 
 RING_MASS = 0.001
 CAPSULES = 8
+FALL = 0.005  # a ring no arm holds whose centre dropped this far, onto no peg, fell
+DISPLACEMENT = 0.003  # a ring no arm carried that moved this far in the board plane was displaced
 #: Straight down from 30 cm: a 320x240 image covers the 160x120 mm board at about 0.55 mm per pixel.
 CAMERA = Camera(eye=(0.0, 0.0, 0.30), fov=25.0, near=0.15, far=0.45)
 
@@ -206,7 +208,8 @@ class Scene(World):
                 tip = peg_tip(at_peg[arm]) + np.array([0.0, arm_side(arm) * RING_RADIUS, 0.004])
             else:
                 tip = HOME_TIPS[arm]
-            tool.pose(tip, tool.orientation, JAW_HOLDING if arm in closed else JAW_OPEN)
+            # Closed jaws stop on the tube of a ring they hold and close all the way on nothing.
+            tool.pose(tip, tool.orientation, JAW_OPEN if arm not in closed else JAW_HOLDING if arm in held else JAW_CLOSED)
             if arm in held:
                 tool.attach(held[arm], self.rings[held[arm]])
         self.settle(settle_seconds)
@@ -285,6 +288,42 @@ class Scene(World):
         """The domain's goal on the true state: every ring in the scene sits on the peg of its colour."""
         atoms = self.true_fluents()
         return all(f"placed(ring,{color},peg,{color})" in atoms for color in self.rings)
+
+    def faults(self, action: str, before: Look, after: Look) -> tuple[Fault, ...]:
+        """From the two looks' perceived rings and pegs and the arms' kinematics: a ring no arm holds
+        that dropped onto no peg fell; one that left its peg, or moved, without being carried was
+        displaced; jaws that closed all the way during the action closed on nothing."""
+        parse_action(action)  # an action outside the vocabulary is bad input here too
+        was, now = perceive(before.frame), perceive(after.frame)
+        faults: list[Fault] = []
+
+        def holders(rings: dict[str, np.ndarray], look: Look) -> set[str]:
+            return {color for color, ring in rings.items() for k in look.kinematics.values()
+                    if k.jaw < CLOSED_JAW and np.linalg.norm(np.asarray(k.tip) - ring) < RR}
+
+        def peg_under(ring: np.ndarray, pegs: dict[str, np.ndarray]) -> str | None:
+            return next((peg for peg, top in pegs.items()
+                         if math.hypot(*(ring[:2] - top[:2])) < RR and ring[2] < top[2]), None)
+
+        carried = holders(was.rings, before) | holders(now.rings, after)
+        for color, ring in sorted(now.rings.items()):
+            if color not in was.rings or color in holders(now.rings, after):
+                continue
+            old = was.rings[color]
+            support, landed = peg_under(old, was.pegs), peg_under(ring, now.pegs)
+            drop, shift = float(old[2] - ring[2]), float(math.hypot(*(ring[:2] - old[:2])))
+            if drop > FALL and landed is None:
+                faults.append(Fault("fell", "", f"ring:{color}", f"ring {color} fell {1000 * drop:.0f} mm onto the board"))
+            elif support is not None and landed != support:
+                faults.append(Fault("displaced", "", f"ring:{color}",
+                                    f"ring {color} left peg {support} without being carried"))
+            elif color not in carried and shift > DISPLACEMENT:
+                faults.append(Fault("displaced", "", f"ring:{color}",
+                                    f"ring {color} moved {1000 * shift:.0f} mm without being carried"))
+        for agent, k in after.kinematics.items():
+            if k.jaw < JAW_HOLDING / 2 <= before.kinematics[agent].jaw:
+                faults.append(Fault("empty_grasp", agent, "", f"{agent}'s jaws closed on nothing"))
+        return tuple(faults)
 
     def labels(self) -> dict[str, LabelPoint]:
         return label_points({arm: tool.tip.copy() for arm, tool in self.tools.items()})

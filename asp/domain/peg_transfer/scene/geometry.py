@@ -34,6 +34,8 @@ __all__ = [
     "grasp_point",
     "center_tip",
     "HANDOVER_HEIGHT",
+    "WORKSPACE_PAST_CENTRE",
+    "in_workspace",
 ]
 
 ARMS: tuple[str, str] = ("psm1", "psm2")
@@ -47,6 +49,10 @@ BOARD_HALF = (0.080, 0.060)  # 160 x 120 mm
 BOARD_THICKNESS = 0.005
 CENTER = np.array([0.0, 0.0, 0.0])
 HANDOVER_HEIGHT = 0.032
+#: How far past the board's centre line (y = 0) towards the other arm a tool tip can go: an arm
+#: reaches its own half and the handover point, not the other arm's pegs (its remote centre of
+#: motion and instrument length bound it, as on the dVRK).
+WORKSPACE_PAST_CENTRE = 0.010
 
 # Peg base centres (x, y) on the board surface (z = 0).
 PEGS: dict[str, tuple[float, float]] = {
@@ -118,3 +124,8 @@ def center_tip(arm: str) -> np.ndarray:
     """Where an arm bringing a ring to the centre stops: 3 mm past the centre, towards the other arm,
     so that the ring (held by its near rim) lies on the other arm's side and is reachable by it."""
     return CENTER + np.array([0.0, -arm_side(arm) * 0.003, HANDOVER_HEIGHT])
+
+
+def in_workspace(arm: str, tip: np.ndarray) -> bool:
+    """Whether ``arm``'s tool tip can be at ``tip``: at most :data:`WORKSPACE_PAST_CENTRE` past the centre line."""
+    return arm_side(arm) * float(tip[1]) >= -WORKSPACE_PAST_CENTRE

@@ -1,9 +1,11 @@
 """PSM-like instruments: a tool tip on a tilted shaft with two jaws, moved kinematically.
 
-An instrument has no collision shape: it is posed each physics step with
+An instrument collides with nothing: it is posed each physics step with
 ``resetBasePositionAndOrientation`` like a position-controlled robot, and it holds a ring through a
 fixed constraint (the "magic grasp" measured in ../shared/notes/sim.md) created when the jaws close on
 a ring and removed when they open. Its pose and jaw angle are what the dVRK kinematics would report.
+Its shaft and jaws do have collision shapes, in no collision group (physics ignores them), so that
+``getClosestPoints`` can sense what the tool touches: the contacts an attempt reports as faults.
 """
 
 from __future__ import annotations
@@ -49,20 +51,29 @@ class Instrument:
             visualFramePosition=[0, 0, JAW_LENGTH + SHAFT_LENGTH / 2],
             physicsClientId=client,
         )
-        self.shaft = p.createMultiBody(0, -1, shaft_visual, list(tip), physicsClientId=client)
+        shaft_shape = p.createCollisionShape(p.GEOM_CYLINDER, radius=0.002, height=SHAFT_LENGTH,
+                                             collisionFramePosition=[0, 0, JAW_LENGTH + SHAFT_LENGTH / 2],
+                                             physicsClientId=client)
+        self.shaft = p.createMultiBody(0, shaft_shape, shaft_visual, list(tip), physicsClientId=client)
         jaw_visual = p.createVisualShape(
             p.GEOM_BOX,
             halfExtents=[0.0008, 0.0004, JAW_LENGTH / 2],
             rgbaColor=list(TOOL_RGB) + [1.0],
             physicsClientId=client,
         )
-        self.jaws = [p.createMultiBody(0, -1, jaw_visual, list(tip), physicsClientId=client) for _ in range(2)]
+        jaw_shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=[0.0008, 0.0004, JAW_LENGTH / 2],
+                                           physicsClientId=client)
+        self.jaws = [p.createMultiBody(0, jaw_shape, jaw_visual, list(tip), physicsClientId=client) for _ in range(2)]
+        self.bodies: tuple[int, ...] = (self.shaft, *self.jaws)
+        for body in self.bodies:  # a sensor only: it pushes nothing
+            p.setCollisionFilterGroupMask(body, -1, 0, 0, physicsClientId=client)
         self.tip = np.array(tip, dtype=float)
         self.orientation = tool_orientation(arm)
         self.jaw = float(jaw)
         self.held: str | None = None
         self.constraint: int | None = None
         self.held_body = -1
+        self.grip: tuple[tuple[float, ...], tuple[float, ...]] = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
         self.pose(self.tip, self.orientation, self.jaw)
 
     def pose(self, tip: np.ndarray, orientation: np.ndarray, jaw: float) -> None:
@@ -95,11 +106,22 @@ class Instrument:
             physicsClientId=c,
         )
         p.changeConstraint(self.constraint, maxForce=50, physicsClientId=c)
+        self.grip = (tuple(rel_pos), tuple(rel_q))
         # A sleeping ring would not follow the tool: keep a held ring awake until it is let go.
         p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_DISABLE_SLEEPING, physicsClientId=c)
         p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=c)
         self.held = ring
         self.held_body = body
+
+    def lag(self) -> float:
+        """How far (m) the held ring is from where the grasp holds it (0 when nothing is held): a
+        ring held back by a peg lags, and a real grasp slips when it lags more than its jaws' play."""
+        if self.held is None:
+            return 0.0
+        inv_pos, inv_q = p.invertTransform(self.tip.tolist(), self.orientation.tolist())
+        ring_pos, ring_q = p.getBasePositionAndOrientation(self.held_body, physicsClientId=self.client)
+        where = p.multiplyTransforms(inv_pos, inv_q, ring_pos, ring_q)[0]
+        return float(np.linalg.norm(np.subtract(where, self.grip[0])))
 
     def detach(self) -> str | None:
         """Let go of the held ring, if any; return its colour. The ring stays awake: only the scene
