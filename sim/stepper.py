@@ -26,10 +26,14 @@ __all__ = ["Stepper"]
 class Stepper:
     """An open scene laid out from ``state``; :meth:`execute` runs one action and returns the percept."""
 
-    def __init__(self, state: Iterable[str], noise: float = 0.0, seed: int = 0,
+    def __init__(self, state: Iterable[str] = (), noise: float = 0.0, seed: int = 0,
                  physics_hz: int = PHYSICS_HZ, camera: Camera | None = None,
                  domain: "Domain | str | Path | None" = None) -> None:
-        self.scene = scene_of(domain).open_scene(physics_hz)
+        from workbench.domain import Domain, load_domain
+
+        self.domain = domain if isinstance(domain, Domain) else load_domain(domain) if domain is not None \
+            else load_domain()
+        self.scene = scene_of(self.domain).open_scene(physics_hz)
         self.camera = camera or self.scene.camera
         self.last_frame: Frame | None = None  # the image of the last look, kept for the session's PNGs
         try:

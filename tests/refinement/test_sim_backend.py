@@ -13,7 +13,9 @@ def test_sim_backend_perceives_the_ground_truth_successors() -> None:
     backend = SimBackend()
     try:
         assert set(backend.reset(state)) == set(state)
-        assert not backend.can_execute(state, "grasp(psm1,ring,red)")
+        # The simulator reads no ground truth: it tries any action of the signature, physics decides.
+        assert backend.can_execute(state, "grasp(psm1,ring,red)")
+        assert not backend.can_execute(state, "fly(psm1)")
         for action in ("move(psm1,ring,red)", "grasp(psm1,ring,red)"):
             expected = successor(state, action)
             state = backend.execute(action)

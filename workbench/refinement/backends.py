@@ -4,7 +4,10 @@
 transitions by the ground-truth ``successor`` (fast, for tests). A backend only ever receives
 actions the loop has checked against the forbidden pairs, and
 ``can_execute`` lets the loop refuse an expert's alternative the world cannot do (asking again)
-before it becomes an example.
+before it becomes an example. The symbolic world can do what the ground truth allows; the
+simulator reads no ground truth: it can try every action of the domain's signature, and physics
+decides what happens (a primitive that cannot run, e.g. beyond an arm's workspace, leaves the scene
+as it was). The loop's shield against forbidden actions is the loop's, not the backend's.
 """
 
 from __future__ import annotations
@@ -12,11 +15,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any, Protocol
 
+import clingo
+
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, NoResultError
 from workbench.planning import feasible_actions, ground_truth, successor
 from workbench.refinement.choices import BACKENDS
-from workbench.theory import Theory
 
 __all__ = ["Backend", "SymbolicBackend", "SimBackend", "make_backend", "BACKENDS", "InfeasibleActionError"]
 
@@ -89,7 +93,6 @@ class SimBackend:
         self.noise = noise
         self.seed = seed
         self.stepper: Any = None
-        self.truth: Theory | None = None
 
     def reset(self, state: Sequence[str]) -> tuple[str, ...]:
         from sim.stepper import Stepper  # pybullet only when the simulator is used
@@ -99,11 +102,11 @@ class SimBackend:
         return tuple(self.stepper.perceive())
 
     def can_execute(self, state: Sequence[str], action: str) -> bool:
-        # The physical primitives are defined for the actions the world allows; one it does not
-        # (grasping nothing, carrying a ring that is on a peg) is refused rather than played out.
-        if self.truth is None:
-            self.truth = ground_truth(self.domain)
-        return action in feasible_actions(state, self.truth)
+        """Every action of the domain's signature: the scene plays any of them out (docs/sim.md)."""
+        try:
+            return clingo.parse_term(action) in self.domain.actions
+        except RuntimeError:
+            return False
 
     def execute(self, action: str) -> tuple[str, ...]:
         if self.stepper is None:
