@@ -120,3 +120,43 @@ def bench_relearn_command(
     console.print(f"median: old {summary['old_median_s']:.3f} s, new {summary['new_median_s']:.3f} s; "
                   f"after the first call (which builds the learner): old {summary['old_median_after_first_s']:.3f} s, "
                   f"new {summary['new_median_after_first_s']:.3f} s")
+
+
+@bench_app.command("attempts")
+@cli_errors
+def bench_attempts_command(
+    attempts: Annotated[int, typer.Option("--attempts", min=1, help="Random attempts, one per training-stream state.")] = 1000,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the states and of the actions chosen.")] = 0,
+    domain_name: DomainOption = None,
+    records: Annotated[bool, typer.Option("--records", help="With --json: every attempt, its state and outcome.")] = False,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Random attempts in the simulator, judged by perception, beside the ground truth's verdict, per
+    kind (workbench/attempt_table.py; docs/sim.md: attempts)."""
+    from workbench.attempt_table import CLASSES, attempt_table
+
+    domain = domain_of(domain_name)
+    table = attempt_table(attempts, seed, domain)
+    if json_output:
+        emit_json(table.as_dict(records))
+        return
+    from rich.table import Table
+
+    view = Table(title=f"wb bench attempts: {len(table.records)} attempts in {domain.name}, seed {seed}, "
+                       f"{table.seconds:.0f} s")
+    headers = ("kind", "n", "A+S", "A+F", "F+S", "F+F", "=succ", "perc", "phys")
+    for header in headers:
+        view.add_column(header, justify="left" if header == "kind" else "right")
+    for row in table.rows():
+        view.add_row(row["kind"], str(row["attempts"]), *(str(row[c]) for c in CLASSES), str(row["as_successor"]),
+                     str(row["perception_errors"]), str(row["physics_differences"]))
+    console = stdout()
+    console.print(view)
+    console.print("A/F: the ground truth allows/forbids it; +S: succeeded, +F: failed or faulted; =succ: allowed "
+                  "successes perceived as the successor; perc: camera ≠ simulator state; phys: allowed successes "
+                  "whose true state ≠ the successor")
+    for kind in table.kinds:
+        for cell in ("allowed_failed", "forbidden_succeeded"):
+            reasons = table.reasons(kind, cell)
+            if reasons:
+                console.print(f"{kind} {cell.replace('_', ' & ')}: " + "; ".join(f"{why} ({n})" for why, n in reasons))
