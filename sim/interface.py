@@ -59,8 +59,8 @@ FAULT_KINDS = ("contact", "slipped", "fell", "displaced", "empty_grasp")
 class ActionRecord:
     """One executed action: its label and when the agents moved for it (seconds of simulated time).
 
-    ``failure`` says why the motion primitive could not run at all (a target beyond an agent's
-    workspace, or not in the scene): nothing moved. ``faults`` are what the agents' contact sensing
+    ``failure`` says why the motion primitive could not run at all, as ``category: detail`` (the
+    categories ``beyond the workspace`` and ``not in the scene``): nothing moved. ``faults`` are what the agents' contact sensing
     found during the motion (the camera's faults come from :meth:`DomainScene.faults`)."""
 
     action: str

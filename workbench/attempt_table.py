@@ -75,7 +75,7 @@ class AttemptRecord:
         """A line for the table's disagreements: the forbidding rules, or the failure and faults."""
         if self.cell == "forbidden_succeeded":
             return " + ".join(self.forbidding)
-        found = [self.outcome["failure"].split(":")[-1].strip()] if self.outcome["failure"] else []
+        found = [self.outcome["failure"].split(":")[0]] if self.outcome["failure"] else []  # its category
         found += sorted({f["kind"] for f in self.outcome["faults"]})
         return ", ".join(found) or "the kind's change did not happen"
 
@@ -110,6 +110,20 @@ class AttemptTable:
                                                     for r in successes)})
         return rows
 
+    def rules(self) -> list[dict[str, Any]]:
+        """Per ground-truth rule that alone forbade some attempts (a kind's missing precondition, or
+        one constraint): how many of them physics also failed or faulted, and how many succeeded
+        (what physics cannot show: the expert's questions)."""
+        found: dict[tuple[str, str], Counter[str]] = {}
+        for record in self.records:
+            if len(record.forbidding) == 1:
+                rule = record.forbidding[0]
+                key = (record.kind if rule == PRECONDITION else "", rule)
+                found.setdefault(key, Counter())[record.cell] += 1
+        return [{"kind": kind, "rule": rule, "forbidden": sum(cells.values()),
+                 "failed_or_faulted": cells["forbidden_failed"], "succeeded": cells["forbidden_succeeded"]}
+                for (kind, rule), cells in sorted(found.items(), key=lambda item: (item[0][1], item[0][0]))]
+
     def reasons(self, kind: str, cell: str, top: int = 4) -> list[tuple[str, int]]:
         """The most frequent reasons of one disagreement cell of a kind."""
         return Counter(r.reason() for r in self.records if r.kind == kind and r.cell == cell).most_common(top)
@@ -118,7 +132,8 @@ class AttemptTable:
         disagreements = {kind: {cell: self.reasons(kind, cell) for cell in ("allowed_failed", "forbidden_succeeded")}
                          for kind in self.kinds}
         out: dict[str, Any] = {"domain": self.domain, "seed": self.seed, "attempts": len(self.records),
-                               "seconds": round(self.seconds, 1), "rows": self.rows(), "disagreements": disagreements}
+                               "seconds": round(self.seconds, 1), "rows": self.rows(), "rules": self.rules(),
+                               "disagreements": disagreements}
         if records:
             out["records"] = [r.as_dict() for r in self.records]
         return out

@@ -160,3 +160,6 @@ def bench_attempts_command(
             reasons = table.reasons(kind, cell)
             if reasons:
                 console.print(f"{kind} {cell.replace('_', ' & ')}: " + "; ".join(f"{why} ({n})" for why, n in reasons))
+    for rule in table.rules():
+        console.print(f"forbidden by {rule['kind'] + ' ' if rule['kind'] else ''}{rule['rule']} alone: {rule['forbidden']}, "
+                      f"physics failed or faulted {rule['failed_or_faulted']}, succeeded {rule['succeeded']}")

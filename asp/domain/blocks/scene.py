@@ -444,7 +444,7 @@ class BlocksExecutor(MotionExecutor):
         target = args[2] if name == "move" and args[1] in ("block", "over") else None
         if target is not None and target not in centres:
             self.dwell(DWELL)
-            return self.done(str(symbol), (ARM,), scene.time, scene.time, f"there is no {target} block to move to")
+            return self.done(str(symbol), (ARM,), scene.time, scene.time, f"not in the scene: there is no {target} block to move to")
         self._allowed, self._touched = self._targets(name, args), set()
         at_end: Callable[[], None] | None = None
         if name == "move" and args[1] == "block":

@@ -86,6 +86,7 @@ class Executor(MotionExecutor):
         self._touched: set[tuple[str, str]] = set()
         self._names: dict[int, str] = {}
         self._slipped: list[tuple[str, str]] = []
+        self._resting: set[tuple[str, str]] = set()
 
     def pose(self, agent: str, tip: np.ndarray, roll: float, jaw: float) -> None:
         self.scene.tools[agent].pose(tip, tool_orientation(agent, roll), jaw)
@@ -110,7 +111,7 @@ class Executor(MotionExecutor):
             if rest[1] in scene.rings:
                 moves[arm] = self._move(arm, grasp_point(scene.ring_position(rest[1]), arm))
             else:
-                failure = f"there is no {rest[1]} ring to move to"
+                failure = f"not in the scene: there is no {rest[1]} ring to move to"
         elif name == "move" and rest[0] == "peg":
             goal = peg_tip(rest[1]) + np.array([0.0, 0.0, PEG_APPROACH]) + self._held_offset(arm)
             moves[arm] = self._move(arm, goal)
@@ -141,7 +142,7 @@ class Executor(MotionExecutor):
             height = scene.ring_position(ring)[2] if ring is not None else tool.tip[2]
             lift = max(0.0, PEG_HEIGHT + EXTRACT_CLEARANCE - height)
             moves[arm] = self._move(arm, tool.tip + np.array([0.0, 0.0, lift]))
-        failure = failure or next((f"{agent}'s tip cannot reach {_mm(t.goal)}: beyond its workspace"
+        failure = failure or next((f"beyond the workspace: {agent}'s tip cannot reach {_mm(t.goal)}"
                                    for agent, t in moves.items() if not in_workspace(agent, t.goal)), None)
         if failure is not None:
             self.dwell(DWELL)
@@ -196,6 +197,13 @@ class Executor(MotionExecutor):
         self._slipped = []
         self._names = {**{body: f"ring:{c}" for c, body in scene.rings.items()},
                        **{body: f"peg:{peg}" for peg, body in scene.pegs.items()}}
+        # A tool that starts at a ring (its jaws round the tube) touches it already: not a fault.
+        self._resting = {(arm, subject) for arm in arms for body, subject in self._names.items()
+                         if self._tool_touches(arm, body)}
+
+    def _tool_touches(self, arm: str, body: int) -> bool:
+        client = self.scene.client
+        return any(p.getClosestPoints(part, body, 0.0, physicsClientId=client) for part in self.scene.tools[arm].bodies)
 
     def sense(self) -> None:
         """Let a grasp that lags too far slip; record what the watched tools, or the rings they hold,
@@ -216,7 +224,7 @@ class Executor(MotionExecutor):
                 position = np.array(p.getBasePositionAndOrientation(body, physicsClientId=scene.client)[0])
                 if np.linalg.norm((position - tool.tip)[:2]) > SENSING_RANGE:
                     continue
-                if any(p.getClosestPoints(part, body, 0.0, physicsClientId=scene.client) for part in tool.bodies) \
+                if ((arm, subject) not in self._resting and self._tool_touches(arm, body)) \
                         or (held is not None and p.getContactPoints(held, body, physicsClientId=scene.client)):
                     self._touched.add((arm, subject))
 
