@@ -379,6 +379,7 @@ class BlocksExecutor(MotionExecutor):
         super().__init__(scene, noise, rng, on_step)
         self._allowed: frozenset[str] | None = None  # None: nothing is watched
         self._touched: set[str] = set()
+        self._resting: set[str] = set()  # what the gripper touches where it starts: no fault
 
     def pose(self, agent: str, tip: np.ndarray, roll: float, jaw: float) -> None:
         self.scene.pose(tip, roll, jaw)
@@ -429,9 +430,13 @@ class BlocksExecutor(MotionExecutor):
         for block, body in scene.blocks.items():
             if block in self._allowed or block in self._touched or body == held:
                 continue
-            if any(p.getClosestPoints(part, body, 0.0, physicsClientId=scene.client) for part in scene.tool_parts) \
+            if (block not in self._resting and self._gripper_touches(body)) \
                     or (held is not None and p.getContactPoints(held, body, physicsClientId=scene.client)):
                 self._touched.add(block)
+
+    def _gripper_touches(self, body: int) -> bool:
+        client = self.scene.client
+        return any(p.getClosestPoints(part, body, 0.0, physicsClientId=client) for part in self.scene.tool_parts)
 
     def execute(self, action: str) -> ActionRecord:
         """Perform one ground action; BadInputError only for one outside the domain's vocabulary."""
@@ -446,6 +451,7 @@ class BlocksExecutor(MotionExecutor):
             self.dwell(DWELL)
             return self.done(str(symbol), (ARM,), scene.time, scene.time, f"not in the scene: there is no {target} block to move to")
         self._allowed, self._touched = self._targets(name, args), set()
+        self._resting = {b for b, body in scene.blocks.items() if self._gripper_touches(body)}
         at_end: Callable[[], None] | None = None
         if name == "move" and args[1] == "block":
             trajectory = self._move(centres[args[2]])
