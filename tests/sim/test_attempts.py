@@ -17,6 +17,7 @@ import pytest
 from sim.attempts import Outcome, attempt
 from sim.stepper import Stepper
 from workbench.domain import Domain, domain_folder, load_domain
+from workbench.evaluation import random_contexts
 from workbench.planning import plan
 from workbench.refinement.backends import SimBackend
 from workbench.scenarios import load_scenario
@@ -106,3 +107,16 @@ def test_the_world_reads_no_ground_truth() -> None:
              *(ROOT / "asp" / "domain").glob("*/scene/*.py")]
     assert len(files) > 10
     assert [str(f.relative_to(ROOT)) for f in files if calls.search(f.read_text(encoding="utf-8"))] == []
+
+
+@pytest.mark.parametrize("name", ["peg_transfer", "blocks"])
+def test_every_action_of_the_signature_runs_in_a_random_legal_state(name: str) -> None:
+    """No action of the domain is refused or crashes the scene: physics plays each one out."""
+    domain = load_domain(name)
+    state = random_contexts(1, 4, domain, purpose="training")[0]
+    with Stepper(domain=domain) as stepper:
+        for action in sorted(str(a) for a in domain.actions):
+            stepper.scene.set_state(state)
+            record = stepper.executor.execute(action)
+            assert record.action == action
+            assert record.failure is None or record.failure.split(":")[0] in ("beyond the workspace", "not in the scene")
