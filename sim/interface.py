@@ -49,9 +49,10 @@ class Fault:
         return asdict(self)
 
 
-#: contact: an agent (or what it holds) touched an object the action does not target; slipped: a
-#: held object was held back and slipped out of the grasp; fell: an object no agent holds dropped;
-#: displaced: an object left its support without being carried; empty_grasp: the jaws closed on nothing.
+#: contact: an agent (or what it holds) touched an object the action does not target (contact
+#: sensing during the motion); slipped: a held object slipped out of the grasp (the jaws closed all
+#: the way); fell: an object no agent holds dropped; displaced: an object left its support without
+#: being carried; empty_grasp: a grasp's jaws closed on nothing.
 FAULT_KINDS = ("contact", "slipped", "fell", "displaced", "empty_grasp")
 
 

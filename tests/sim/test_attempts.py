@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from sim.attempts import Outcome, attempt
+from sim.domain_scene import scene_of
 from sim.stepper import Stepper
 from workbench.domain import Domain, domain_folder, load_domain
 from workbench.evaluation import random_contexts
@@ -88,6 +89,8 @@ def test_blocks_attempts_run_without_the_ground_truth(tmp_path: Path) -> None:
         assert reach.status == "succeeded"
         empty = attempt(stepper, start, f"grasp(arm1,block,{base})")  # open jaws over no block
         assert empty.status == "faulted" and _faults(empty) == {"empty_grasp"}
+    with scene_of(domain).open_scene() as scene:  # a bare scene works too, with the domain named
+        assert attempt(scene, start, f"move(arm1,block,{base})", domain).status == "succeeded"
 
 
 @pytest.mark.parametrize("name, scenario", [("peg_transfer", "1"), ("blocks", "tower")])

@@ -85,11 +85,12 @@ class Executor(MotionExecutor):
         self._allowed: frozenset[str] = frozenset()
         self._touched: set[tuple[str, str]] = set()
         self._names: dict[int, str] = {}
-        self._slipped: list[tuple[str, str]] = []
+        self._emptied: set[str] = set()  # tools whose ring slipped out during this action
         self._resting: set[tuple[str, str]] = set()
 
     def pose(self, agent: str, tip: np.ndarray, roll: float, jaw: float) -> None:
-        self.scene.tools[agent].pose(tip, tool_orientation(agent, roll), jaw)
+        """Pose a tool on its trajectory; jaws a ring slipped out of stay closed all the way."""
+        self.scene.tools[agent].pose(tip, tool_orientation(agent, roll), JAW_CLOSED if agent in self._emptied else jaw)
 
     def _move(self, arm: str, goal: np.ndarray, duration: float | None = None) -> Trajectory:
         tool = self.scene.tools[arm]
@@ -151,10 +152,8 @@ class Executor(MotionExecutor):
         begin, end = self.run(moves, at_end)
         self.dwell(dwell)
         faults = tuple(Fault("contact", agent, subject, f"{agent} touched {subject.replace(':', ' ')}, "
-                             f"which {action} does not target") for agent, subject in sorted(self._touched)) \
-            + tuple(Fault("slipped", agent, f"ring:{ring}", f"ring {ring} was held back and slipped out of {agent}'s jaws")
-                    for agent, ring in self._slipped)
-        self._watching = ()
+                             f"which {action} does not target") for agent, subject in sorted(self._touched))
+        self._watching, self._emptied = (), set()
         return self.done(action, tuple(moves), begin, end, None, faults)
 
     def _held_offset(self, arm: str) -> np.ndarray:
@@ -194,7 +193,7 @@ class Executor(MotionExecutor):
         self._watching = arms
         self._allowed = targets
         self._touched = set()
-        self._slipped = []
+        self._emptied = set()
         self._names = {**{body: f"ring:{c}" for c, body in scene.rings.items()},
                        **{body: f"peg:{peg}" for peg, body in scene.pegs.items()}}
         # A tool that starts at a ring (its jaws round the tube) touches it already: not a fault.
@@ -206,15 +205,17 @@ class Executor(MotionExecutor):
         return any(p.getClosestPoints(part, body, 0.0, physicsClientId=client) for part in self.scene.tools[arm].bodies)
 
     def sense(self) -> None:
-        """Let a grasp that lags too far slip; record what the watched tools, or the rings they hold,
-        touch that the action does not target."""
+        """Let a grasp that lags too far slip (the jaws then close all the way, as the kinematics
+        report); record what the watched tools, or the rings they hold, touch that the action does
+        not target."""
         scene = self.scene
         for agent, tool in scene.tools.items():
             if tool.lag() > SLIP:
                 ring = tool.detach()
                 if ring is not None:
                     scene.let_sleep(ring)
-                    self._slipped.append((agent, ring))
+                    self._emptied.add(agent)
+                    tool.pose(tool.tip, tool.orientation, JAW_CLOSED)
         for arm in self._watching:
             tool = scene.tools[arm]
             held = scene.rings.get(tool.held) if tool.held is not None else None

@@ -292,8 +292,9 @@ class Scene(World):
     def faults(self, action: str, before: Look, after: Look) -> tuple[Fault, ...]:
         """From the two looks' perceived rings and pegs and the arms' kinematics: a ring no arm holds
         that dropped onto no peg fell; one that left its peg, or moved, without being carried was
-        displaced; jaws that closed all the way during the action closed on nothing."""
-        parse_action(action)  # an action outside the vocabulary is bad input here too
+        displaced; jaws that closed all the way during the action closed on nothing (a grasp) or
+        lost the ring they held (it slipped out)."""
+        name, actor, _ = parse_action(action)
         was, now = perceive(before.frame), perceive(after.frame)
         faults: list[Fault] = []
 
@@ -320,9 +321,13 @@ class Scene(World):
             elif color not in carried and shift > DISPLACEMENT:
                 faults.append(Fault("displaced", "", f"ring:{color}",
                                     f"ring {color} moved {1000 * shift:.0f} mm without being carried"))
-        for agent, k in after.kinematics.items():
+        for agent, k in after.kinematics.items():  # jaws that closed all the way hold nothing
             if k.jaw < JAW_HOLDING / 2 <= before.kinematics[agent].jaw:
-                faults.append(Fault("empty_grasp", agent, "", f"{agent}'s jaws closed on nothing"))
+                if name == "grasp" and agent == actor:
+                    faults.append(Fault("empty_grasp", agent, "", f"{agent}'s jaws closed on nothing"))
+                else:
+                    faults.append(Fault("slipped", agent, "", f"the ring slipped out of {agent}'s jaws "
+                                        "(they closed all the way)"))
         return tuple(faults)
 
     def labels(self) -> dict[str, LabelPoint]:
