@@ -13,10 +13,12 @@ import shutil
 from pathlib import Path
 
 import pytest
+from typer.testing import CliRunner
 
 from sim.attempts import Outcome, attempt
 from sim.domain_scene import scene_of
 from sim.stepper import Stepper
+from workbench.cli.app import app
 from workbench.domain import Domain, domain_folder, load_domain
 from workbench.evaluation import random_contexts
 from workbench.planning import plan
@@ -68,6 +70,11 @@ def test_peg_transfer_attempts_and_the_sim_backend_run_without_the_ground_truth(
     assert record["status"] == "faulted" and record["faults"][0]["kind"] in ("contact", "slipped")
     png = dragged.png()
     assert png is not None and png.startswith(b"\x89PNG")
+
+    shown = CliRunner().invoke(app, ["sim", "show", "--domain", str(domain.folder), "--scenario", "1",
+                                      "--out", str(tmp_path / "scene.png"), "--json"])
+    assert shown.exit_code == 0, shown.output  # the CLI's --domain DIR: the perceived scene, no theory
+    assert set(json.loads(shown.stdout)["fluents"]) == set(start)
 
     backend = SimBackend(domain=domain)
     try:
