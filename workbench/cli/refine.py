@@ -173,8 +173,11 @@ def refine_report_command(
     with console.status(f"refining scenarios {', '.join(names)} with the oracle") as status:
         result = start_session(names, "oracle", backend, theory, None, Path.cwd(),
                                progress=lambda m: status.update(m), domain=domain, feedback=feedback, queries=queries)
-        status.update(f"the ground truth on {contexts} contexts")
-        truth = truth_on_random(ground_truth(domain), contexts, 0)
+        status.update(f"the ground truth on {contexts} test-stream states the theories were not trained on")
+        from workbench.trained_on import training_states
+
+        truth = truth_on_random(ground_truth(domain), contexts, 0,
+                                avoid=training_states([Path(result.start_theory), Path(result.final_theory)]))
         status.update(f"evaluating before and after ({contexts} contexts)")
         payload = summarize(result, contexts, truth=truth)
         constrained = f1_with_truth_constraints(result.final_theory, truth=truth)

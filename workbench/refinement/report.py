@@ -14,6 +14,7 @@ from typing import Any
 from workbench.domain import Domain
 from workbench.evaluation import Evaluation
 from workbench.refinement.heldout import PLAN_SECONDS
+from workbench.supervision import Ledger
 from workbench.reporting import PaperRow, compare, heads, num, section
 
 __all__ = ["MARKER", "SECTIONS", "heldout_lines", "render_refine", "write_refine_figures"]
@@ -110,6 +111,13 @@ def render_refine(payload: dict[str, Any], command: str, backend: str, paper: di
     else:
         lines += ["| | ours |", "|---|---|"] + [f"| {row} | {ours} |" for row, _, _, ours in summary]
     lines.append("")
+    if "supervision" in payload:
+        online = Ledger.from_dict(payload["supervision"]["online"])
+        offline = Ledger.from_dict(payload["supervision"]["offline"])
+        lines += [f"The expert's answers, one per yes/no judgement of one action in one state: "
+                  f"**{payload['expert_answers']}**. The ledger of supervision (docs/evaluation.md), every label that "
+                  f"reached the learner by its source: online {online.summary()}; offline (the starting theory's run) "
+                  f"{offline.summary()}. The oracle's answers are the ground truth's by definition.", ""]
     if "learning_curve" in figures:
         lines += [f"![Micro F1 after each relearning call against the expert's answers]({figures['learning_curve']})",
                   ""]
