@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import platform
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -24,6 +24,7 @@ from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError
 from workbench.evaluation import Evaluation, evaluate, truth_on_random
 from workbench.pipeline.theory import portable_path
+from workbench.supervision import Ledger
 
 __all__ = ["SIZES", "TARGET", "MARKER", "SECTIONS", "CurvePoint", "check_sizes", "learning_curve", "curve_json",
            "render_curve", "write_curve_figure"]
@@ -49,6 +50,7 @@ class CurvePoint:
     evaluation: Evaluation
     recording: str  # the recording its simulated executions come from ("" for none)
     nested: bool  # its executions are the first ones of the largest size's recording
+    ledger: Ledger = field(default_factory=Ledger)  # the labels that reached the learner, by source
 
 
 def check_sizes(sizes: Sequence[int]) -> tuple[int, ...]:
@@ -76,6 +78,7 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
     from workbench.pipeline.simulated import record_random_executions
     from workbench.planning import ground_truth
     from workbench.theory import load_theory
+    from workbench.trained_on import training_states
 
     sizes = check_sizes(sizes)
     domain = domain or load_domain()
@@ -103,9 +106,7 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
     if largest:
         recordings[largest] = record(largest)
     prefixes = recordings[largest][1]["prefixes"] if largest else []
-    say(f"the ground truth on {contexts} contexts")
-    truth = truth_on_random(ground_truth(domain), contexts, 0)  # wb eval's contexts (its default seed 0)
-    points: list[CurvePoint] = []
+    learned: list[tuple[int, Any, str, bool]] = []
     for count in sizes:
         nested = count > 0 and (count == largest or count in prefixes)
         if count and not nested:
@@ -120,14 +121,26 @@ def learning_curve(data: Sequence[str | Path], sizes: Sequence[int], runs: str |
         say(f"learning with {count} simulated executions")
         result = run_offline([*data, *simulated], "sem", domain=domain, out=runs,  # as wb offline --phi sem
                              noise_filter=noise_filter)
-        say(f"evaluating the theory of {count} simulated executions on {contexts} contexts")
+        learned.append((count, result, folder, nested))
+    say(f"the ground truth on {contexts} test-stream states no theory of the curve was trained on")
+    truth = truth_on_random(ground_truth(domain), contexts, 0,  # wb eval's states (its default seed 0)
+                            avoid=training_states([result.theory for _, result, _, _ in learned]))
+    points: list[CurvePoint] = []
+    for count, result, folder, nested in learned:
+        say(f"evaluating the theory of {count} simulated executions on {contexts} states")
         points.append(CurvePoint(count, result.segments, result.phi_accuracy, result.seconds,
                                  portable_path(result.theory), evaluate(load_theory([result.theory], domain), truth),
-                                 folder, nested))
+                                 folder, nested, result.ledger))
     return {"domain": domain, "created": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
             "version": __version__, "python": platform.python_version(), "data": [portable_path(d) for d in data],
             "seed": seed, "contexts": contexts, "explore": explore, "noise_filter": noise_filter, "noise": next(iter(recordings.values()))[1]["noise"] if recordings
             else None, "points": points}
+
+
+def _ledger_cell(ledger: Ledger) -> str:
+    from workbench.reporting import ledger_cell
+
+    return ledger_cell(ledger)
 
 
 def _row(point: CurvePoint) -> dict[str, Any]:
@@ -253,13 +266,14 @@ def render_curve(payload: dict[str, Any], command: str, figures: dict[str, str],
         section(SECTIONS[0]),
         "## Micro F1 against N",
         "",
-        "| N | segments | Φ accuracy | **micro F1, actions** | micro F1, effects | learning s |",
-        "|---|---|---|---|---|---|",
+        "| N | segments | Φ accuracy | **micro F1, actions** | micro F1, effects | labels that reached the learner | "
+        "learning s |",
+        "|---|---|---|---|---|---|---|",
     ]
     for p in points:
         micro = p.evaluation.micro
         lines.append(f"| {p.executions} | {p.segments} | {p.phi_accuracy:.3f} | **{_f1(micro['mean_f1'])}** | "
-                     f"{_f1(micro['effects_mean_f1'])} | {p.learn_seconds:.1f} |")
+                     f"{_f1(micro['effects_mean_f1'])} | {_ledger_cell(p.ledger)} | {p.learn_seconds:.1f} |")
     if "curve" in figures:
         lines += ["", f"![Micro F1 of actions and effects against N, the target {target} dashed]({figures['curve']})"]
     lines += ["", "### What the numbers show", "", *_findings(points, target), ""]
