@@ -5,6 +5,10 @@ a time limit that must hold for every stage (``wb learn --time-limit``) runs the
 child process and kills it at the deadline.  :func:`die_with_parent` makes a child (a pool worker,
 such a child) receive SIGKILL when its parent dies, even by SIGKILL (Linux ``PR_SET_PDEATHSIG``), so
 no worker is left running orphaned.
+
+The maxima of every count option (``MAX_*`` below) live here, in one place: the CLI refuses a
+larger value with exit 2 (``workbench.cli.common.count``), so no count can make a command run for
+a time linear in an absurd bound.  docs/reliability.md lists them.
 """
 
 from __future__ import annotations
@@ -21,7 +25,25 @@ from typing import Any, TypeVar
 
 from workbench.errors import NoResultError, WorkbenchError
 
-__all__ = ["die_with_parent", "run_with_deadline"]
+__all__ = ["die_with_parent", "run_with_deadline", "MAX_CONTEXTS", "MAX_STEPS", "MAX_RULE_LENGTH",
+           "MAX_TIME_LIMIT", "MAX_EXECUTIONS", "MAX_SEED", "MAX_RECALL"]
+
+#: Random contexts of an evaluation, a diff, a session's F1 or ground-truth labels
+#: (``--contexts``, ``--f1-contexts``, ``--truth-contexts``); the reports use 1000.
+MAX_CONTEXTS = 100_000
+#: The longest plan searched (``--max-steps``, docs/planning.md).
+MAX_STEPS = 200
+#: The longest rule of a mode-declared space (``--max-rule-length``): at 20 the example task's
+#: space takes 1.5 s to prepare, at 50 more than a minute.
+MAX_RULE_LENGTH = 20
+#: Seconds of a time limit (``--time-limit``): one day.
+MAX_TIME_LIMIT = 86_400.0
+#: Simulated executions per scenario (``--sim-executions``); the learning curve goes to 20.
+MAX_EXECUTIONS = 1_000
+#: A random seed (``--seed``): clingo's seeds are unsigned 32-bit, ours stay in the signed range.
+MAX_SEED = 2**31 - 1
+#: A mode declaration's recall (in a .las): clingo's 32-bit range, as every integer of a task.
+MAX_RECALL = 2**31 - 1
 
 T = TypeVar("T")
 

@@ -27,6 +27,7 @@ from clingo.backend import Observer
 
 from workbench.domain import Domain, load_domain, state_program
 from workbench.errors import BadInputError, NoResultError, WorkbenchError
+from workbench.limits import MAX_STEPS
 from workbench.resources import asp_path
 from workbench.solving import Solver, parse_program
 from workbench.theory import Theory, compile_goal, load_theory
@@ -48,7 +49,7 @@ __all__ = [
 DEFAULT_MAX_STEPS = 60
 #: The longest horizon searched at all: a peg-transfer plan needs at most a few dozen actions, and a
 #: search with no plan costs time in proportion to the bound (docs/planning.md).
-MAX_STEPS_LIMIT = 200
+MAX_STEPS_LIMIT = MAX_STEPS
 
 
 @dataclass(frozen=True)

@@ -80,7 +80,7 @@ def test_both_body_separators_give_the_same_rule() -> None:
     ("q(a).\n2 ~ h(X) :- q(X), .\n", 2, 18, "empty body literal"),
     ("q(a).\n\n3 ~ h(X) :- q(X); not not not r(X).\n", 3, 23, "double negation"),
     ("#pos(e1, {p(a}, {}, {}).\n", 1, 14, "unbalanced '}'"),
-    ("#pos(e1@x, {}, {}, {}).\n", 1, 6, "penalty"),
+    ("#pos(e1@x, {}, {}, {}).\n", 1, 9, "penalty"),
     ("#pos(e1, {p(A)}, {}, {}).\n", 1, 11, "must be ground"),
     ("#pos(e1, {}, {}, {p(a)).\n", 1, 23, "unbalanced ')'"),
     ("q(a)\n", 1, 1, "not terminated"),

@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     from workbench.domain import Domain
 
 __all__ = ["cli_errors", "emit_json", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
-           "domain_of", "domain_flag"]
+           "domain_of", "domain_flag", "count", "seconds"]
 
 #: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
 DomainOption = Annotated[Optional[str], typer.Option(
@@ -47,6 +47,42 @@ def domain_flag(domain: "Domain") -> str:
         return ""
     reference = domain.reference
     return f" --domain {reference if reference == domain.folder.name else portable_path(domain.folder)}"
+
+def count(low: int, high: int) -> Callable[[Any], int]:
+    """The ``parser=`` of a count option (``--contexts``, ``--seed`` ...): ASCII digits in
+    ``[low, high]`` (the maxima live in :mod:`workbench.limits`), anything else a usage error, exit 2.
+
+    Click's own ``int`` reads ``٣`` as 3 and knows no maximum; this reader is
+    :func:`workbench.numbers.read_integer`, the one every file's integers go through too.
+    """
+    from workbench.errors import BadInputError
+    from workbench.numbers import read_integer
+
+    def parse(value: Any) -> int:
+        try:
+            return read_integer(str(value), "value", low=low, high=high)
+        except BadInputError as error:
+            raise typer.BadParameter(error.message) from None
+
+    parse.__name__ = "integer"
+    return parse
+
+
+def seconds(high: float) -> Callable[[Any], float]:
+    """The ``parser=`` of a time-limit option: a finite number of seconds at most ``high``, exit 2 beyond
+    (``inf`` and ``1e309`` overflowed a deadline before)."""
+    from workbench.errors import BadInputError
+    from workbench.numbers import read_seconds
+
+    def parse(value: Any) -> float:
+        try:
+            return read_seconds(str(value), "value", high=high)
+        except BadInputError as error:
+            raise typer.BadParameter(error.message) from None
+
+    parse.__name__ = "seconds"
+    return parse
+
 
 #: ``context_settings`` of a command with a space-separated list option (see :func:`spaced_list`).
 LIST_SETTINGS = {"allow_extra_args": True}

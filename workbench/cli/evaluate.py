@@ -9,7 +9,8 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stdout
+from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stdout
+from workbench.limits import MAX_CONTEXTS, MAX_SEED
 
 if TYPE_CHECKING:
     from rich.table import Table
@@ -61,8 +62,10 @@ def _micro_table(title: str, rows: dict[str, dict[str, Any]], first: str) -> "Ta
 @cli_errors
 def eval_command(
     theory: TheoryFile,
-    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts.")] = 1000,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the random contexts.")] = 0,
+    contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
+                                          help=f"Random legal contexts (at most {MAX_CONTEXTS}).")] = 1000,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
+                                      help=f"Seed of the random contexts (0 to {MAX_SEED}).")] = 0,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", dir_okay=False, help="Also write the table as CSV.")] = None,
     both_empty: Annotated[str, typer.Option("--both-empty", help="A context where neither side has an action of a head: "
@@ -121,8 +124,10 @@ def eval_command(
 def diff_command(
     first: TheoryFile,
     second: TheoryFile,
-    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random contexts to compare behaviour on.")] = 500,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the random contexts.")] = 0,
+    contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
+                                          help=f"Random contexts to compare behaviour on (at most {MAX_CONTEXTS}).")] = 500,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
+                                      help=f"Seed of the random contexts (0 to {MAX_SEED}).")] = 0,
     exit_code: Annotated[bool, typer.Option("--exit-code", help=(
         "Exit 1 when the theories differ (a rule added or removed), as git diff --exit-code."))] = False,
     domain_name: DomainOption = None,

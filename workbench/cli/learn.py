@@ -15,9 +15,10 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+from workbench.cli.common import cli_errors, count, emit_json, seconds, stderr, stdout
 from workbench.errors import BadInputError
 from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH
+from workbench.limits import MAX_RULE_LENGTH, MAX_TIME_LIMIT
 
 if TYPE_CHECKING:
     from workbench.learner.task import LearningResult
@@ -68,10 +69,12 @@ def learn_command(
     = Engine.builtin,
     ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", help="The ILASP binary (default: ILASP on PATH).")]
     = None,
-    max_rule_length: Annotated[int, typer.Option("--max-rule-length", min=1,
-                                                 help="Longest rule of a mode-declared space (head included).")] = DEFAULT_MAX_RULE_LENGTH,
-    time_limit: Annotated[Optional[float], typer.Option("--time-limit", min=0.0,
-                                            help="Seconds before giving up (every stage; exit 1).")]
+    max_rule_length: Annotated[int, typer.Option("--max-rule-length", parser=count(1, MAX_RULE_LENGTH), metavar="N",
+                                                 help=f"Longest rule of a mode-declared space (head included; at most "
+                                                      f"{MAX_RULE_LENGTH}).")] = DEFAULT_MAX_RULE_LENGTH,
+    time_limit: Annotated[Optional[float], typer.Option("--time-limit", parser=seconds(MAX_TIME_LIMIT), metavar="S",
+                                            help=f"Seconds before giving up (every stage; exit 1; at most "
+                                                 f"{MAX_TIME_LIMIT:g}).")]
     = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object instead of tables.")] = False,
     explain: Annotated[bool, typer.Option("--explain", help="Say which exact path solved the task, and why "
@@ -120,8 +123,9 @@ def learn_command(
 def space_command(
     bias: Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, metavar="BIAS.las",
                                          help="A task or bias file with mode declarations.")],
-    max_rule_length: Annotated[int, typer.Option("--max-rule-length", min=1,
-                                                 help="Longest rule (head included); the paper used 6.")] = DEFAULT_MAX_RULE_LENGTH,
+    max_rule_length: Annotated[int, typer.Option("--max-rule-length", parser=count(1, MAX_RULE_LENGTH), metavar="N",
+                                                 help=f"Longest rule (head included; at most {MAX_RULE_LENGTH}); the "
+                                                      "paper used 6.")] = DEFAULT_MAX_RULE_LENGTH,
 ) -> None:
     """Print the hypothesis space of BIAS.las's mode declarations as `N ~ rule.` lines, then its size."""
     import sys
@@ -185,12 +189,13 @@ def bench_learner_command(
                                                    help="Any folder of .las tasks (searched recursively): status, "
                                                         "cost, seconds and path per task, with ILASP/FastLAS "
                                                         "beside ours when on PATH.")] = None,
-    time_limit: Annotated[float, typer.Option("--time-limit", min=0.0,
+    time_limit: Annotated[float, typer.Option("--time-limit", parser=seconds(MAX_TIME_LIMIT), metavar="S",
                                               help="Seconds per task and engine in --corpus mode.")] = 300.0,
     semantics: Annotated[str, typer.Option("--semantics", metavar="ilasp|planner",
                                            help="ILASP's semantics (learn) or the planner's: preconditions and "
                                                 "constraints together, as wb offline learns.")] = "ilasp",
-    max_rule_length: Annotated[Optional[int], typer.Option("--max-rule-length", min=2,
+    max_rule_length: Annotated[Optional[int], typer.Option("--max-rule-length", parser=count(2, MAX_RULE_LENGTH),
+                                                           metavar="N",
                                                            help="Literals per rule (default: the learner's).")]
     = None,
 ) -> None:

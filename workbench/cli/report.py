@@ -8,8 +8,9 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
-from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, domain_flag, domain_of, emit_json,
-                                  spaced_list)
+from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_flag, domain_of,
+                                  emit_json, spaced_list)
+from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_SEED
 from workbench.cli.offline import NoiseFilter
 
 if TYPE_CHECKING:
@@ -28,20 +29,22 @@ report_app = typer.Typer(help="Generate the result reports (docs/results/) by ru
 @cli_errors
 def offline_report_command(
     data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folders (default: as wb offline).")] = None,
-    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts of the evaluation.")] = 1000,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the random contexts.")] = 0,
+    contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
+                                          help=f"Random legal contexts of the evaluation (at most {MAX_CONTEXTS}).")] = 1000,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
+                                      help="Seed of the random contexts.")] = 0,
     runs: Annotated[Path, typer.Option("--runs", help="Where the learning runs are kept.")] = Path("runs/offline"),
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
         "The Markdown report (figures go beside it); default docs/results/offline.md, for another domain "
         "docs/results/NAME-offline.md."))] = None,
     sim_executions: Annotated[Optional[int], typer.Option(
-        "--sim-executions", min=0, help="Also record this many noisy executions of each recorded scenario (a domain "
+        "--sim-executions", parser=count(0, MAX_EXECUTIONS), metavar="N", help="Also record this many noisy executions of each recorded scenario (a domain "
         "without published recordings: each scenario not held out) in the simulator and report Table 2 on them "
         f"(0: no simulated section; default {SIM_EXECUTIONS} for a domain with published recordings, else 0).")] = None,
     sim_noise: Annotated[float, typer.Option("--sim-noise", min=0.0, max=1.0,
                                              help="Teleoperation-like noise of the simulated executions.")] = 0.5,
     truth_contexts: Annotated[Optional[int], typer.Option(
-        "--truth-contexts", min=0, help="Also learn from this many random contexts labelled by the ground truth "
+        "--truth-contexts", parser=count(0, MAX_CONTEXTS), metavar="N", help="Also learn from this many random contexts labelled by the ground truth "
         "(0: skip; default: workbench.experiments.truth_labelled.TRUTH_CONTEXTS).")] = None,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
@@ -118,8 +121,10 @@ def curve_report_command(
     ctx: typer.Context,
     sizes: Annotated[Optional[list[str]], typer.Option(
         "--sizes", help="Numbers of simulated executions, increasing: --sizes 0 5 10 20 40 (the default).")] = None,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the simulated executions (as wb offline --seed).")] = 0,
-    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts of the evaluation.")] = 1000,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
+                                      help="Seed of the simulated executions (as wb offline --seed).")] = 0,
+    contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
+                                          help=f"Random legal contexts of the evaluation (at most {MAX_CONTEXTS}).")] = 1000,
     data: Annotated[Optional[list[Path]], typer.Option("--data", help="The real recordings (default: as wb offline).")]
     = None,
     runs: Annotated[Path, typer.Option("--runs", help="Where the recordings and learning runs are kept.")]

@@ -7,7 +7,8 @@ from typing import Annotated, Any
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+from workbench.cli.common import cli_errors, count, emit_json, stderr, stdout
+from workbench.limits import MAX_CONTEXTS, MAX_SEED
 
 __all__ = ["session_app", "show_command"]
 
@@ -18,9 +19,11 @@ session_app = typer.Typer(help="Refinement sessions: look at what happened in on
 @cli_errors
 def show_command(
     folder: Annotated[Path, typer.Argument(metavar="DIR", help="A session folder (sessions/NNN).")],
-    f1_contexts: Annotated[int, typer.Option("--f1-contexts", min=0, help=(
-        "Measure every theory version's mean F1 on this many random contexts (0: do not measure)."))] = 0,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the random contexts of the F1.")] = 0,
+    f1_contexts: Annotated[int, typer.Option("--f1-contexts", parser=count(0, MAX_CONTEXTS), metavar="N", help=(
+        f"Measure every theory version's mean F1 on this many random contexts (0: do not measure; at most "
+        f"{MAX_CONTEXTS})."))] = 0,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
+                                      help=f"Seed of the random contexts of the F1 (0 to {MAX_SEED}).")] = 0,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Per scenario the actions, the answers and the relearning calls; the theory versions (and F1)."""

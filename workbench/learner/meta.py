@@ -35,7 +35,7 @@ from workbench.learner.task import Example, LearningTask
 from workbench.resources import asp_path
 from workbench.solving import Solver
 
-__all__ = ["MetaOutcome", "Tagger", "learn_meta", "parse_program", "PREFIX"]
+__all__ = ["MetaOutcome", "Tagger", "learn_meta", "parse_program", "refuse_unsupported", "PREFIX"]
 
 PREFIX = _PREFIX = "wb__"
 _EXAMPLE_VAR = "WB__E"
@@ -73,11 +73,13 @@ def parse_program(text: str, where: str, position: Position | None, origin: str 
         line = statement.location.begin.line
         at = Position(origin, lines[line - 1], statement.location.begin.column) \
             if origin and 0 < line <= len(lines) else position
-        _refuse_unsupported(statement, where, at)
+        refuse_unsupported(statement, where, at)
     return statements
 
 
-def _refuse_unsupported(statement: cast.AST, where: str, position: Position | None) -> None:
+def refuse_unsupported(statement: cast.AST, where: str, position: Position | None) -> None:
+    """Refuse what neither learner reads (weak constraints, #program parts, theory atoms, @-functions,
+    the reserved prefix) in one statement of the ``where`` program, at ``position``."""
     kind = statement.ast_type
     if kind == cast.ASTType.Minimize:
         raise UnsupportedTaskError(f"not supported: weak constraints in the {where}", position)

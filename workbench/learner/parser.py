@@ -13,7 +13,9 @@ from pathlib import Path
 
 from workbench.errors import BadInputError, Position
 from workbench.learner.syntax import SyntaxProblem, parse_atom, parse_rule, render_term, split_top, term_vars
-from workbench.learner.task import CLINGO_MAX_WEIGHT, Example, LearningTask, ModeDecl, Modes, SpaceRule
+from workbench.learner.task import Example, LearningTask, ModeDecl, Modes, SpaceRule
+from workbench.numbers import MAX_INTEGER, read_integer
+from workbench.solving import check_text_limits
 
 __all__ = ["TaskSyntaxError", "parse_task", "read_task", "parse_mode_atom", "decode_text"]
 
@@ -23,7 +25,8 @@ class TaskSyntaxError(BadInputError):
 
 
 _OPENER = {")": "(", "}": "{", "]": "["}
-_SPACE_LINE = re.compile(r"\s*(\d+)\s*~\s*")
+# The length of ``N ~ rule.``: any word before '~', read by read_integer (ASCII digits only).
+_SPACE_LINE = re.compile(r"\s*(\w+)\s*~\s*")
 _DIRECTIVE = re.compile(r"#([a-z_]+)")
 _BACKGROUND_DIRECTIVES = {"show", "const", "defined"}
 _MODE_OPTIONS = ("positive", "anti_reflexive", "symmetric")
@@ -65,6 +68,13 @@ class _Source:
 
         line = bisect.bisect_right(self._line_starts, offset) - 1
         return Position(self.path, line + 1, offset - self._line_starts[line] + 1)
+
+    def integer(self, text: str, what: str, offset: int, excerpt: str, low: int = 0) -> int:
+        """``text`` (at ``offset``) read by :func:`workbench.numbers.read_integer`: ASCII digits in
+        clingo's 32-bit range, else a :class:`TaskSyntaxError` there."""
+        lead = len(text) - len(text.lstrip())
+        return read_integer(text, what, self.position(offset + lead), low=low, excerpt=excerpt[:120],
+                            error=TaskSyntaxError)
 
     def error(self, message: str, offset: int, excerpt: str | None = None) -> TaskSyntaxError:
         if excerpt is None:
@@ -249,13 +259,8 @@ def _example(source: _Source, statement: str, offset: int, kind: str, line: int,
     penalty: int | None = None
     if "@" in ident:
         name, _, weight = ident.partition("@")
-        weight_at = ident_at + len(name) + 1
-        if not weight.strip().isdigit():
-            raise source.error("the penalty after '@' must be a non-negative integer", ident_at, ident)
-        ident, penalty = name.strip(), int(weight)
-        if penalty > CLINGO_MAX_WEIGHT:
-            raise source.error(f"penalty {penalty} exceeds clingo's 32-bit limit {CLINGO_MAX_WEIGHT}",
-                               weight_at, ident)
+        penalty = source.integer(weight, "penalty", ident_at + len(name) + 1, ident)
+        ident = name.strip()
     if not re.fullmatch(r"[a-z_][A-Za-z0-9_']*|\d+", ident):
         raise source.error("an example id must be an identifier", ident_at, ident or statement[:120])
     atoms: list[tuple[str, ...]] = []
@@ -283,12 +288,9 @@ def _example(source: _Source, statement: str, offset: int, kind: str, line: int,
 
 def _integer(source: _Source, statement: str, offset: int, name: str) -> int:
     args = _arguments(source, statement, offset, name)
-    value = args[0][0].strip()
-    if len(args) != 1 or not value.isdigit():
+    if len(args) != 1:
         raise source.error(f"#{name} takes one non-negative integer", offset, statement)
-    if int(value) > CLINGO_MAX_WEIGHT:
-        raise source.error(f"#{name} {value} exceeds clingo's 32-bit limit {CLINGO_MAX_WEIGHT}", args[0][1], statement)
-    return int(value)
+    return source.integer(args[0][0], f"#{name}", args[0][1], statement)
 
 
 def _mode(source: _Source, statement: str, offset: int, name: str, line: int) -> ModeDecl:
@@ -296,8 +298,8 @@ def _mode(source: _Source, statement: str, offset: int, name: str, line: int) ->
     args = _arguments(source, statement, offset, name)
     recall: int | None = None
     pieces = [(p.strip(), at + len(p) - len(p.lstrip())) for p, at in args]
-    if pieces and pieces[0][0].isdigit():
-        recall = int(pieces[0][0])
+    if pieces and (pieces[0][0][:1].isdigit() or pieces[0][0][:1] in "-+"):  # any digit: '²' is one too
+        recall = source.integer(pieces[0][0], "mode recall", pieces[0][1], statement)
         pieces = pieces[1:]
     options: set[str] = set()
     if len(pieces) == 2:
@@ -356,9 +358,12 @@ def _constants(source: _Source, statement: str, offset: int) -> list[tuple[str, 
         raise source.error("#constant takes a type and a constant", offset, statement)
     kind = args[0][0].strip()
     text = args[1][0].strip()
-    match = re.fullmatch(r"(-?\d+)\s*\.\.\s*(-?\d+)", text)
+    match = re.fullmatch(r"(\S+?)\s*\.\.\s*(\S+)", text)
     if match:
-        low, high = int(match.group(1)), int(match.group(2))
+        at = args[1][1] + len(args[1][0]) - len(args[1][0].lstrip())
+        low = source.integer(match.group(1), "#constant range bound", at, statement, low=-MAX_INTEGER)
+        high = source.integer(match.group(2), "#constant range bound", at + match.start(2), statement,
+                              low=-MAX_INTEGER)
         if high - low > 100_000:
             raise source.error(f"the range {text} has more than 100,000 constants", args[1][1], statement)
         return [(kind, str(v)) for v in range(low, high + 1)]
@@ -368,9 +373,13 @@ def _constants(source: _Source, statement: str, offset: int) -> list[tuple[str, 
         values = [text]
     out = []
     for value in values:
+        if value.lstrip("-")[:1].isdigit():
+            number = source.integer(value, "#constant", args[1][1], statement, low=-MAX_INTEGER)
+            out.append((kind, render_term(("n", number))))
+            continue
         try:
-            rendered = render_term(parse_atom(value) if not value.lstrip("-")[:1].isdigit() else ("n", int(value)))
-        except (SyntaxProblem, ValueError):
+            rendered = render_term(parse_atom(value))
+        except SyntaxProblem:
             raise source.error("bad constant", args[1][1], statement) from None
         out.append((kind, rendered))
     return out
@@ -415,10 +424,8 @@ def parse_task(text: str, path: str | None = None) -> LearningTask:
                     if not _clingo_rule(rule_text):  # the general engine reads any rule clingo reads
                         raise source.error(f"bad hypothesis-space rule: {problem.message}",
                                            rule_at + problem.offset, statement) from None
-                if int(match.group(1)) > CLINGO_MAX_WEIGHT:
-                    raise source.error(f"rule length {match.group(1)} exceeds clingo's 32-bit limit "
-                                       f"{CLINGO_MAX_WEIGHT}", offset, statement)
-                space.append(SpaceRule(int(match.group(1)), rule_text, line=line))
+                length = source.integer(match.group(1), "rule length", offset, statement)
+                space.append(SpaceRule(length, rule_text, line=line))
                 continue
         if first == "#":
             directive = _DIRECTIVE.match(statement)
@@ -453,6 +460,9 @@ def parse_task(text: str, path: str | None = None) -> LearningTask:
         background_at.append((offset, line))
     if background:
         _check_background(source, background, background_at)
+    # Every number the parser reads is range-checked above; any other integer literal (in the
+    # background, a context, an inclusion, a space rule) would be wrapped by clingo: refused, located.
+    check_text_limits(text, path)
     modes = Modes(tuple(heads), tuple(bodies), tuple(constants), maxv, max_penalty, tuple(bias), tuple(bias_at))
     return LearningTask("\n".join(background), tuple(examples), modes, tuple(space), source=path,
                         background_lines=tuple(line for _, line in background_at))
@@ -471,12 +481,23 @@ def _clingo_rule(text: str) -> bool:
 
 
 def _check_background(source: _Source, statements: list[str], starts: list[tuple[int, int]]) -> None:
-    """Let clingo parse the background now, so a syntax error names its place in the file."""
+    """Let clingo parse the background now, so a syntax error names its place in the file, and refuse
+    what neither learner reads (``@f(1)``, theory atoms, weak constraints) at its statement's line."""
+    import clingo.ast as cast
+
     from workbench.errors import AspError
+    from workbench.learner.meta import refuse_unsupported
     from workbench.solving import Solver
 
+    text = "\n".join(statements)
     try:
-        Solver().add("\n".join(statements), origin=source.path)
+        Solver().add(text, origin=source.path)
+        parsed: list[cast.AST] = []
+        cast.parse_string(text, parsed.append, logger=lambda _code, _message: None)
+        for statement in parsed:
+            line = statement.location.begin.line
+            offset, file_line = starts[min(line, len(starts)) - 1]
+            refuse_unsupported(statement, "background", source.at_line(offset, file_line))
     except AspError as error:
         line = error.position.line if error.position and error.position.line else 1
         offset, file_line = starts[min(line, len(starts)) - 1]

@@ -1,0 +1,71 @@
+"""The one reader of every integer and duration a user writes: in a .las task, a bias, domain.toml,
+a recording and on the command line.
+
+Python's ``int()`` and ``str.isdigit()`` accept more than ASCII: ``int("٣")`` is 3 and
+``"²".isdigit()`` is true while ``int("²")`` raises, and clingo wraps any integer beyond 32 bits
+silently.  So a number is read here once: ASCII digits ``0-9`` only (an optional ``-`` where negative
+numbers make sense), within clingo's 32-bit range or a tighter bound, and a bad one is a
+:class:`~workbench.errors.BadInputError` at its place (FILE:LINE:COL) naming what it was meant to be.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+from workbench.errors import BadInputError, Position
+
+__all__ = ["MAX_INTEGER", "read_integer", "read_seconds", "is_integer_text"]
+
+#: clingo's integers, weights and their sums are 32-bit signed: a larger literal is wrapped.
+MAX_INTEGER = 2**31 - 1
+
+_INTEGER = re.compile(r"-?[0-9]+")
+_DECIMAL = re.compile(r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]{1,3})?")
+
+
+def is_integer_text(text: str) -> bool:
+    """Is ``text`` (stripped) an integer written in ASCII digits, as :func:`read_integer` reads it?"""
+    return bool(_INTEGER.fullmatch(text.strip()))
+
+
+def read_integer(text: str, what: str, position: Position | None = None, *, low: int = 0,
+                 high: int = MAX_INTEGER, excerpt: str | None = None,
+                 error: type[BadInputError] = BadInputError) -> int:
+    """``text`` as an integer in ``[low, high]``; anything else is ``error`` at ``position``.
+
+    ``what`` names the number in the message ("penalty", "#maxv", "--contexts").  Only ASCII digits
+    are digits; the range check happens before a long digit string is converted.
+    """
+    value = text.strip()
+    if not _INTEGER.fullmatch(value) or (value.startswith("-") and low >= 0):
+        kind = "a non-negative integer" if low >= 0 else "an integer"
+        raise error(f"{what} must be {kind} in ASCII digits 0-9, found {_shown(value)!r}", position, excerpt)
+    digits = value.lstrip("-")
+    number = int(value) if len(digits) <= 20 else (-1 if value.startswith("-") else 1) * 10**20
+    if number > high or number < low:
+        if high == MAX_INTEGER and number > high:
+            problem = f"exceeds clingo's 32-bit limit {MAX_INTEGER}"
+        elif number > high:
+            problem = f"exceeds the maximum {high}"
+        else:
+            problem = f"is below the minimum {low}"
+        raise error(f"{what} {_shown(value)} {problem}", position, excerpt)
+    return number
+
+
+def read_seconds(text: str, what: str, position: Position | None = None, *, high: float) -> float:
+    """``text`` as a finite, non-negative number of seconds at most ``high`` (``inf``, ``nan`` and
+    ``1e309`` are refused, not overflowed)."""
+    value = text.strip()
+    if not _DECIMAL.fullmatch(value):
+        raise BadInputError(f"{what} must be a number of seconds in ASCII digits (such as 30 or 0.5), "
+                            f"found {_shown(value)!r}", position)
+    seconds = float(value)
+    if not math.isfinite(seconds) or seconds > high:
+        raise BadInputError(f"{what} {_shown(value)} exceeds the maximum {high:g} s", position)
+    return seconds
+
+
+def _shown(value: str) -> str:
+    return value if len(value) <= 24 else value[:24] + "..."
