@@ -24,7 +24,7 @@ from typing import Any
 import clingo
 from clingo import ast
 
-from workbench.domain import Domain, domain_folder, read_signature
+from workbench.domain import Domain, domain_folder, parse_toml, read_signature
 from workbench.evaluation import random_contexts
 from workbench.planning import Plan
 from workbench.theory import Theory
@@ -53,6 +53,8 @@ GENERATED_STATES = 8
 #: The longest plan the check searches from a scenario.
 CHECK_MAX_STEPS = 60
 _BIAS_SHARED = ("body.las", "effects.las")
+#: The longest domain name (``wb domain new``): a folder name, far below the file system's 255 bytes.
+MAX_NAME = 64
 
 
 @dataclass(frozen=True)
@@ -140,12 +142,8 @@ def _read_toml(path: Path, out: _Collector) -> tuple[dict[str, Any], str] | None
     text = out.guard(path, lambda: read_text(path, "domain description"))
     if text is None:
         return None
-    try:
-        return tomllib.loads(text), text
-    except tomllib.TOMLDecodeError as error:
-        match = re.search(r"at line (\d+)", str(error))
-        out.add(path, int(match.group(1)) if match else 1, f"not valid TOML: {error}")
-        return None
+    data = out.guard(path, lambda: parse_toml(text, path))
+    return None if data is None else (data, text)
 
 
 def _head_term(text: str) -> ast.AST | None:
@@ -265,6 +263,8 @@ def _check_extras(path: Path, data: dict[str, Any], text: str, agent: str, domai
 
 def _check_kinds(path: Path, text: str, kinds: Sequence[_Kind], domain: Domain, out: _Collector) -> None:
     for kind in kinds:
+        if not {a.name for a in kind.head.arguments if a.ast_type == ast.ASTType.Variable} <= set(kind.sorts):
+            continue  # a head variable without a sort: _read_kinds reported it, its instances are unknown
         instances = _instances(kind, domain)
         if instances is None:
             out.add(path, kind.line, f"kind {kind.name}: a sort of {sorted(kind.sorts.values())} is no unary "
@@ -423,11 +423,13 @@ def _legal_state_problem(state: Iterable[str], domain: Domain, valid_state: Path
 def _check_scenarios(domain: Domain, valid_state: Path, out: _Collector, planning: bool) -> dict[str, Plan]:
     """Check each scenario (planning from it only when the ground truth is sound); the plans found."""
     from workbench.planning import plan
+    from workbench.scenarios import check_numbers
     from workbench.states import read_state
 
     scenarios = sorted(domain.scenario_folder.glob("*.lp")) if domain.scenario_folder.is_dir() else []
     if not scenarios:
         out.add(domain.scenario_folder, 1, "no scenarios (scenarios/*.lp: initial states as fluent facts)")
+    out.guard(domain.scenario_folder, lambda: check_numbers(scenarios))
     plans: dict[str, Plan] = {}
     for path in scenarios:
         state = out.guard(path, lambda: read_state(path, domain, legal=False))
@@ -685,8 +687,10 @@ def check_domain(name_or_dir: str | Path) -> DomainReport:
 def new_domain(name: str, parent: Path) -> Path:
     """Write the skeleton domain (``asp/skeleton/``, a small domain that passes the check) as
     ``parent/name``; an existing folder is never touched."""
-    if not re.fullmatch(r"[a-z][a-z0-9_]*", name):
-        raise BadInputError(f"a domain name is lower-case letters, digits and _ (starting with a letter), got {name!r}")
+    if not re.fullmatch(rf"[a-z][a-z0-9_]{{0,{MAX_NAME - 1}}}", name):
+        shown = name if len(name) <= 40 else name[:40] + "..."
+        raise BadInputError(f"a domain name is at most {MAX_NAME} lower-case letters, digits and _ (starting with a "
+                            f"letter), got {shown!r}")
     target = parent / name
     if target.exists():
         raise BadInputError("already exists: wb domain new never overwrites a folder", Position(str(target)))

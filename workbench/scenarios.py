@@ -11,6 +11,7 @@ states nothing was tuned on.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -18,11 +19,11 @@ from pathlib import Path
 import clingo
 
 from workbench.domain import Domain, load_domain
-from workbench.errors import BadInputError
-from workbench.solving import Solver
+from workbench.errors import BadInputError, Position
+from workbench.solving import Solver, parse_program
 from workbench.states import read_state
 
-__all__ = ["Scenario", "list_scenarios", "heldout_scenarios", "load_scenario", "HELDOUT_PREFIX"]
+__all__ = ["Scenario", "list_scenarios", "heldout_scenarios", "load_scenario", "check_numbers", "HELDOUT_PREFIX"]
 
 #: The file-name prefix of a held-out scenario.
 HELDOUT_PREFIX = "heldout"
@@ -58,10 +59,35 @@ def _load(path: Path, domain: Domain) -> Scenario:
     return Scenario(path.stem, number, title, path, read_state(path, domain))
 
 
+def check_numbers(paths: Iterable[Path]) -> None:
+    """Refuse two scenario files with the same ``number(N)``: ``--scenario N`` would pick one silently."""
+    seen: dict[int, Path] = {}
+    for path in paths:
+        _, number = _metadata(path)
+        if number is None:
+            continue
+        if number in seen:
+            raise BadInputError(f"scenario number {number} is also the number of {seen[number].name} "
+                                f"(--scenario {number} must name one scenario)", Position(str(path), _number_line(path)))
+        seen[number] = path
+
+
+def _number_line(path: Path) -> int | None:
+    """The line of the ``number(N)`` fact of a scenario file."""
+    for statement in parse_program(path):
+        head = getattr(statement, "head", None)
+        symbol = getattr(getattr(head, "atom", None), "symbol", None)
+        if symbol is not None and getattr(symbol, "name", None) == "number":
+            return int(statement.location.begin.line)
+    return None
+
+
 @lru_cache(maxsize=4)
 def _all(folder: Path) -> tuple[Scenario, ...]:
     domain = load_domain(folder)
-    scenarios = [_load(p, domain) for p in sorted(domain.scenario_folder.glob("*.lp"))]
+    paths = sorted(domain.scenario_folder.glob("*.lp"))
+    check_numbers(paths)
+    scenarios = [_load(p, domain) for p in paths]
     return tuple(sorted(scenarios, key=lambda s: (s.number is None, s.number or 0, s.name)))
 
 

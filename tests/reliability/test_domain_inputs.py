@@ -1,0 +1,82 @@
+"""Issue 27: domain folders a hostile user writes give located problems, never a traceback.
+
+Before, ``wb domain check`` raised ``KeyError: 'S'`` for a head naming a variable without a sort and
+``KeyError: 'A'`` for sorts given as a string, RecursionError for deeply nested TOML, and passed two
+scenarios numbered 1 (``wb plan --scenario 1`` then picked one silently); ``wb domain new`` with a
+255-character name was ``OSError: File name too long``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tests.reliability.conftest import run_wb
+from workbench.domain import load_domain
+from workbench.domain_check import check_domain, new_domain
+from workbench.errors import BadInputError
+from workbench.scenarios import load_scenario
+
+
+@pytest.fixture()
+def folder(tmp_path: Path) -> Path:
+    """A fresh copy of the skeleton domain (it passes the check)."""
+    return new_domain("tiny", tmp_path)
+
+
+def _edit_toml(folder: Path, old: str, new: str, count: int = 1) -> Path:
+    path = folder / "domain.toml"
+    text = path.read_text(encoding="utf-8")
+    assert old in text
+    path.write_text(text.replace(old, new, count), encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize(("new", "words"), [
+    ('sorts = { A = "hand" }', "the sorts name ['A'] but the head move(A,switch,S) has the variables ['A', 'S']"),
+    ('sorts = "A"', "kind move_switch needs 'sorts', a table from each head variable to its sort"),
+])
+def test_a_head_variable_without_a_sort_is_a_located_problem(folder: Path, new: str, words: str) -> None:
+    path = _edit_toml(folder, 'sorts = { A = "hand", S = "switch" }', new)
+    report = check_domain(folder)
+    assert not report.ok
+    assert any(p.path == str(path) and p.line == 6 and words in p.message for p in report.problems), report.problems
+
+
+@pytest.mark.parametrize("nested", ["x = " + "[" * 3000 + "]" * 3000, "x = " + "{a = " * 3000 + "1" + "}" * 3000])
+def test_deeply_nested_toml_is_a_located_problem(folder: Path, nested: str) -> None:
+    path = folder / "domain.toml"
+    lines = path.read_text(encoding="utf-8").count("\n")
+    path.write_text(path.read_text(encoding="utf-8") + nested + "\n", encoding="utf-8")
+    report = check_domain(folder)
+    assert [str(p) for p in report.problems] == [
+        f"{path}:{lines + 1}: not valid TOML: arrays or tables nested deeper than 50 levels"]
+
+
+def test_a_unicode_digit_in_a_domain_bias_is_a_located_problem(folder: Path) -> None:
+    bias = folder / "bias" / "press.las"
+    bias.write_text("#max_penalty(²).\n" + bias.read_text(encoding="utf-8"), encoding="utf-8")
+    report = check_domain(folder)
+    assert any(p.path == str(bias) and p.line == 1 and "#max_penalty must be a non-negative integer" in p.message
+               for p in report.problems), report.problems
+
+
+def test_two_scenarios_with_one_number_fail_the_check_and_plan(folder: Path) -> None:
+    second = folder / "scenarios" / "one_lit.lp"
+    text = second.read_text(encoding="utf-8")
+    assert "number(" not in text
+    second.write_text(text + "number(1).\n", encoding="utf-8")
+    line = text.count("\n") + 1
+    report = check_domain(folder)
+    assert any(p.path == str(second) and p.line == line and "scenario number 1 is also the number of dark.lp"
+               in p.message for p in report.problems), report.problems
+    with pytest.raises(BadInputError, match="scenario number 1"):
+        load_scenario("1", load_domain(folder))
+
+
+def test_a_domain_name_too_long_for_a_folder_exits_2(tmp_path: Path) -> None:
+    result = run_wb(["domain", "new", "a" * 255, "--out", str(tmp_path)], tmp_path, timeout=30)
+    assert result.returncode == 2, result.stderr
+    assert "error: a domain name is at most 64 lower-case letters" in result.stderr
+    assert "Traceback" not in result.stderr and list(tmp_path.iterdir()) == []
