@@ -25,7 +25,7 @@ from workbench.errors import BadInputError, Position
 from workbench.patterns import Pattern, parse_pattern, pattern_of
 from workbench.resources import asp_path, asp_root
 from workbench.solving import Solver, parse_program
-from workbench.textio import read_text
+from workbench.textio import check_nesting, read_text
 
 __all__ = ["read_signature", "parse_toml", "MAX_TOML_NESTING",
     "Domain",
@@ -305,7 +305,7 @@ MAX_TOML_NESTING = 50
 def parse_toml(text: str, path: Path) -> dict[str, Any]:
     """``text`` (the content of ``path``) as TOML; a syntax error or a nesting deeper than
     :data:`MAX_TOML_NESTING` is a :class:`BadInputError` at its line."""
-    _check_toml_nesting(text, path)
+    check_nesting(text, str(path), MAX_TOML_NESTING, "not valid TOML: arrays or tables")
     try:
         return tomllib.loads(text)
     except RecursionError:  # nesting the scan did not see (inline tables in arrays of tables)
@@ -317,42 +317,6 @@ def parse_toml(text: str, path: Path) -> dict[str, Any]:
         column = int(found.group(2)) if found else getattr(error, "colno", None)
         message = re.sub(r"\s*\(at line \d+, column \d+\)", "", str(error))
         raise BadInputError(f"not valid TOML: {message}", Position(str(path), line, column)) from None
-
-
-def _check_toml_nesting(text: str, path: Path) -> None:
-    """Refuse brackets and braces nested deeper than :data:`MAX_TOML_NESTING` outside strings and
-    comments, at the line and column of the first one too deep."""
-    depth, line, column, quote = 0, 1, 0, ""
-    at = 0
-    while at < len(text):
-        char = text[at]
-        column += 1
-        if char == "\n":
-            line, column = line + 1, 0
-            quote = "" if len(quote) == 1 else quote
-        elif quote:
-            if char == "\\" and quote[0] == '"':
-                at += 1
-                column += 1
-            elif text.startswith(quote, at):
-                at += len(quote) - 1
-                column += len(quote) - 1
-                quote = ""
-        elif char == "#":
-            end = text.find("\n", at)
-            at = (end if end >= 0 else len(text)) - 1
-        elif char in "\"'":
-            quote = char * 3 if text.startswith(char * 3, at) else char
-            at += len(quote) - 1
-            column += len(quote) - 1
-        elif char in "[{":
-            depth += 1
-            if depth > MAX_TOML_NESTING:
-                raise BadInputError(f"not valid TOML: arrays or tables nested deeper than {MAX_TOML_NESTING} levels",
-                                    Position(str(path), line, column))
-        elif char in "]}":
-            depth = max(depth - 1, 0)
-        at += 1
 
 
 def _read_toml(path: Path) -> tuple[dict[str, Any], str]:

@@ -28,7 +28,7 @@ import numpy as np
 from workbench.data.model import Dataset, Execution, Segment, normalise_action
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, Position
-from workbench.textio import read_text
+from workbench.textio import check_nesting, read_text
 
 __all__ = ["FluentBlock", "Recording", "parse_recording", "parse_fluents", "load_coeffs", "load_execution",
            "load_dataset", "COEFFS_PER_SEGMENT", "FLUENTS_FILE", "COEFFS_FILE", "PROBE_FILE"]
@@ -40,8 +40,10 @@ PROBE_FILE = "probe.json"
 #: 2 arm blocks × 8 signals × 6 coefficients of a degree-5 polynomial.
 COEFFS_PER_SEGMENT = 96
 
-_HEADER = re.compile(r"^TIMESTEP\s+(\d+)$")
+_HEADER = re.compile(r"^TIMESTEP\s+([0-9]+)$")
 _MAX_STEP = 2**31 - 1
+#: probe.json is ``{"state": ID}``: deeper JSON is refused before Python's reader recurses on it.
+MAX_PROBE_NESTING = 20
 
 
 @dataclass(frozen=True)
@@ -165,9 +167,10 @@ def load_coeffs(path: str | Path, segments: int | None = None) -> np.ndarray:
     path = Path(path)
     if not path.is_file():
         raise BadInputError.missing_file(path, "coefficients file")
+    _check_npy_size(path)
     try:
         loaded = np.load(path, allow_pickle=False)
-    except (ValueError, OSError, EOFError) as error:
+    except (ValueError, OSError, EOFError, MemoryError) as error:
         raise BadInputError(f"not a numpy array file ({error})", Position(str(path))) from None
     if not isinstance(loaded, np.ndarray):  # an .npz archive saved under the .npy name
         loaded.close()
@@ -176,7 +179,7 @@ def load_coeffs(path: str | Path, segments: int | None = None) -> np.ndarray:
     if array.ndim != 2 or array.shape[1] != COEFFS_PER_SEGMENT:
         raise BadInputError(f"expected shape (segments, {COEFFS_PER_SEGMENT}), got {array.shape}",
                             Position(str(path)))
-    if not np.issubdtype(array.dtype, np.number) or np.issubdtype(array.dtype, np.complexfloating):
+    if array.dtype.kind not in "iuf":  # timedelta64 is a numpy "number" too, bool and complex are not reals
         raise BadInputError(f"expected real numbers, got dtype {array.dtype}", Position(str(path)))
     with np.errstate(over="ignore", invalid="ignore"):
         array = array.astype(np.float64)  # an overflow gives inf, reported below
@@ -189,11 +192,44 @@ def load_coeffs(path: str | Path, segments: int | None = None) -> np.ndarray:
     return array
 
 
+def _check_npy_size(path: Path) -> None:
+    """Refuse an ``.npy`` whose header claims more data than the file holds, before numpy allocates it
+    (a header claiming shape (10**14, 96) made numpy try to allocate 68 PiB)."""
+    try:
+        with path.open("rb") as stream:
+            if stream.read(6) != np.lib.format.MAGIC_PREFIX:
+                return  # not an .npy (an .npz archive, garbage): np.load says which
+            stream.seek(0)
+            version = np.lib.format.read_magic(stream)
+            if version == (1, 0):
+                shape, _, dtype = np.lib.format.read_array_header_1_0(stream)
+            elif version == (2, 0):
+                shape, _, dtype = np.lib.format.read_array_header_2_0(stream)
+            else:
+                return  # a later version: np.load reads and checks it
+            header_end = stream.tell()
+    except (ValueError, OSError, EOFError) as error:
+        raise BadInputError(f"not a numpy array file ({error})", Position(str(path))) from None
+    count = 1
+    for size in shape:
+        count *= int(size)
+    available = path.stat().st_size - header_end
+    if dtype.hasobject or count * dtype.itemsize > available:
+        raise BadInputError(f"the header claims shape {tuple(shape)} of {dtype}, {count * dtype.itemsize} bytes, but "
+                            f"the file holds {available} bytes after it", Position(str(path)))
+
+
 def load_execution(folder: str | Path, first_index: int = 1, domain: Domain | None = None) -> Execution:
     """One recording folder as an :class:`Execution`; segments numbered from ``first_index``."""
     folder = Path(folder)
     if not folder.is_dir():
         raise BadInputError.missing_file(folder, "recording folder")
+    try:
+        str(folder).encode("utf-8")
+    except UnicodeEncodeError:
+        raise BadInputError("the folder name is not UTF-8 text (it names the segments' provenance in the "
+                            "theory): rename it", Position(str(folder).encode("utf-8", "backslashreplace")
+                                                           .decode("utf-8"))) from None
     domain = domain or load_domain()
     recording = parse_recording(folder / FLUENTS_FILE, domain)
     blocks = recording.blocks
@@ -210,8 +246,10 @@ def _probe_state(path: Path) -> str | None:
     """The explored state a recording starts in (``probe.json``), or ``None`` without the file."""
     if not path.exists():
         return None
+    text = read_text(path, "probe file")
+    check_nesting(text, str(path), MAX_PROBE_NESTING, "not a probe file: arrays or objects")
     try:
-        loaded = json.loads(read_text(path, "probe file"))
+        loaded = json.loads(text)
     except json.JSONDecodeError as error:
         raise BadInputError(f"not JSON ({error.msg})", Position(str(path), error.lineno)) from None
     state = loaded.get("state") if isinstance(loaded, dict) else None
@@ -241,7 +279,7 @@ def _is_recording(folder: Path) -> bool:
         return False
     for part in parts:
         if not part.is_file():
-            problem = "is a folder" if part.is_dir() else "is missing"
+            problem = "is a folder" if part.is_dir() else "is not a regular file" if part.exists() else "is missing"
             raise BadInputError(f"incomplete recording: {part.name} {problem}", Position(str(part)))
     return True
 
