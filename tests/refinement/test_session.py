@@ -13,13 +13,15 @@ from workbench.refinement.session import SessionConfig, create_session, open_ses
 def test_torn_last_line_is_dropped_and_appends_start_fresh(tmp_path: Path) -> None:
     folder = tmp_path / "s"
     session = create_session(folder, SessionConfig(("scenario1",), "oracle", "symbolic", "t.lp", None, 100))
-    session.append({"type": "answer", "answer": True})
+    first = {"type": "answer", "question": "review", "state": [], "action": "a", "answer": True}
+    second = {**first, "action": "b", "answer": False}
+    session.append(first)
     with (folder / "log.jsonl").open("a") as stream:
         stream.write('{"type": "answ')
     resumed = open_session(folder)
-    assert resumed.entries() == [{"type": "answer", "answer": True}]
-    resumed.append({"type": "answer", "answer": False})
-    assert open_session(folder).entries() == [{"type": "answer", "answer": True}, {"type": "answer", "answer": False}]
+    assert resumed.entries() == [first]
+    resumed.append(second)
+    assert open_session(folder).entries() == [first, second]
     assert resumed.config.scenarios == ("scenario1",)
 
 

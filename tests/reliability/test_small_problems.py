@@ -121,6 +121,7 @@ def test_a_file_written_before_a_kill_is_reused_not_duplicated(tmp_path: Path, t
     # The run was killed before its relearn entry was logged: the resumed run writes the same text.
     again = open_session(tmp_path / "s").new_file("move_center", ".las", "#pos(a, {}, {}).\n", under="tasks")
     assert again == first and sorted(p.name for p in (tmp_path / "s" / "tasks").iterdir()) == ["move_center-001.las"]
-    session.append({"type": "relearn", "theory": "theory-002.lp", "calls": [{"task": "tasks/move_center-001.las"}]})
+    session.append({"type": "relearn", "index": 0, "scenario": "scenario1", "kinds": ["move_center"], "why": "a test",
+                    "effects_added": [], "theory": "theory-002.lp", "calls": [{"task": "tasks/move_center-001.las"}]})
     logged = open_session(tmp_path / "s").new_file("move_center", ".las", "#pos(a, {}, {}).\n", under="tasks")
     assert logged.name == "move_center-002.las"  # a logged file is a version of its own

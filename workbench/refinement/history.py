@@ -12,7 +12,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from workbench.refinement.session import open_session, session_domain
+from workbench.refinement.session import read_session, session_domain
 
 __all__ = ["session_history"]
 
@@ -20,8 +20,7 @@ __all__ = ["session_history"]
 def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
                     progress: Callable[[str], None] | None = None) -> dict[str, Any]:
     """The session's story as one JSON-able object; ``f1_contexts`` > 0 measures each version's F1."""
-    session = open_session(folder)
-    config = session.config
+    config, entries = read_session(folder)  # read only: the studio may hold the session's lock
     scenarios: dict[str, dict[str, Any]] = {
         name: {"scenario": name, "actions": [], "answers": [], "relearn_calls": [], "goal_reached": None}
         for name in config.scenarios}
@@ -30,7 +29,7 @@ def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
         return scenarios.setdefault(name, {"scenario": name, "actions": [], "answers": [], "relearn_calls": [],
                                            "goal_reached": None})
 
-    for entry in session.entries():
+    for entry in entries:
         kind = entry.get("type")
         if kind == "answer":
             scenario(str(entry.get("scenario", "?")))["answers"].append(

@@ -21,6 +21,7 @@ from __future__ import annotations
 import fcntl
 import json
 import os
+import stat
 from dataclasses import MISSING, asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
@@ -32,7 +33,7 @@ from workbench.learner import Example
 from workbench.textio import read_text
 
 __all__ = ["FEEDBACK", "check_feedback", "SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
-           "lock_session", "release_session", "session_domain"]
+           "lock_session", "release_session", "session_domain", "read_session", "check_log", "LOG_TYPES"]
 
 LOCK_FILE = "session.lock"
 
@@ -50,8 +51,7 @@ def lock_session(folder: Path) -> None:
     key = folder.resolve()
     if key in _HELD:
         return
-    path = folder / LOCK_FILE
-    handle = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    handle = _open_lock(folder / LOCK_FILE)
     try:
         fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
@@ -63,6 +63,32 @@ def lock_session(folder: Path) -> None:
     os.pwrite(handle, f"{os.getpid()}\n".encode("ascii"), 0)
     os.set_inheritable(handle, False)
     _HELD[key] = handle
+
+
+def _open_lock(path: Path) -> int:
+    """The lock file, created with ``O_EXCL`` or else opened as it is, never through a symbolic link
+    (``O_NOFOLLOW``): a lock linked to a user's file would truncate it and write our PID into it.  What
+    is there must be a regular file with one link (not a folder, a FIFO or a hard link to a file)."""
+    flags = os.O_RDWR | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC
+    try:
+        try:
+            handle = os.open(path, flags | os.O_CREAT | os.O_EXCL, 0o644)
+        except FileExistsError:
+            handle = os.open(path, flags)
+    except OSError as error:
+        if path.is_symlink():
+            problem = "is a symbolic link (a session never follows one: remove it)"
+        elif path.is_dir():
+            problem = "is a folder, not the session's lock file (remove it)"
+        else:
+            problem = f"cannot be opened: {error.strerror or error}"
+        raise BadInputError(f"{LOCK_FILE} {problem}", Position(str(path))) from None
+    status = os.fstat(handle)
+    if not stat.S_ISREG(status.st_mode) or status.st_nlink != 1:
+        os.close(handle)
+        raise BadInputError(f"{LOCK_FILE} is not a plain file of the session (a device, a pipe or a hard link to "
+                            "another file): remove it", Position(str(path)))
+    return handle
 
 
 def release_session(folder: Path) -> None:
@@ -119,13 +145,31 @@ def _fsync_append(path: Path, line: str) -> None:
         os.fsync(stream.fileno())
 
 
+def _exists(path: Path) -> bool:
+    """Is there anything at ``path`` (a dangling or looping symbolic link too)?"""
+    return path.exists() or path.is_symlink()
+
+
+def _check_own(path: Path) -> None:
+    """A file the session appends to is its own: a symbolic link (out of the folder, or in a loop) is refused."""
+    if path.is_symlink():
+        raise BadInputError("a session file must not be a symbolic link (a session writes only its own files)",
+                            Position(str(path)))
+
+
 def _read_lines(path: Path) -> list[dict[str, Any]]:
     """JSON lines; a torn last line (the process died mid-write) is dropped, any other bad line is an error."""
-    if not path.is_file():
+    return [entry for _, entry in _numbered_lines(path)]
+
+
+def _numbered_lines(path: Path) -> list[tuple[int, dict[str, Any]]]:
+    """:func:`_read_lines` with the line number of each entry.  Nothing there is no lines; a folder,
+    a device or a broken link in the file's place is a located error (``read_text``)."""
+    if not _exists(path):
         return []
     text = read_text(path, "session file")
     lines = text.split("\n")
-    entries: list[dict[str, Any]] = []
+    entries: list[tuple[int, dict[str, Any]]] = []
     for number, line in enumerate(lines, start=1):
         if not line.strip():
             continue
@@ -137,13 +181,106 @@ def _read_lines(path: Path) -> list[dict[str, Any]]:
             raise BadInputError("malformed line in a session file", Position(str(path), number)) from None
         if not isinstance(entry, dict):
             raise BadInputError("a session file line must be a JSON object", Position(str(path), number))
-        entries.append(entry)
+        entries.append((number, entry))
     return entries
+
+
+def _read_log(path: Path) -> list[dict[str, Any]]:
+    """The log's entries, checked by :func:`check_log` (a corrupted log is refused at its line)."""
+    numbered = _numbered_lines(path)
+    check_log(numbered, path)
+    return [entry for _, entry in numbered]
+
+
+#: The log's entry types and, per type, its required fields and what each must be.
+LOG_TYPES: dict[str, dict[str, str]] = {
+    "answer": {"question": "str", "state": "strings", "answer": "answer"},
+    "executed": {"scenario": "str", "step": "positive", "action": "str", "after": "strings"},
+    "relearn": {"index": "count", "scenario": "str", "kinds": "strings", "why": "str", "calls": "objects",
+                "effects_added": "list", "theory": "str"},
+    "scenario_end": {"scenario": "str", "actions": "count", "goal_reached": "bool"},
+}
+#: What each logged question's answer is.
+_ANSWERS: dict[str, str] = {"review": "bool", "alternative": "str", "allowed": "strings"}
+_OPTIONAL = {"scenario": "str", "step": "count", "query": "count", "expert": "str", "action": "str", "reason": "str",
+             "believed": "strings"}
+
+
+def _is(value: Any, kind: str) -> bool:
+    if kind in ("count", "positive"):
+        return isinstance(value, int) and not isinstance(value, bool) and value >= (1 if kind == "positive" else 0)
+    if kind == "strings":
+        return isinstance(value, list) and all(isinstance(v, str) for v in value)
+    if kind == "objects":
+        return isinstance(value, list) and all(isinstance(v, dict) for v in value)
+    return isinstance(value, {"str": str, "bool": bool, "list": list}[kind])
+
+
+def check_log(numbered: list[tuple[int, dict[str, Any]]], path: Path) -> None:
+    """Refuse a log that the loop cannot have written, at the first bad line: an unknown entry type, a
+    field of the wrong type (an answer ``"bogus"`` to a yes/no review), a duplicated line (only a
+    re-asked alternative repeats), relearning calls or executed steps out of order, or an entry of a
+    scenario after its end.  A resumed or shown session is never summarised from a corrupted log."""
+    seen: dict[str, int] = {}
+    relearns = 0
+    executed: dict[str, int] = {}
+    ended: set[str] = set()
+    for number, entry in numbered:
+        def bad(message: str) -> BadInputError:
+            return BadInputError(f"corrupted session log: {message}", Position(str(path), number))
+
+        kind = entry.get("type")
+        if kind not in LOG_TYPES:
+            raise bad(f"unknown entry type {json.dumps(kind)[:40]} (known: {', '.join(LOG_TYPES)})")
+        required = dict(LOG_TYPES[kind])
+        if kind == "answer":
+            question = entry.get("question")
+            if question not in _ANSWERS:
+                raise bad(f"unknown question {json.dumps(question)[:40]} (known: {', '.join(_ANSWERS)})")
+            required["answer"] = _ANSWERS[str(question)]
+        for name, what in required.items():
+            if name not in entry:
+                raise bad(f"a {kind} entry needs {name!r}")
+            if not _is(entry[name], what):
+                raise bad(f"{name} = {json.dumps(entry[name])[:40]} is not {_WORDS[what]}")
+        for name, what in _OPTIONAL.items():
+            if kind == "answer" and name in entry and entry[name] is not None and not _is(entry[name], what):
+                raise bad(f"{name} = {json.dumps(entry[name])[:40]} is not {_WORDS[what]}")
+        line = json.dumps(entry, sort_keys=True)
+        if line in seen and not (kind == "answer" and entry.get("question") == "alternative"):
+            raise bad(f"the line repeats line {seen[line]} (the loop never logs an entry twice)")
+        seen.setdefault(line, number)
+        scenario = entry.get("scenario")
+        if isinstance(scenario, str) and scenario in ended:
+            raise bad(f"a {kind} entry of scenario {scenario} after its end")
+        if kind == "relearn":
+            if entry["index"] != relearns:
+                raise bad(f"relearning call {entry['index']} out of order (call {relearns} comes next)")
+            relearns += 1
+        elif kind == "executed":
+            expected = executed.get(entry["scenario"], 0) + 1
+            if entry["step"] != expected:
+                raise bad(f"executed step {entry['step']} of {entry['scenario']} out of order (step {expected} "
+                          "comes next)")
+            executed[entry["scenario"]] = expected
+        elif kind == "scenario_end":
+            if entry["actions"] != executed.get(entry["scenario"], 0):
+                raise bad(f"scenario {entry['scenario']} ends after {entry['actions']} actions but the log executed "
+                          f"{executed.get(entry['scenario'], 0)}")
+            ended.add(entry["scenario"])
+        elif isinstance(entry.get("step"), int) and isinstance(scenario, str) \
+                and entry["step"] != executed.get(scenario, 0):
+            raise bad(f"an answer at step {entry['step']} of {scenario} after {executed.get(scenario, 0)} executed "
+                      "actions")
+
+
+_WORDS = {"str": "a string", "bool": "true or false", "list": "a list", "strings": "a list of strings",
+          "objects": "a list of objects", "count": "a non-negative integer", "positive": "a positive integer"}
 
 
 def _truncate_torn_tail(path: Path) -> None:
     """Drop a partial last line so that the next append starts on a fresh line."""
-    if path.is_file():
+    if _exists(path):
         text = read_text(path, "session file")
         if text and not text.endswith("\n"):
             write_text_atomic(path, text[: text.rfind("\n") + 1], overwrite=True)
@@ -158,11 +295,14 @@ class Session:
         lock_session(folder)
         self.log_path = folder / "log.jsonl"
         self.examples_path = folder / "examples.jsonl"
+        for path in (self.log_path, self.examples_path):
+            _check_own(path)
+            _read_lines(path)  # a bad line before the tail is located before anything is changed
         _truncate_torn_tail(self.log_path)
         _truncate_torn_tail(self.examples_path)
         self._stored = _read_lines(self.examples_path)  # what an earlier run of the session wrote
         self._written_examples = len(self._stored)
-        self._logged = {json.dumps(e, sort_keys=True) for e in _read_lines(self.log_path)}
+        self._logged = {json.dumps(e, sort_keys=True) for e in _read_log(self.log_path)}
         self._produced_examples = 0
 
     # -- the log --------------------------------------------------------------------------------
@@ -178,7 +318,8 @@ class Session:
             self._logged.add(line)
 
     def entries(self) -> list[dict[str, Any]]:
-        return _read_lines(self.log_path)
+        """The log's entries, checked (:func:`check_log`)."""
+        return _read_log(self.log_path)
 
     # -- examples -------------------------------------------------------------------------------
     def record_example(self, scenario: str, label: str, example: Example) -> None:
@@ -252,11 +393,16 @@ def create_session(folder: Path, config: SessionConfig) -> Session:
     """A new session folder; an existing non-empty folder is refused (sessions are never mixed)."""
     if folder.exists() and not folder.is_dir():
         raise BadInputError("the session folder is a file", Position(str(folder)))
+
+    def refuse_if_used() -> None:
+        if folder.is_dir() and any(p.name != LOCK_FILE for p in folder.iterdir()):
+            raise BadInputError("the session folder exists and is not empty (use --resume to continue it)",
+                                Position(str(folder)))
+
+    refuse_if_used()  # before the lock file is made: a refused folder is left as it was
     folder.mkdir(parents=True, exist_ok=True)
     lock_session(folder)
-    if any(p.name != LOCK_FILE for p in folder.iterdir()):
-        raise BadInputError("the session folder exists and is not empty (use --resume to continue it)",
-                            Position(str(folder)))
+    refuse_if_used()  # another process filled it meanwhile (it holds its own lock file there)
     payload = asdict(config)
     if payload["domain"] is None:  # the default domain's sessions are written as before
         del payload["domain"]
@@ -276,6 +422,18 @@ def open_session(folder: Path) -> Session:
         raise BadInputError(f"the session's offline run {config.offline_run} is missing (restore it to resume)",
                             Position(str(path)))
     return Session(folder, config)
+
+
+def read_session(folder: Path) -> tuple[SessionConfig, list[dict[str, Any]]]:
+    """A session's config and checked log, read only: no lock is taken and nothing is written, so
+    ``wb session show`` works while another process (the studio) holds the session.  A torn last
+    line is left out, as a resume would drop it."""
+    path = folder / "config.json"
+    if not folder.is_dir():
+        raise BadInputError("no such session folder", Position(str(folder)))
+    if not path.is_file():
+        raise BadInputError("not a refinement session folder (no config.json)", Position(str(folder)))
+    return _config(path), _read_log(folder / "log.jsonl")
 
 
 def _config(path: Path) -> SessionConfig:
