@@ -15,14 +15,22 @@ import clingo
 from clingo import ast
 
 from workbench.errors import AspError, BadInputError, Position
+from workbench.numbers import MAX_INTEGER as NUMBERS_MAX_INTEGER
 from workbench.textio import read_text
 
-__all__ = ["Solver", "solve_all", "symbols_text", "parse_program", "check_text_limits", "MAX_INTEGER", "MAX_NESTING"]
+__all__ = ["Solver", "solve_all", "symbols_text", "parse_program", "check_text_limits", "MAX_INTEGER", "MAX_NESTING",
+           "REFUSED_DIRECTIVES"]
 
 #: clingo's integers are 32-bit: a larger literal is silently wrapped by its parser.
-MAX_INTEGER = 2**31 - 1
+MAX_INTEGER = NUMBERS_MAX_INTEGER
 # Strings, comments, identifiers (which may hold digits) and integer literals of ASP text.
-_TOKENS = re.compile(r'"(?:[^"\\\n]|\\.)*"|%\*.*?\*%|%[^\n]*|[A-Za-z_\']\w*|\d+|[()]', re.S)
+_TOKENS = re.compile(r'"(?:[^"\\\n]|\\.)*"|%\*.*?\*%|%[^\n]*|#[A-Za-z_]\w*|[A-Za-z_\']\w*|\d+|[()]', re.S)
+#: Directives that would make clingo read more than the file (another file, or a script it runs).
+REFUSED_DIRECTIVES = {
+    "#include": "#include is refused: a program is read from its own file alone (clingo would read the included "
+                "file unchecked)",
+    "#script": "#script is refused: a program is facts and rules, never code to run",
+}
 #: Deeper terms are refused before parsing (clingo's AST is walked recursively in Python).
 MAX_NESTING = 100
 
@@ -150,8 +158,9 @@ class Solver:
 
 def check_text_limits(text: str, origin: str | None = None, integers: bool = True) -> None:
     """Reject what clingo would silently misread or what would overflow Python's stack: an integer
-    literal beyond clingo's range (wrapped modulo 2^32) or terms nested deeper than :data:`MAX_NESTING`
-    (``integers=False``: only the nesting)."""
+    literal beyond clingo's range (wrapped modulo 2^32), terms nested deeper than :data:`MAX_NESTING`
+    (``integers=False``: only the nesting), and ``#include`` or ``#script`` (:data:`REFUSED_DIRECTIVES`,
+    which clingo's parser would act on before any check of ours)."""
     depth = 0
     for match in _TOKENS.finditer(text):
         token = match.group()
@@ -162,6 +171,8 @@ def check_text_limits(text: str, origin: str | None = None, integers: bool = Tru
                 problem = f"terms nested deeper than {MAX_NESTING} levels"
         elif token == ")":
             depth = max(depth - 1, 0)
+        elif token in REFUSED_DIRECTIVES:
+            problem = REFUSED_DIRECTIVES[token]
         elif integers and token[0].isdigit() and (len(token) > 10 or int(token) > MAX_INTEGER):
             shown = token if len(token) <= 20 else token[:20] + "..."
             problem = f"integer {shown} is out of clingo's range (at most {MAX_INTEGER})"
