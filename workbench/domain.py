@@ -27,7 +27,7 @@ from workbench.resources import asp_path, asp_root
 from workbench.solving import Solver, parse_program
 from workbench.textio import check_nesting, read_text
 
-__all__ = ["read_signature", "parse_toml", "MAX_TOML_NESTING",
+__all__ = ["read_signature", "parse_toml", "toml_position", "MAX_TOML_NESTING",
     "Domain",
     "Kind",
     "load_domain",
@@ -317,6 +317,15 @@ def parse_toml(text: str, path: Path) -> dict[str, Any]:
         column = int(found.group(2)) if found else getattr(error, "colno", None)
         message = re.sub(r"\s*\(at line \d+, column \d+\)", "", str(error))
         raise BadInputError(f"not valid TOML: {message}", Position(str(path), line, column)) from None
+
+
+def toml_position(path: Path, table: str, key: str | None = None) -> Position:
+    """Where ``key`` of ``[table]`` (or the table) is in the TOML file ``path``, for a located error."""
+    try:
+        text = read_text(path, "domain description")
+    except BadInputError:
+        return Position(str(path))
+    return Position(str(path), _toml_line(text, table, key))
 
 
 def _read_toml(path: Path) -> tuple[dict[str, Any], str]:

@@ -252,6 +252,11 @@ def _check_extras(path: Path, data: dict[str, Any], text: str, agent: str, domai
         if shipped is not None and not (isinstance(shipped, str) and (domain.folder / shipped).is_dir()):
             out.add(path, _line_of(text, r"^\s*shipped\s*="), "[recordings] shipped must name a recording folder "
                                                                 "of the domain folder")
+    identification = data.get("identification")
+    if isinstance(identification, dict):
+        from workbench.identification.features import identification_weights
+
+        out.guard(path, lambda: identification_weights(identification, path))
     sim = data.get("sim")
     if sim is not None:
         scene = sim.get("scene") if isinstance(sim, dict) else None

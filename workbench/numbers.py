@@ -15,7 +15,7 @@ import re
 
 from workbench.errors import BadInputError, Position
 
-__all__ = ["MAX_INTEGER", "read_integer", "read_seconds", "is_integer_text"]
+__all__ = ["MAX_INTEGER", "MAX_WEIGHT", "read_integer", "read_seconds", "read_weight", "is_integer_text"]
 
 #: clingo's integers, weights and their sums are 32-bit signed: a larger literal is wrapped.
 MAX_INTEGER = 2**31 - 1
@@ -65,6 +65,19 @@ def read_seconds(text: str, what: str, position: Position | None = None, *, high
     if not math.isfinite(seconds) or seconds > high:
         raise BadInputError(f"{what} {_shown(value)} exceeds the maximum {high:g} s", position)
     return seconds
+
+
+#: The largest weight a domain.toml may give (a Hamming weight of a feature).
+MAX_WEIGHT = 1e6
+
+
+def read_weight(value: object, what: str, position: Position | None = None) -> float:
+    """A weight of domain.toml (TOML has typed it already): an integer or a finite real from 0 to
+    :data:`MAX_WEIGHT`; a string, a boolean, ``inf`` or ``nan`` is refused at ``position``."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) \
+            or not math.isfinite(value) or not 0 <= value <= MAX_WEIGHT:
+        raise BadInputError(f"{what} must be a number from 0 to {MAX_WEIGHT:g}, found {_shown(repr(value))}", position)
+    return float(value)
 
 
 def _shown(value: str) -> str:

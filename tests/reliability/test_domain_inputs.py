@@ -16,6 +16,7 @@ from tests.reliability.conftest import run_wb
 from workbench.domain import load_domain
 from workbench.domain_check import check_domain, new_domain
 from workbench.errors import BadInputError
+from workbench.identification.features import semantic_weights
 from workbench.scenarios import load_scenario
 
 
@@ -80,3 +81,20 @@ def test_a_domain_name_too_long_for_a_folder_exits_2(tmp_path: Path) -> None:
     assert result.returncode == 2, result.stderr
     assert "error: a domain name is at most 64 lower-case letters" in result.stderr
     assert "Traceback" not in result.stderr and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(("weights", "line", "words"), [
+    ('state_weight = inf\n', 3, "[identification] state_weight must be a number from 0 to 1e+06, found inf"),
+    ('change_weights = ["²"]\n', 3, "[identification] change_weights must be a number from 0 to 1e+06, found '²'"),
+    ("change_weights = [true]\n", 3, "[identification] change_weights must be a number from 0 to 1e+06, found True"),
+])
+def test_a_weight_that_is_no_finite_number_is_located(folder: Path, weights: str, line: int, words: str) -> None:
+    """Before: ``float("²")`` in the identification was a ValueError traceback of wb offline."""
+    path = folder / "domain.toml"
+    text = path.read_text(encoding="utf-8")
+    path.write_text(text + '\n[identification]\nfeatures = ["lit"]\n' + weights, encoding="utf-8")
+    line += text.count("\n") + 1
+    report = check_domain(folder)
+    assert f"{path}:{line}: {words}" in [str(p) for p in report.problems]
+    with pytest.raises(BadInputError, match="must be a number from 0"):
+        semantic_weights(load_domain(folder))

@@ -9,17 +9,19 @@ one by psm2 are as close as two grasps by psm1: the action kind does not depend 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from workbench.data.model import SegmentView
-from workbench.domain import Domain, load_domain
+from workbench.domain import Domain, load_domain, toml_position
 from workbench.errors import BadInputError
+from workbench.numbers import read_weight
 from workbench.segments import per_segment
 
-__all__ = ["semantic_matrix", "semantic_weights", "hamming_distances",
+__all__ = ["semantic_matrix", "semantic_weights", "identification_weights", "hamming_distances",
            "euclidean_distances", "block_signature", "acting_arms", "is_two_arm", "is_empty",
            "jaw_signature", "FEATURES_FILE"]
 
@@ -64,13 +66,24 @@ def semantic_matrix(views: Sequence[SegmentView], domain: Domain | None = None) 
 def semantic_weights(domain: Domain | None = None) -> np.ndarray:
     """Weights of the per-agent features in the Hamming distance (``domain.toml [identification]``):
     ``state_weight`` for each feature at the start, ``change_weights`` for its changes."""
-    settings = _settings(domain or load_domain())
-    names = settings["features"]
-    changes = [float(w) for w in settings.get("change_weights", [1.0] * len(names))]
-    if len(changes) != len(names):
-        raise BadInputError("[identification] change_weights must give one weight per feature")
-    state = float(settings.get("state_weight", 1.0))
-    return np.array([state] * len(changes) + changes * 2)
+    domain = domain or load_domain()
+    return np.array(identification_weights(_settings(domain), domain.folder / "domain.toml"))
+
+
+def identification_weights(settings: Mapping[str, Any], path: Path) -> list[float]:
+    """``[identification]``'s weights (state_weight per feature, then change_weights twice), each read
+    by :func:`workbench.numbers.read_weight` and located in ``path`` (domain.toml)."""
+    names = settings.get("features")
+    count = len(names) if isinstance(names, list) else 0
+    raw = settings.get("change_weights", [1.0] * count)
+    if not isinstance(raw, list) or len(raw) != count:
+        raise BadInputError("[identification] change_weights must give one weight per feature",
+                            toml_position(path, "identification", "change_weights"))
+    changes = [read_weight(w, "[identification] change_weights", toml_position(path, "identification",
+                                                                                 "change_weights")) for w in raw]
+    state = read_weight(settings.get("state_weight", 1.0), "[identification] state_weight",
+                        toml_position(path, "identification", "state_weight"))
+    return [state] * len(changes) + changes * 2
 
 
 def hamming_distances(encodings: np.ndarray, weights: np.ndarray | None = None) -> np.ndarray:
