@@ -86,7 +86,14 @@ def test_learn_counts_and_time_limits_beyond_their_maximum_exit_2(tmp_path: Path
 @pytest.mark.parametrize("command", [["eval", "{t}", "--contexts", "5", "--seed", "-5"],
                                      ["eval", "{t}", "--contexts", "1000000000"],
                                      ["diff", "{t}", "{t}", "--contexts", "1000000000"],
-                                     ["session", "show", "{d}", "--f1-contexts", "1000000000"]])
+                                     ["session", "show", "{d}", "--f1-contexts", "1000000000"],
+                                     ["offline", "--truth-contexts", "1000000000"],
+                                     ["offline", "--sim-executions", "1000000000"],
+                                     ["offline", "--max-rule-length", "1000000000"],
+                                     ["report", "offline", "--truth-contexts", "1000000000"],
+                                     ["report", "offline", "--sim-executions", "1000000000"],
+                                     ["report", "curve", "--contexts", "1000000000"],
+                                     ["sim", "record", "-s", "1", "--out", "{d}/x", "--executions", "1000000000"]])
 def test_count_options_beyond_their_maximum_exit_2_at_once(tmp_path: Path, command: list[str]) -> None:
     theory = tmp_path / "t.lp"
     theory.write_text("release(A) :- closed_gripper(A).\n", encoding="utf-8")

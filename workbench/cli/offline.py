@@ -15,7 +15,8 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stderr, stdout
+from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stderr, stdout
+from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_RULE_LENGTH, MAX_SEED
 
 if TYPE_CHECKING:
     from workbench.domain import Domain
@@ -66,17 +67,17 @@ def offline_command(
     = Others.group,
     workers: Annotated[int, typer.Option("--workers", min=1, help="Processes learning actions in parallel.")] = 2,
     max_rule_length: Annotated[Optional[int], typer.Option(
-        "--max-rule-length", min=2, help="Longest precondition or constraint, head included "
+        "--max-rule-length", parser=count(2, MAX_RULE_LENGTH), metavar="N", help="Longest precondition or constraint, head included "
         "(default: the bias's, workbench.pipeline.cdpi.RULE_LENGTH).")] = None,
     truth_contexts: Annotated[Optional[int], typer.Option(
-        "--truth-contexts", min=1, metavar="N",
+        "--truth-contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
         help="Instead of recordings: learn from N random legal contexts labelled by the ground truth "
              "(complete examples; shows what the bias and learner can reach).")] = None,
     sim_executions: Annotated[int, typer.Option(
-        "--sim-executions", min=0, metavar="N",
+        "--sim-executions", parser=count(0, MAX_EXECUTIONS), metavar="N",
         help="Also learn from N simulated executions from random legal initial states (planned by the ground "
              "truth, recorded with noise, segmented and identified like the real ones; no labels).")] = 0,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the simulated executions (initial states and "
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N", help="Seed of the simulated executions (initial states and "
                                        "noise); never the evaluation's contexts.")] = 0,
     noise_filter: Annotated[NoiseFilter, typer.Option(
         "--noise-filter", help="fitting: also keep a tuple below its label's mean ρ when its change fits its kind "
@@ -280,7 +281,8 @@ def _grouped_json(rules: "list[TheoryRule]") -> dict[str, list[dict[str, object]
 def bench_offline_command(
     data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s).")] = None,
     workers: Annotated[int, typer.Option("--workers", min=1, help="Processes learning actions in parallel.")] = 2,
-    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random contexts of the evaluation.")] = 1000,
+    contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
+                                          help="Random contexts of the evaluation.")] = 1000,
     domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:

@@ -12,9 +12,10 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, domain_of, emit_json, spaced_list, stderr,
+from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_of, emit_json, spaced_list, stderr,
                                   stdout)
 from workbench.errors import BadInputError, NoResultError, Position
+from workbench.limits import MAX_EXECUTIONS, MAX_SEED
 
 if TYPE_CHECKING:
     from sim.dataset import Job
@@ -29,7 +30,7 @@ ScenarioOption = Annotated[
     str, typer.Option("--scenario", "-s", help="Scenario name or number (`wb plan --list` lists them).")
 ]
 NoiseOption = Annotated[float, typer.Option(min=0.0, max=1.0, help="Teleoperation-like noise, 0 (none) to 1.")]
-SeedOption = Annotated[int, typer.Option(help="Seed of the noise generator.")]
+SeedOption = Annotated[int, typer.Option(parser=count(0, MAX_SEED), metavar="N", help="Seed of the noise generator.")]
 JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of tables.")]
 
 
@@ -190,7 +191,8 @@ def record(
     scenarios: Annotated[list[str], typer.Option("--scenarios", "-s", help=(
         "Scenario names or numbers, space-separated: --scenarios full blue_red 1."))],
     out: Annotated[Path, typer.Option("--out", "-o", help="New folder for the dataset.")],
-    executions: Annotated[int, typer.Option(min=1, help="Executions per scenario.")] = 1,
+    executions: Annotated[int, typer.Option(parser=count(1, MAX_EXECUTIONS), metavar="N",
+                                            help=f"Executions per scenario (at most {MAX_EXECUTIONS}).")] = 1,
     noise: NoiseOption = 0.5,
     seed: SeedOption = 0,
     streams: Annotated[bool, typer.Option("--streams/--no-streams", help=(
