@@ -156,11 +156,12 @@ class Solver:
             return handle.get()
 
 
-def check_text_limits(text: str, origin: str | None = None, integers: bool = True) -> None:
+def check_text_limits(text: str, origin: str | None = None, integers: bool = True, first_line: int = 1) -> None:
     """Reject what clingo would silently misread or what would overflow Python's stack: an integer
     literal beyond clingo's range (wrapped modulo 2^32), terms nested deeper than :data:`MAX_NESTING`
     (``integers=False``: only the nesting), and ``#include`` or ``#script`` (:data:`REFUSED_DIRECTIVES`,
-    which clingo's parser would act on before any check of ours)."""
+    which clingo's parser would act on before any check of ours).  ``first_line``: the file line of
+    the text's first line (a recording checks one line at a time)."""
     depth = 0
     for match in _TOKENS.finditer(text):
         token = match.group()
@@ -177,7 +178,7 @@ def check_text_limits(text: str, origin: str | None = None, integers: bool = Tru
             shown = token if len(token) <= 20 else token[:20] + "..."
             problem = f"integer {shown} is out of clingo's range (at most {MAX_INTEGER})"
         if problem is not None:
-            line = text.count("\n", 0, match.start()) + 1
+            line = text.count("\n", 0, match.start()) + first_line
             column = match.start() - (text.rfind("\n", 0, match.start()) + 1) + 1
             raise BadInputError(problem, Position(origin, line, column))
 

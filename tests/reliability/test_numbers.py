@@ -115,3 +115,13 @@ def test_the_reader_takes_ascii_digits_in_range_only() -> None:
     for text in ("inf", "nan", "1e309", "-1", "²"):
         with pytest.raises(BadInputError):
             read_seconds(text, "t", high=10)
+
+
+def test_a_bad_space_rule_is_one_error_line_without_clingos_raw_message(tmp_path: Path) -> None:
+    """Before, clingo's own ``<string>:1:18-19: error: syntax error`` line came first."""
+    task = tmp_path / "task.las"
+    task.write_text("#modeh(p(var(t))).\n#modeb(q(var(t))).\n2 ~ p(X) :- q(X), 1 +.\n", encoding="utf-8")
+    result = run_wb(["learn", str(task)], tmp_path, timeout=60)
+    assert result.returncode == 2
+    assert result.stderr.splitlines()[0] == f"error: {task}:3:21: bad hypothesis-space rule: unexpected character '+'"
+    assert "<string>" not in result.stderr

@@ -86,3 +86,12 @@ def test_a_recording_folder_named_in_bytes_that_are_not_utf8_is_refused(tmp_path
     name = os.fsdecode(b"x\xff")
     write_recording(parent / name, TINY_FLUENTS)
     assert "the folder name is not UTF-8 text" in _error(parent).message
+
+
+def test_an_integer_clingo_would_wrap_in_a_recording_is_reported_as_written(tmp_path: Path) -> None:
+    """Before: ``closed_gripper(0) is not a fluent`` for ``closed_gripper(4294967296)`` (clingo's wrap)."""
+    folder = write_recording(tmp_path / "r", TINY_FLUENTS.replace("reachable(psm1,ring,red)\nmove",
+                                                                  "closed_gripper(4294967296)\nmove", 1))
+    error = _error(folder)
+    assert str(error.position) == f"{folder / 'fluents.txt'}:2:16"
+    assert "integer 4294967296 is out of clingo's range" in error.message

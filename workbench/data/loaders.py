@@ -28,6 +28,7 @@ import numpy as np
 from workbench.data.model import Dataset, Execution, Segment, normalise_action
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, Position
+from workbench.solving import check_text_limits
 from workbench.textio import check_nesting, read_text
 
 __all__ = ["FluentBlock", "Recording", "parse_recording", "parse_fluents", "load_coeffs", "load_execution",
@@ -152,6 +153,7 @@ def parse_recording(path: str | Path, domain: Domain | None = None) -> Recording
         if current is None:
             raise BadInputError("expected 'TIMESTEP k' before the first atom", Position(str(path), number),
                                 excerpt=text)
+        check_text_limits(raw, str(path), first_line=number)  # clingo would read closed_gripper(4294967296) as 0
         atom = _ground_atom(text.replace(" ", "").rstrip("."))
         if atom is None:
             raise BadInputError("not a ground atom", Position(str(path), number), excerpt=text)

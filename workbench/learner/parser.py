@@ -473,8 +473,8 @@ def _clingo_rule(text: str) -> bool:
     import clingo.ast as cast
 
     statements: list[object] = []
-    try:
-        cast.parse_string(text, statements.append)
+    try:  # silently: the caller reports a rule clingo does not read either, located in the task
+        cast.parse_string(text, statements.append, logger=lambda _code, _message: None)
     except RuntimeError:
         return False
     return len(statements) == 2
