@@ -24,6 +24,7 @@ from clingo import ast
 from workbench.errors import BadInputError, Position
 from workbench.patterns import Pattern, parse_pattern, pattern_of
 from workbench.resources import asp_path, asp_root
+from workbench.grounding import check_grounding
 from workbench.solving import Solver, parse_program
 from workbench.textio import check_nesting, read_text
 
@@ -392,8 +393,10 @@ def read_signature(folder: Path, name: str | None = None) -> Domain:
     """The domain of ``folder`` as its signature alone (fluents, actions and static atoms read back
     from clingo), without ``domain.toml``: what ``wb domain check`` can read of a folder whose
     description may be broken."""
+    signature = folder / "signature.lp"
+    check_grounding(parse_program(signature), str(signature))  # a huge interval would ground for ever
     solver = Solver(["1"])
-    solver.load(folder / "signature.lp")
+    solver.load(signature)
     solver.ground()
     fluents: set[clingo.Symbol] = set()
     actions: set[clingo.Symbol] = set()

@@ -29,6 +29,7 @@ from workbench.evaluation import random_contexts
 from workbench.planning import Plan
 from workbench.theory import Theory
 from workbench.errors import BadInputError, NoResultError, Position, WorkbenchError
+from workbench.grounding import check_grounding
 from workbench.resources import asp_path, asp_root
 from workbench.solving import Solver, parse_program
 from workbench.textio import read_text
@@ -653,7 +654,7 @@ def check_domain(name_or_dir: str | Path) -> DomainReport:
     if not files.valid_state_file.is_file():
         out.add(files.valid_state_file, 1, "missing file: the legal-state generator")
     for path in sorted(folder.rglob("*.lp")) + [p for p in (files.valid_state_file, files.initial_state_file) if p.is_file()]:
-        out.guard(path, lambda: parse_program(path))
+        out.guard(path, lambda: check_grounding(parse_program(path), str(path)))  # endless or huge: no hang
     toml_path = folder / "domain.toml"
     read = _read_toml(toml_path, out) if toml_path.is_file() else None
     data, text = read if read is not None else ({}, "")

@@ -8,6 +8,7 @@ scenarios numbered 1 (``wb plan --scenario 1`` then picked one silently); ``wb d
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -98,3 +99,21 @@ def test_a_weight_that_is_no_finite_number_is_located(folder: Path, weights: str
     assert f"{path}:{line}: {words}" in [str(p) for p in report.problems]
     with pytest.raises(BadInputError, match="must be a number from 0"):
         semantic_weights(load_domain(folder))
+
+
+@pytest.mark.parametrize(("file", "extra", "words"), [
+    ("signature.lp", "n(1..1000000000).\n", "interval (1..1000000000) is longer than 10000 values"),
+    ("inertia.lp", "m(0).\nm(X+1) :- m(X).\n", "recursive rule builds new terms in its head"),
+])
+def test_a_domain_program_that_would_ground_forever_is_a_located_problem(folder: Path, file: str, extra: str,
+                                                                       words: str) -> None:
+    """Before, wb domain check hung on these (no answer in 60 s)."""
+    path = folder / file
+    text = path.read_text(encoding="utf-8")
+    path.write_text(text + extra, encoding="utf-8")
+    line = text.count("\n") + extra.count("\n")
+    result = run_wb(["domain", "check", str(folder), "--json"], folder.parent, timeout=60)
+    assert result.returncode == 2, result.stderr
+    problems = json.loads(result.stdout)["problems"]
+    assert {"file": str(path), "line": line} == {k: problems[0][k] for k in ("file", "line")}
+    assert words in problems[0]["message"]
