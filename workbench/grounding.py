@@ -200,6 +200,13 @@ def check_task(task: "LearningTask") -> None:
 
     where = task.source
     check_program_text(task.background, where)
+    if task.background.strip():
+        try:
+            solver = Solver(["--warn=none"])
+            solver.add(task.background, origin=where)
+            solver.ground()
+        except BadInputError as error:
+            raise _background_error(task, error) from None
     for example in task.examples:
         if not example.context:
             continue
@@ -211,3 +218,30 @@ def check_task(task: "LearningTask") -> None:
             solver.ground()
         except BadInputError as error:
             raise BadInputError(f"context of {example.id}: {error.message}", position, error.excerpt) from None
+
+
+def _background_error(task: "LearningTask", error: BadInputError) -> BadInputError:
+    """``error`` of grounding the background, at the file line of the rule that causes it: clingo names
+    ``<block>:1:1`` for a grounding error (an unsafe variable), so each rule is grounded alone (safety
+    is a property of one rule) until one fails."""
+    from workbench.solving import Solver
+
+    statements: list[ast.AST] = []
+    try:
+        ast.parse_string(task.background, statements.append, logger=lambda _code, _message: None)
+    except RuntimeError:
+        return error
+    for statement in statements:
+        if statement.ast_type != ast.ASTType.Rule:
+            continue
+        try:
+            solver = Solver(["--warn=none"])
+            solver.add(str(statement), origin=task.source)
+            solver.ground()
+        except BadInputError as alone:
+            line = statement.location.begin.line
+            lines = task.background_lines
+            file_line = lines[line - 1] if 0 < line <= len(lines) else None
+            return BadInputError(f"in the background: {alone.message}", Position(task.source, file_line),
+                                 str(statement))
+    return error

@@ -54,3 +54,11 @@ def test_a_missing_tasks_folder_of_rules_is_exit_2(tmp_path: Path) -> None:
     theory.write_text("release(A) :- closed_gripper(A).\n", encoding="utf-8")
     result = run_wb(["rules", str(theory), "--tasks", str(tmp_path / "nonexistent"), "--json"], tmp_path, timeout=60)
     assert result.returncode == 2 and "does not exist" in result.stdout
+
+
+def test_an_unsafe_background_rule_names_its_line_not_clingos_block(tmp_path: Path) -> None:
+    task = tmp_path / "task.las"
+    task.write_text("#modeh(p).\nq(a).\n\nr(X) :- not q(X).\n#pos(e1, {p}, {}).\n", encoding="utf-8")
+    result = run_wb(["learn", str(task)], tmp_path, timeout=60)
+    assert result.returncode == 2, result.stderr
+    assert f"error: {task}:4: in the background: unsafe variables" in result.stderr and "<block>" not in result.stderr
