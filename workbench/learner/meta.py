@@ -77,18 +77,12 @@ def parse_program(text: str, where: str, position: Position | None, origin: str 
     return statements
 
 
-def refuse_unsupported(statement: cast.AST, where: str, position: Position | None) -> None:
+def refuse_unsupported(statement: cast.AST, where: str, position: Position | None, terms_only: bool = False) -> None:
     """Refuse what neither learner reads (weak constraints, #program parts, theory atoms, @-functions,
-    the reserved prefix) in one statement of the ``where`` program, at ``position``."""
-    kind = statement.ast_type
-    if kind == cast.ASTType.Minimize:
-        raise UnsupportedTaskError(f"not supported: weak constraints in the {where}", position)
-    if kind == cast.ASTType.Program and (statement.name != "base" or statement.parameters):
-        raise UnsupportedTaskError(f"not supported: #program {statement.name} in the {where}", position)
-    if kind not in (cast.ASTType.Rule, cast.ASTType.Program, cast.ASTType.Definition, cast.ASTType.Defined,
-                    *_DROPPED):
-        name = str(kind).rsplit(".", 1)[-1]
-        raise UnsupportedTaskError(f"not supported: {name} statements in the {where}", position)
+    the reserved prefix) in one statement of the ``where`` program, at ``position``; ``terms_only``:
+    only what its terms hold (the parser's check, before a learner refuses the statement kinds)."""
+    if not terms_only:
+        _refuse_kind(statement, where, position)
 
     def visit(node: cast.AST) -> None:
         if node.ast_type == cast.ASTType.TheoryAtom:
@@ -108,6 +102,19 @@ def refuse_unsupported(statement: cast.AST, where: str, position: Position | Non
                         visit(item)
 
     visit(statement)
+
+
+def _refuse_kind(statement: cast.AST, where: str, position: Position | None) -> None:
+    """Refuse weak constraints, ``#program`` parts and statements other than rules and definitions."""
+    kind = statement.ast_type
+    if kind == cast.ASTType.Minimize:
+        raise UnsupportedTaskError(f"not supported: weak constraints in the {where}", position)
+    if kind == cast.ASTType.Program and (statement.name != "base" or statement.parameters):
+        raise UnsupportedTaskError(f"not supported: #program {statement.name} in the {where}", position)
+    if kind not in (cast.ASTType.Rule, cast.ASTType.Program, cast.ASTType.Definition, cast.ASTType.Defined,
+                    *_DROPPED):
+        name = str(kind).rsplit(".", 1)[-1]
+        raise UnsupportedTaskError(f"not supported: {name} statements in the {where}", position)
 
 
 class Tagger(cast.Transformer):

@@ -497,7 +497,7 @@ def _check_background(source: _Source, statements: list[str], starts: list[tuple
         for statement in parsed:
             line = statement.location.begin.line
             offset, file_line = starts[min(line, len(starts)) - 1]
-            refuse_unsupported(statement, "background", source.at_line(offset, file_line))
+            refuse_unsupported(statement, "background", source.at_line(offset, file_line), terms_only=True)
     except AspError as error:
         line = error.position.line if error.position and error.position.line else 1
         offset, file_line = starts[min(line, len(starts)) - 1]
