@@ -193,13 +193,20 @@ def check_program_text(text: str, origin: str | None = None) -> None:
 
 
 def check_task(task: "LearningTask") -> None:
-    """The guard on a learning task's background and every example's context, then each context
+    """The guard on a learning task's background, its ``#bias`` programs and every example's context, then each context
     grounded alone, so that clingo's errors in it (unsafe variables) name the example's line in the
     task file rather than clingo's anonymous ``<block>``."""
     from workbench.solving import Solver
 
     where = task.source
     check_program_text(task.background, where)
+    for number, program in enumerate(task.modes.bias):
+        at = task.modes.bias_at[number] if number < len(task.modes.bias_at) else None
+        try:
+            check_program_text(program, where)
+        except BadInputError as error:
+            raise BadInputError(f"#bias program: {error.message}", at or (Position(where) if where else None),
+                                error.excerpt) from None
     if task.background.strip():
         try:
             solver = Solver(["--warn=none"])

@@ -19,6 +19,7 @@ from functools import lru_cache
 from workbench.errors import BadInputError, Position
 from workbench.learner.syntax import Comparison, SyntaxProblem, Term, parse_atom, parse_literal, render_term
 from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, LearningTask, ModeDecl, SpaceRule
+from workbench.limits import MAX_SPACE_RULES
 
 __all__ = ["generate_space", "space_rules", "DEFAULT_MAXV"]
 
@@ -209,12 +210,23 @@ def space_rules(task: LearningTask, max_rule_length: int = DEFAULT_MAX_RULE_LENG
                              for (u, _, _), vs in _named(len(head_vars), rule, combo)]
                     rules.append(SpaceRule(size + 1, f"{head_text} :- {'; '.join(texts)}." if texts
                                            else f"{head_text}."))
+                    if len(rules) > MAX_SPACE_RULES:
+                        raise _too_large(task, max_rule_length)
     rules.sort(key=lambda r: r.length)
     if modes.bias:
         from workbench.learner.bias import apply_bias
 
         rules = apply_bias(task, rules)
     return rules
+
+
+def _too_large(task: LearningTask, max_rule_length: int) -> BadInputError:
+    """The space would hold more than :data:`~workbench.limits.MAX_SPACE_RULES` rules (at the first #modeb)."""
+    modes = task.modes
+    first = (modes.bodies or modes.heads)[0].position if (modes.bodies or modes.heads) else None
+    return BadInputError(f"the mode declarations ({len(modes.heads)} #modeh, {len(modes.bodies)} #modeb) give more than "
+                         f"{MAX_SPACE_RULES:,} rules of length up to {max_rule_length}: lower --max-rule-length, the "
+                         "recalls (#modeb(N, ...)) or #maxv", first or (Position(task.source) if task.source else None))
 
 
 def _build(head_vars: tuple[int, ...], combo: tuple[int, ...], uses: list[tuple[int, bool]],
