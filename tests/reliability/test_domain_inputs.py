@@ -117,3 +117,13 @@ def test_a_domain_program_that_would_ground_forever_is_a_located_problem(folder:
     problems = json.loads(result.stdout)["problems"]
     assert {"file": str(path), "line": line} == {k: problems[0][k] for k in ("file", "line")}
     assert words in problems[0]["message"]
+
+
+def test_domain_check_json_carries_the_error_object_with_its_location(folder: Path) -> None:
+    """Before, a failing check's JSON had no ``error`` key, so a script reading it found no FILE:LINE."""
+    path = _edit_toml(folder, 'sorts = { A = "hand", S = "switch" }', 'sorts = { A = "hand" }')
+    result = run_wb(["domain", "check", str(folder), "--json"], folder.parent, timeout=60)
+    payload = json.loads(result.stdout)
+    assert result.returncode == 2 and payload["exit_code"] == 2
+    assert payload["error"].startswith(f"{path}:6: kind move_switch: the sorts name ['A']")
+    assert payload["problems"][0] == {"file": str(path), "line": 6, "message": payload["error"].split(":6: ")[1]}

@@ -27,7 +27,12 @@ def check_command(
     with stderr().status(f"checking {domain}"):
         report = check_domain(domain)
     if json_:
-        emit_json(report.as_dict())
+        payload = report.as_dict()
+        if not report.ok:  # the JSON error object every command gives, its first located problem
+            more = len(report.problems) - 1
+            payload["error"] = str(report.problems[0]) + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
+            payload["exit_code"] = 2
+        emit_json(payload)
     else:
         out = stdout()
         for problem in report.problems:
