@@ -2,7 +2,9 @@
 
 Per file kind (a ``.las`` task, a theory, a state, a recording folder, a session folder) a seeded
 mutation of the shipped example (truncation, a flipped byte, a BOM, a huge number, deep nesting, a
-dropped or doubled line) is run through the command that reads it, in this process.  Every outcome
+dropped or doubled line, a Unicode digit, an ``#include`` or ``#script``, all lines reversed or
+doubled; in a recording or session folder also a device, a link loop or a link out of the folder
+in a file's place) is run through the command that reads it, in this process.  Every outcome
 must be one of: exit 2 with a message naming the mutated file or folder; exit 0 with a correct result
 (a plan that reaches the goal under the ground truth, a learning result, a theory); exit 1 (no
 result).  A traceback, or a case slower than its budget, is a problem.
@@ -21,7 +23,7 @@ from pathlib import Path
 from workbench.errors import WorkbenchError
 from workbench.textio import read_text
 
-__all__ = ["KINDS", "MUTATIONS", "Outcome", "mutate", "fuzz", "examples_root"]
+__all__ = ["KINDS", "MUTATIONS", "FILE_MUTATIONS", "Outcome", "mutate", "fuzz", "examples_root"]
 
 KINDS = ("las", "theory", "state", "recording", "session")
 
@@ -51,7 +53,7 @@ def _bom(data: bytes, rng: random.Random) -> bytes:
 
 def _huge(data: bytes, rng: random.Random) -> bytes:
     at = rng.randrange(len(data))
-    return data[:at] + rng.choice([b"99999999999", b"4294967296", b"-2147483649", b"1e309"]) + data[at:]
+    return data[:at] + rng.choice([b"99999999999", b"4294967296", b"2147483648", b"-2147483649", b"1e309"]) + data[at:]
 
 
 def _nest(data: bytes, rng: random.Random) -> bytes:
@@ -73,10 +75,60 @@ def _double_line(data: bytes, rng: random.Random) -> bytes:
     return b"\n".join(lines)
 
 
+def _unicode_digit(data: bytes, rng: random.Random) -> bytes:
+    """An ASCII digit (or, without one, any place) becomes a Unicode digit: ``"²".isdigit()`` but ``int("²")``
+    raises, and ``int("٣")`` is 3."""
+    digit = rng.choice(["\u00b2", "\u0663", "\uff11"]).encode("utf-8")
+    places = [at for at, byte in enumerate(data) if 0x30 <= byte <= 0x39]
+    if not places:
+        at = rng.randrange(len(data))
+        return data[:at] + digit + data[at:]
+    at = rng.choice(places)
+    return data[:at] + digit + data[at + 1:]
+
+
+def _include(data: bytes, rng: random.Random) -> bytes:
+    lines = data.split(b"\n")
+    lines.insert(rng.randrange(len(lines) + 1), rng.choice([b'#include "/etc/passwd".', b"#script (python)",
+                                                            b'#script (python)\nimport os\n#end.']))
+    return b"\n".join(lines)
+
+
+def _reverse_lines(data: bytes, rng: random.Random) -> bytes:
+    lines = data.rstrip(b"\n").split(b"\n")
+    return b"\n".join(reversed(lines)) + b"\n" if len(lines) > 1 else data + b"\n" + data
+
+
+def _double_all(data: bytes, rng: random.Random) -> bytes:
+    return b"\n".join(line + b"\n" + line for line in data.rstrip(b"\n").split(b"\n")) + b"\n"
+
+
 MUTATIONS: dict[str, Callable[[bytes, random.Random], bytes]] = {
     "truncate": _truncate, "flip": _flip, "bom": _bom, "huge": _huge, "nest": _nest,
-    "drop_line": _drop_line, "double_line": _double_line,
+    "drop_line": _drop_line, "double_line": _double_line, "unicode_digit": _unicode_digit, "include": _include,
+    "reverse_lines": _reverse_lines, "double_all": _double_all,
 }
+
+
+def _device(target: Path, work: Path) -> None:
+    target.symlink_to("/dev/zero")
+
+
+def _link_loop(target: Path, work: Path) -> None:
+    other = target.with_name(target.name + ".loop")
+    target.symlink_to(other)
+    other.symlink_to(target)
+
+
+def _link_out(target: Path, work: Path) -> None:
+    outside = work / f"outside-{target.name}"
+    outside.write_bytes(b"")
+    target.symlink_to(outside)
+
+
+#: What replaces a file of a recording or session folder (the program finds those files itself).
+FILE_MUTATIONS: dict[str, Callable[[Path, Path], None]] = {"device": _device, "link_loop": _link_loop,
+                                                           "link_out": _link_out}
 
 
 def mutate(data: bytes, rng: random.Random) -> tuple[str, bytes]:
@@ -138,7 +190,13 @@ class _Case:
         folder.mkdir(parents=True)
         return getattr(self, f"_{kind}")(folder, rng)
 
-    def _file(self, source: Path, target: Path, rng: random.Random) -> str:
+    def _file(self, source: Path, target: Path, rng: random.Random, files: bool = False) -> str:
+        """Mutate ``source`` into ``target``; with ``files`` one case in five replaces the file itself."""
+        if files and rng.random() < 0.2:
+            name = rng.choice(sorted(FILE_MUTATIONS))
+            target.unlink(missing_ok=True)
+            FILE_MUTATIONS[name](target, self.work)
+            return name
         name, data = mutate(source.read_bytes(), rng)
         target.write_bytes(data)
         return name
@@ -185,7 +243,7 @@ class _Case:
         recording = folder / "recording"
         shutil.copytree(self.examples / "offline" / "recording", recording)
         part = recording / rng.choice(["fluents.txt", "fluents.txt", "coeffs.npy"])
-        name = self._file(part, part, rng)
+        name = self._file(part, part, rng, files=True)
         code, message, problem = self._judge(
             ["offline", "--phi", "oracle", "--data", str(recording), "--others", "all", "--max-rule-length", "3",
              "--workers", "1", "--out", str(folder / "runs"), "--json"], recording,
@@ -201,7 +259,7 @@ class _Case:
         session = folder / "session"
         shutil.copytree(self.session_template, session, ignore=shutil.ignore_patterns(LOCK_FILE))
         part = session / rng.choice(["log.jsonl", "examples.jsonl", "config.json", "theory-001.lp"])
-        name = self._file(part, part, rng)
+        name = self._file(part, part, rng, files=True)
         try:
             result = resume_session(session, OracleExpert())
         except WorkbenchError as error:

@@ -42,7 +42,7 @@ def test_the_mutations_are_seeded_and_varied(tmp_path: Path) -> None:
     from workbench.fuzz import mutate
 
     data = b"a(1).\nb(2).\n"
-    first = [mutate(data, random.Random(f"x-{n}")) for n in range(30)]
-    assert first == [mutate(data, random.Random(f"x-{n}")) for n in range(30)]
+    first = [mutate(data, random.Random(f"x-{n}")) for n in range(60)]
+    assert first == [mutate(data, random.Random(f"x-{n}")) for n in range(60)]
     assert {name for name, _ in first} == set(MUTATIONS)
     assert all(mutated != data for _, mutated in first if _ != "double_line")

@@ -95,3 +95,14 @@ def test_an_integer_clingo_would_wrap_in_a_recording_is_reported_as_written(tmp_
     error = _error(folder)
     assert str(error.position) == f"{folder / 'fluents.txt'}:2:16"
     assert "integer 4294967296 is out of clingo's range" in error.message
+
+
+@pytest.mark.parametrize("digit", ["\u0663", "\u00b2"])
+def test_a_unicode_digit_in_a_recording_is_located_not_a_decode_error(tmp_path: Path, digit: str) -> None:
+    """Before, clingo's message about the first byte of '٣' cut the character: UnicodeDecodeError
+    (the issue's "non-UTF-8 bytes in a recording file"; found again by the fuzz's unicode_digit)."""
+    folder = write_recording(tmp_path / "r", TINY_FLUENTS.replace("TIMESTEP 2\nat(psm1,ring,red)",
+                                                                  f"TIMESTEP 2\nat(psm{digit},ring,red)", 1))
+    error = _error(folder)
+    assert str(error.position) == f"{folder / 'fluents.txt'}:5:7"
+    assert f"unexpected non-ASCII character {digit!r}" in error.message

@@ -62,7 +62,7 @@ def _ground_atom(text: str) -> clingo.Symbol | None:
     """The atom of a recording's line, read by clingo (``None``: not a ground atom)."""
     try:
         symbol = clingo.parse_term(text, logger=lambda _code, _message: None)
-    except RuntimeError:
+    except (RuntimeError, UnicodeDecodeError):  # clingo's message may cut a multi-byte character
         return None
     return symbol if symbol.type == clingo.SymbolType.Function and symbol.positive else None
 
@@ -154,6 +154,10 @@ def parse_recording(path: str | Path, domain: Domain | None = None) -> Recording
             raise BadInputError("expected 'TIMESTEP k' before the first atom", Position(str(path), number),
                                 excerpt=text)
         check_text_limits(raw, str(path), first_line=number)  # clingo would read closed_gripper(4294967296) as 0
+        odd = next((at for at, char in enumerate(raw) if not char.isascii()), None)
+        if odd is not None:  # '٣' is no digit of clingo's, '²' no letter: name the character, not clingo's bytes
+            raise BadInputError(f"unexpected non-ASCII character {raw[odd]!r} (an atom is written in ASCII)",
+                                Position(str(path), number, odd + 1), excerpt=text)
         atom = _ground_atom(text.replace(" ", "").rstrip("."))
         if atom is None:
             raise BadInputError("not a ground atom", Position(str(path), number), excerpt=text)
