@@ -207,6 +207,7 @@ _OPTIONAL = {"scenario": "str", "step": "count", "query": "count", "expert": "st
 
 
 def _is(value: Any, kind: str) -> bool:
+    """Is ``value`` of the described ``kind`` (JSON has no int/bool distinction of its own: ``1`` is no answer)?"""
     if kind in ("count", "positive"):
         return isinstance(value, int) and not isinstance(value, bool) and value >= (1 if kind == "positive" else 0)
     if kind == "strings":
