@@ -149,3 +149,23 @@ def test_show_reads_a_session_another_process_holds(session: Path) -> None:
     finally:
         holder.kill()
         holder.wait()
+
+
+def test_a_link_in_the_session_folder_is_refused_before_anything_follows_it(session: Path) -> None:
+    """Found by the fuzz's link_loop: theory-001.lp in a link loop was an OSError in the loop's copy."""
+    theory = session / "theory-001.lp"
+    theory.unlink()
+    theory.symlink_to(session / "other.lp")
+    (session / "other.lp").symlink_to(theory)
+    error = _resume_error(session)
+    assert str(error.position) in (str(theory), str(session / "other.lp"))
+    assert "a session folder holds only its own files, not a symbolic link" in error.message
+
+
+def test_a_doubled_example_is_refused_at_its_line(session: Path) -> None:
+    """Found by the fuzz's double_line: a doubled last example was kept, two examples with one id."""
+    examples = session / "examples.jsonl"
+    lines = examples.read_text(encoding="utf-8").splitlines()
+    examples.write_text("\n".join([*lines, lines[-1]]) + "\n", encoding="utf-8")
+    error = _resume_error(session)
+    assert str(error.position) == f"{examples}:{len(lines) + 1}" and f"repeats line {len(lines)}" in error.message

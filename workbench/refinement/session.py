@@ -150,11 +150,15 @@ def _exists(path: Path) -> bool:
     return path.exists() or path.is_symlink()
 
 
-def _check_own(path: Path) -> None:
-    """A file the session appends to is its own: a symbolic link (out of the folder, or in a loop) is refused."""
-    if path.is_symlink():
-        raise BadInputError("a session file must not be a symbolic link (a session writes only its own files)",
-                            Position(str(path)))
+def _check_own(folder: Path) -> None:
+    """A session folder holds only the files the session wrote: a symbolic link anywhere in it (out of
+    the folder, to a device, or in a loop) is refused before anything is read or written through it."""
+    for root, folders, files in os.walk(folder):
+        for name in sorted([*folders, *files]):
+            path = Path(root) / name
+            if path.is_symlink():
+                raise BadInputError("a session folder holds only its own files, not a symbolic link",
+                                    Position(str(path)))
 
 
 def _read_lines(path: Path) -> list[dict[str, Any]]:
@@ -183,6 +187,17 @@ def _numbered_lines(path: Path) -> list[tuple[int, dict[str, Any]]]:
             raise BadInputError("a session file line must be a JSON object", Position(str(path), number))
         entries.append((number, entry))
     return entries
+
+
+def _check_example_ids(path: Path) -> None:
+    """Every stored example has its own id: a repeated one (a doubled line) is refused at its line."""
+    seen: dict[object, int] = {}
+    for number, entry in _numbered_lines(path):
+        ident = entry.get("id")
+        if ident in seen:
+            raise BadInputError(f"example id {json.dumps(ident)[:40]} repeats line {seen[ident]} (each example is "
+                                "stored once)", Position(str(path), number))
+        seen[ident] = number
 
 
 def _read_log(path: Path) -> list[dict[str, Any]]:
@@ -296,12 +311,13 @@ class Session:
         lock_session(folder)
         self.log_path = folder / "log.jsonl"
         self.examples_path = folder / "examples.jsonl"
+        _check_own(folder)
         for path in (self.log_path, self.examples_path):
-            _check_own(path)
             _read_lines(path)  # a bad line before the tail is located before anything is changed
         _truncate_torn_tail(self.log_path)
         _truncate_torn_tail(self.examples_path)
         self._stored = _read_lines(self.examples_path)  # what an earlier run of the session wrote
+        _check_example_ids(self.examples_path)
         self._written_examples = len(self._stored)
         self._logged = {json.dumps(e, sort_keys=True) for e in _read_log(self.log_path)}
         self._produced_examples = 0
