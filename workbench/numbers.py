@@ -15,18 +15,13 @@ import re
 
 from workbench.errors import BadInputError, Position
 
-__all__ = ["MAX_INTEGER", "MAX_WEIGHT", "read_integer", "read_seconds", "read_weight", "is_integer_text"]
+__all__ = ["MAX_INTEGER", "MAX_WEIGHT", "read_integer", "read_seconds", "read_weight"]
 
 #: clingo's integers, weights and their sums are 32-bit signed: a larger literal is wrapped.
 MAX_INTEGER = 2**31 - 1
 
 _INTEGER = re.compile(r"-?[0-9]+")
 _DECIMAL = re.compile(r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]{1,3})?")
-
-
-def is_integer_text(text: str) -> bool:
-    """Is ``text`` (stripped) an integer written in ASCII digits, as :func:`read_integer` reads it?"""
-    return bool(_INTEGER.fullmatch(text.strip()))
 
 
 def read_integer(text: str, what: str, position: Position | None = None, *, low: int = 0,

@@ -14,6 +14,7 @@ from pathlib import Path
 from workbench.errors import BadInputError, Position
 from workbench.learner.syntax import SyntaxProblem, parse_atom, parse_rule, render_term, split_top, term_vars
 from workbench.learner.task import Example, LearningTask, ModeDecl, Modes, SpaceRule
+from workbench.limits import MAX_RECALL
 from workbench.numbers import MAX_INTEGER, read_integer
 from workbench.solving import check_text_limits
 
@@ -69,11 +70,11 @@ class _Source:
         line = bisect.bisect_right(self._line_starts, offset) - 1
         return Position(self.path, line + 1, offset - self._line_starts[line] + 1)
 
-    def integer(self, text: str, what: str, offset: int, excerpt: str, low: int = 0) -> int:
+    def integer(self, text: str, what: str, offset: int, excerpt: str, low: int = 0, high: int = MAX_INTEGER) -> int:
         """``text`` (at ``offset``) read by :func:`workbench.numbers.read_integer`: ASCII digits in
-        clingo's 32-bit range, else a :class:`TaskSyntaxError` there."""
+        ``[low, high]`` (clingo's 32-bit range by default), else a :class:`TaskSyntaxError` there."""
         lead = len(text) - len(text.lstrip())
-        return read_integer(text, what, self.position(offset + lead), low=low, excerpt=excerpt[:120],
+        return read_integer(text, what, self.position(offset + lead), low=low, high=high, excerpt=excerpt[:120],
                             error=TaskSyntaxError)
 
     def error(self, message: str, offset: int, excerpt: str | None = None) -> TaskSyntaxError:
@@ -299,7 +300,7 @@ def _mode(source: _Source, statement: str, offset: int, name: str, line: int) ->
     recall: int | None = None
     pieces = [(p.strip(), at + len(p) - len(p.lstrip())) for p, at in args]
     if pieces and (pieces[0][0][:1].isdigit() or pieces[0][0][:1] in "-+"):  # any digit: '²' is one too
-        recall = source.integer(pieces[0][0], "mode recall", pieces[0][1], statement)
+        recall = source.integer(pieces[0][0], "mode recall", pieces[0][1], statement, high=MAX_RECALL)
         pieces = pieces[1:]
     options: set[str] = set()
     if len(pieces) == 2:
