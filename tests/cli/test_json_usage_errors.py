@@ -1,5 +1,6 @@
 """With ``--json`` a usage error (unknown option, missing argument) is a JSON error object on
-stdout with exit code 2, as every other error is; without ``--json`` Click's usage text stays."""
+stdout with exit code 2, as every other error is; without ``--json`` it is one ``error:`` line
+(issue 27: Click's multi-line box before)."""
 
 from __future__ import annotations
 
@@ -38,7 +39,16 @@ def test_no_result_keeps_exit_code_one(monkeypatch: pytest.MonkeyPatch, capsys: 
     assert json.loads(out)["exit_code"] == 1
 
 
-def test_without_json_the_usage_text_stays(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+def test_without_json_a_usage_error_is_one_line(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run(["plan", "--bogus"], monkeypatch, capsys)
     assert code == 2
-    assert out == "" and "No such option: --bogus" in err
+    assert out == "" and err == "error: No such option: --bogus (see wb plan --help)\n"
+    code, out, err = run(["learn"], monkeypatch, capsys)
+    assert code == 2 and err == "error: Missing argument 'TASK.las'. (see wb learn --help)\n"
+    code, out, err = run(["--bogus"], monkeypatch, capsys)
+    assert code == 2 and err == "error: No such option: --bogus (see wb --help)\n"
+
+
+def test_a_group_alone_still_shows_its_help(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(["session"], monkeypatch, capsys)
+    assert code == 2 and "show" in out and "Usage: wb session" in out and err == ""

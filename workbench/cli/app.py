@@ -75,23 +75,28 @@ _register()
 
 
 def main() -> None:
-    """The ``wb`` entry point. With ``--json`` a usage error (an unknown option, a missing or extra
-    argument) is a JSON error object too, as every other error is, so a script can read it."""
+    """The ``wb`` entry point. A usage error (an unknown option, a missing or extra argument, a bad
+    value) is one ``error:`` line on stderr, exit 2, as every other error is (and with ``--json`` also
+    the JSON error object on stdout), not Click's multi-line box; a group called alone shows its help."""
     import sys
 
-    if "--json" not in sys.argv[1:]:
-        app()
-        return
-    from typer._click.exceptions import UsageError  # typer vendors click
+    from typer._click.exceptions import ClickException, NoArgsIsHelpError  # typer vendors click
 
     from workbench.cli.common import emit_json
 
     try:
-        code = app(standalone_mode=False)
-    except UsageError as error:
-        emit_json({"error": error.format_message(), "exit_code": 2})
-        sys.stderr.write(f"error: {error.format_message()}\n")
+        code = app(standalone_mode=False, prog_name="wb")
+    except NoArgsIsHelpError:  # typer printed the group's help while raising it
         sys.exit(2)
+    except ClickException as error:  # a usage error (exit 2), or another of Click's own
+        message = error.format_message()
+        if "--json" in sys.argv[1:]:
+            emit_json({"error": message, "exit_code": error.exit_code})
+            sys.stderr.write(f"error: {message}\n")
+        else:
+            context = getattr(error, "ctx", None)
+            sys.stderr.write(f"error: {message}" + (f" (see {context.command_path} --help)\n" if context else "\n"))
+        sys.exit(error.exit_code)
     except typer.Abort:
         sys.stderr.write("aborted\n")
         sys.exit(1)
