@@ -26,7 +26,7 @@ from typing import Any, TypeVar
 from workbench.errors import NoResultError, WorkbenchError
 
 __all__ = ["die_with_parent", "run_with_deadline", "MAX_CONTEXTS", "MAX_STEPS", "MAX_RULE_LENGTH",
-           "MAX_TIME_LIMIT", "MAX_EXECUTIONS", "MAX_SEED", "MAX_RECALL", "MAX_SPACE_RULES"]
+           "MAX_TIME_LIMIT", "MAX_EXECUTIONS", "MAX_SEED", "MAX_RECALL", "MAX_SPACE_RULES", "MAX_REPEAT"]
 
 #: Random contexts of an evaluation, a diff, a session's F1 or ground-truth labels
 #: (``--contexts``, ``--f1-contexts``, ``--truth-contexts``); the reports use 1000.
@@ -44,6 +44,9 @@ MAX_EXECUTIONS = 1_000
 MAX_SEED = 2**31 - 1
 #: A mode declaration's recall (in a .las): clingo's 32-bit range, as every integer of a task.
 MAX_RECALL = 2**31 - 1
+#: Repetitions or rounds of a benchmark (``wb bench ... --repeat/--rounds``), cases per kind of ``wb bench fuzz``
+#: and frames of ``wb sim bench``.
+MAX_REPEAT = 10_000
 #: Rules of a hypothesis space generated from mode declarations (10 times the largest reference
 #: task's 10,160): 12 #modeb of one type already give 135,127 rules at length 5 (14 s), 40 never end.
 MAX_SPACE_RULES = 100_000

@@ -125,3 +125,14 @@ def test_a_bad_space_rule_is_one_error_line_without_clingos_raw_message(tmp_path
     assert result.returncode == 2
     assert result.stderr.splitlines()[0] == f"error: {task}:3:21: bad hypothesis-space rule: unexpected character '+'"
     assert "<string>" not in result.stderr
+
+
+@pytest.mark.parametrize(("command", "words"), [
+    (["plan", "-s", "1", "--max-steps", "\u0663"], "found '\u0663'"),  # int("٣") is 3: Click took it
+    (["plan", "-s", "1", "--max-steps", "1000000000"], "--max-steps must be between 0 and 200"),
+    (["bench", "fuzz", "0"], "below the minimum 1"),
+    (["bench", "fuzz", "1", "--seed", "-1"], "must be a non-negative integer"),
+])
+def test_other_counts_read_ascii_digits_only(tmp_path: Path, command: list[str], words: str) -> None:
+    result = run_wb(command, tmp_path, timeout=60)
+    assert result.returncode == 2 and result.stderr.count("\n") == 1 and words in result.stderr, result.stderr

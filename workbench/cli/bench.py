@@ -9,7 +9,8 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stdout
+from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stdout
+from workbench.limits import MAX_REPEAT
 from workbench.errors import BadInputError
 
 if TYPE_CHECKING:
@@ -63,7 +64,8 @@ def bench_relearn_command(
                                               help="An offline run folder (`wb offline --out DIR`) with KIND.las.")],
     kind: Annotated[Optional[str], typer.Option("--kind", help="The label whose preconditions are relearned "
                                                 "(default: the domain's [bench] relearn_kind, else its first kind).")] = None,
-    rounds: Annotated[int, typer.Option("--rounds", min=1, help="Relearning calls, two examples more each.")] = 10,
+    rounds: Annotated[int, typer.Option("--rounds", parser=count(1, MAX_REPEAT), metavar="N",
+                                        help="Relearning calls, two examples more each.")] = 10,
     domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:

@@ -18,7 +18,7 @@ import typer
 from workbench.cli.common import cli_errors, count, emit_json, seconds, stderr, stdout
 from workbench.errors import BadInputError
 from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH
-from workbench.limits import MAX_RULE_LENGTH, MAX_TIME_LIMIT
+from workbench.limits import MAX_REPEAT, MAX_RULE_LENGTH, MAX_TIME_LIMIT
 
 if TYPE_CHECKING:
     from workbench.learner.task import LearningResult
@@ -180,7 +180,8 @@ def _measure(path: Path, semantics: str = "ilasp", max_rule_length: int | None =
 
 
 def bench_learner_command(
-    repeat: Annotated[int, typer.Option("--repeat", min=1, help="Runs per task; the best time is reported.")] = 3,
+    repeat: Annotated[int, typer.Option("--repeat", parser=count(1, MAX_REPEAT), metavar="N",
+                                        help="Runs per task; the best time is reported.")] = 3,
     data: Annotated[Optional[Path], typer.Option("--data", exists=True, file_okay=False,
                                                  help="Folder of .las tasks (default: the ILASP reference tasks).")]
     = None,

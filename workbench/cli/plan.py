@@ -7,7 +7,8 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stdout
+from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stdout
+from workbench.numbers import MAX_INTEGER
 
 __all__ = ["plan_command"]
 
@@ -17,7 +18,8 @@ def plan_command(
     scenario: Annotated[Optional[str], typer.Option("--scenario", "-s", help="Scenario name or number (see --list).")] = None,
     theory: Annotated[Optional[list[Path]], typer.Option("--theory", help="Theory .lp file(s); default: the ground truth.")] = None,
     state: Annotated[Optional[Path], typer.Option("--state", help="Initial state as fluent facts (.lp); overrides the scenario's.")] = None,
-    max_steps: Annotated[int, typer.Option("--max-steps", min=0, help="Longest plan searched (at most 200).")] = 60,
+    max_steps: Annotated[int, typer.Option("--max-steps", parser=count(0, MAX_INTEGER), metavar="N",
+                                           help="Longest plan searched (at most 200).")] = 60,
     list_: Annotated[bool, typer.Option("--list", help="List the scenarios and exit.")] = False,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,

@@ -13,15 +13,17 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stderr, stdout
+from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stderr, stdout
+from workbench.limits import MAX_REPEAT, MAX_SEED
 
 __all__ = ["bench_fuzz_command", "bench_guards_command"]
 
 
 @cli_errors
 def bench_fuzz_command(
-    cases: Annotated[int, typer.Argument(min=1, help="Cases per file kind.")] = 50,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the mutations (another seed, other cases).")] = 1,
+    cases: Annotated[int, typer.Argument(parser=count(1, MAX_REPEAT), metavar="CASES", help="Cases per file kind.")] = 50,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
+                                      help="Seed of the mutations (another seed, other cases).")] = 1,
     kinds: Annotated[Optional[list[str]], typer.Option("--kind", help="Only these kinds (las, theory, state, "
                                                        "recording, session).")] = None,
     budget: Annotated[float, typer.Option("--budget", min=0.1, help="Seconds a case may take.")] = 60.0,
@@ -70,7 +72,8 @@ def bench_fuzz_command(
 
 @cli_errors
 def bench_guards_command(
-    repeat: Annotated[int, typer.Option("--repeat", min=1, help="Timings per measure (the median is shown).")] = 5,
+    repeat: Annotated[int, typer.Option("--repeat", parser=count(1, MAX_REPEAT), metavar="N",
+                                        help="Timings per measure (the median is shown).")] = 5,
     domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:

@@ -15,7 +15,7 @@ import typer
 from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_of, emit_json, spaced_list, stderr,
                                   stdout)
 from workbench.errors import BadInputError, NoResultError, Position
-from workbench.limits import MAX_EXECUTIONS, MAX_SEED
+from workbench.limits import MAX_EXECUTIONS, MAX_REPEAT, MAX_SEED
 
 if TYPE_CHECKING:
     from sim.dataset import Job
@@ -59,8 +59,9 @@ def _new_file(path: Path) -> Path:
 def show(
     scenario: ScenarioOption,
     out: Annotated[Path, typer.Option("--out", "-o", help="PNG file to write (must not exist).")],
-    width: Annotated[int, typer.Option(min=64, max=1920, help="Image width in pixels.")] = 960,
-    height: Annotated[int, typer.Option(min=48, max=1440, help="Image height in pixels.")] = 720,
+    width: Annotated[int, typer.Option(parser=count(64, 1920), metavar="N", help="Image width in pixels (64 to 1920).")] = 960,
+    height: Annotated[int, typer.Option(parser=count(48, 1440), metavar="N",
+                                        help="Image height in pixels (48 to 1440).")] = 720,
     labels: Annotated[bool, typer.Option("--labels/--no-labels", help=(
         "Mark the arms and name the objects on the image."))] = True,
     domain_name: DomainOption = None,
@@ -232,7 +233,8 @@ def bench_sim(
     ctx: typer.Context,
     scenarios: Annotated[Optional[list[str]], typer.Option("--scenarios", "-s", help=(
         "Scenarios, space-separated (default: all)."))] = None,
-    frames: Annotated[int, typer.Option(min=1, help="Frames for the perception timing.")] = 30,
+    frames: Annotated[int, typer.Option(parser=count(1, MAX_REPEAT), metavar="N",
+                                        help="Frames for the perception timing.")] = 30,
     domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
