@@ -48,6 +48,7 @@ def domain_flag(domain: "Domain") -> str:
     reference = domain.reference
     return f" --domain {reference if reference == domain.folder.name else portable_path(domain.folder)}"
 
+
 def count(low: int, high: int) -> Callable[[Any], int]:
     """The ``parser=`` of a count option (``--contexts``, ``--seed`` ...): ASCII digits in
     ``[low, high]`` (the maxima live in :mod:`workbench.limits`), anything else a usage error, exit 2.
