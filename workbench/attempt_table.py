@@ -208,7 +208,7 @@ def attempt_table(attempts: int, seed: int = 0, domain: Domain | None = None,
     domain = domain or load_domain()
     truth = ground_truth(domain)
     rng = random.Random(f"attempts/{seed}")
-    states = random_contexts(attempts, seed, domain, purpose="training")
+    states = random_contexts(attempts, seed, domain, purpose="train")
     table = AttemptTable(domain.name, seed, domain.kind_names)
     begin = time.perf_counter()
     with Stepper(domain=domain, seed=seed) as stepper:

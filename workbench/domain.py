@@ -24,10 +24,11 @@ from clingo import ast
 from workbench.errors import BadInputError, Position
 from workbench.patterns import Pattern, parse_pattern, pattern_of
 from workbench.resources import asp_path, asp_root
+from workbench.grounding import check_grounding
 from workbench.solving import Solver, parse_program
-from workbench.textio import read_text
+from workbench.textio import check_nesting, read_text
 
-__all__ = ["read_signature", 
+__all__ = ["read_signature", "parse_toml", "toml_position", "MAX_TOML_NESTING",
     "Domain",
     "Kind",
     "load_domain",
@@ -298,18 +299,41 @@ def _toml_line(text: str, table: str, key: str | None = None) -> int | None:
     return None
 
 
-def _read_toml(path: Path) -> tuple[dict[str, Any], str]:
-    if not path.is_file():
-        raise BadInputError.missing_file(path, "domain description")
-    text = read_text(path, "domain description")
+#: Arrays and tables nested deeper than this are refused: tomllib recurses per level (RecursionError).
+MAX_TOML_NESTING = 50
+
+
+def parse_toml(text: str, path: Path) -> dict[str, Any]:
+    """``text`` (the content of ``path``) as TOML; a syntax error or a nesting deeper than
+    :data:`MAX_TOML_NESTING` is a :class:`BadInputError` at its line."""
+    check_nesting(text, str(path), MAX_TOML_NESTING, "not valid TOML: arrays or tables")
     try:
-        return tomllib.loads(text), text
+        return tomllib.loads(text)
+    except RecursionError:  # nesting the scan did not see (inline tables in arrays of tables)
+        raise BadInputError(f"not valid TOML: nested deeper than {MAX_TOML_NESTING} levels", Position(str(path))) \
+            from None
     except tomllib.TOMLDecodeError as error:
         found = re.search(r"\(at line (\d+), column (\d+)\)", str(error))
         line = int(found.group(1)) if found else getattr(error, "lineno", None)
         column = int(found.group(2)) if found else getattr(error, "colno", None)
         message = re.sub(r"\s*\(at line \d+, column \d+\)", "", str(error))
         raise BadInputError(f"not valid TOML: {message}", Position(str(path), line, column)) from None
+
+
+def toml_position(path: Path, table: str, key: str | None = None) -> Position:
+    """Where ``key`` of ``[table]`` (or the table) is in the TOML file ``path``, for a located error."""
+    try:
+        text = read_text(path, "domain description")
+    except BadInputError:
+        return Position(str(path))
+    return Position(str(path), _toml_line(text, table, key))
+
+
+def _read_toml(path: Path) -> tuple[dict[str, Any], str]:
+    if not path.is_file():
+        raise BadInputError.missing_file(path, "domain description")
+    text = read_text(path, "domain description")
+    return parse_toml(text, path), text
 
 
 def _require(table: Mapping[str, Any], key: str, kind: type, path: Path, text: str, where: str) -> Any:
@@ -369,8 +393,10 @@ def read_signature(folder: Path, name: str | None = None) -> Domain:
     """The domain of ``folder`` as its signature alone (fluents, actions and static atoms read back
     from clingo), without ``domain.toml``: what ``wb domain check`` can read of a folder whose
     description may be broken."""
+    signature = folder / "signature.lp"
+    check_grounding(parse_program(signature), str(signature))  # a huge interval would ground for ever
     solver = Solver(["1"])
-    solver.load(folder / "signature.lp")
+    solver.load(signature)
     solver.ground()
     fluents: set[clingo.Symbol] = set()
     actions: set[clingo.Symbol] = set()

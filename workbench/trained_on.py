@@ -53,20 +53,6 @@ def _json(path: Path) -> Any:
         return None
 
 
-def _jsonl(path: Path) -> list[dict[str, Any]]:
-    if not path.is_file():
-        return []
-    out = []
-    for line in read_text(path, "session file").splitlines():
-        try:
-            entry = json.loads(line)
-        except json.JSONDecodeError:
-            continue
-        if isinstance(entry, dict):
-            out.append(entry)
-    return out
-
-
 def _run_states(run: Path) -> set[tuple[str, ...]]:
     from workbench.learner import read_task
 
@@ -89,15 +75,16 @@ def training_states(theories: Iterable[Path]) -> set[tuple[str, ...]]:
         session = _session_folder(theory)
         if session is None:
             continue
-        config = _json(session / "config.json")
-        offline = config.get("offline_run") if isinstance(config, dict) else None
-        if isinstance(offline, str) and Path(offline).is_dir():
-            states |= _run_states(Path(offline))
-        for record in _jsonl(session / "examples.jsonl"):
+        from workbench.refinement.session import read_examples, read_session
+
+        config, entries = read_session(session)
+        if config.offline_run is not None and Path(config.offline_run).is_dir():
+            states |= _run_states(Path(config.offline_run))
+        for record in read_examples(session):
             if not str(record.get("label", "")).startswith("effect:"):
                 states.add(context_atoms(str(record.get("context", ""))))
-        for entry in _jsonl(session / "log.jsonl"):
-            if entry.get("type") == "transition" and isinstance(entry.get("state"), list):
+        for entry in entries:
+            if entry.get("type") == "transition":
                 states.add(tuple(sorted(str(a) for a in entry["state"])))
     return states
 
@@ -114,10 +101,10 @@ def theory_ledger(theory: Path) -> dict[str, Any] | None:
         return None
     from workbench.domain import DEFAULT_DOMAIN, load_domain
     from workbench.refinement.ledger import offline_run_ledger, session_ledger
-    from workbench.refinement.session import read_config
+    from workbench.refinement.session import read_examples, read_session
 
-    config = read_config(session)
+    config, entries = read_session(session)
     domain = load_domain(config.domain or DEFAULT_DOMAIN)
-    online = session_ledger(config, _jsonl(session / "examples.jsonl"), domain, _jsonl(session / "log.jsonl"))
+    online = session_ledger(config, read_examples(session), domain, entries)
     merged: Ledger = offline_run_ledger(config.offline_run).merged(online)
     return merged.to_dict()

@@ -123,7 +123,7 @@ def test_the_world_reads_no_ground_truth() -> None:
 def test_every_action_of_the_signature_runs_in_a_random_legal_state(name: str) -> None:
     """No action of the domain is refused or crashes the scene: physics plays each one out."""
     domain = load_domain(name)
-    state = random_contexts(1, 4, domain, purpose="training")[0]
+    state = random_contexts(1, 4, domain, purpose="train")[0]
     with Stepper(domain=domain) as stepper:
         for action in sorted(str(a) for a in domain.actions):
             stepper.scene.set_state(state)

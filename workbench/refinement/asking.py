@@ -104,7 +104,8 @@ class QuestionLoop(RefinementLoop):
                     self._observe(question)
                     outcome.actions.append(question.action)
             outcome.relearns = len(self.relearn_seconds)
-            self.session.append_once({"type": "scenario_end", "scenario": QUESTIONS, "actions": len(outcome.actions),
+            # No scenario step was executed (the observed effects are logged as transitions).
+            self.session.append_once({"type": "scenario_end", "scenario": QUESTIONS, "actions": 0,
                                       "goal_reached": False})
         except ExpertQuit as stop:
             stop.session = self.session.folder  # the place to resume from

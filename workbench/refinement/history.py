@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from workbench.refinement.ledger import expert_answers, offline_run_ledger, session_ledger
-from workbench.refinement.session import open_session, session_domain
+from workbench.refinement.session import read_examples, read_session, session_domain
 
 __all__ = ["session_history"]
 
@@ -21,8 +21,7 @@ __all__ = ["session_history"]
 def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
                     progress: Callable[[str], None] | None = None) -> dict[str, Any]:
     """The session's story as one JSON-able object; ``f1_contexts`` > 0 measures each version's F1."""
-    session = open_session(folder)
-    config = session.config
+    config, entries = read_session(folder)  # read only: the studio may hold the session's lock
     domain = session_domain(config)
     scenarios: dict[str, dict[str, Any]] = {
         name: {"scenario": name, "actions": [], "answers": [], "relearn_calls": [], "goal_reached": None}
@@ -32,7 +31,7 @@ def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
         return scenarios.setdefault(name, {"scenario": name, "actions": [], "answers": [], "relearn_calls": [],
                                            "goal_reached": None})
 
-    for entry in session.entries():
+    for entry in entries:
         kind = entry.get("type")
         if kind == "answer":
             scenario(str(entry.get("scenario", "?")))["answers"].append(
@@ -60,10 +59,10 @@ def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
             if progress:
                 progress(f"F1 of {row['theory']} on {f1_contexts} contexts")
             row["f1"] = evaluate(load_theory([folder / row["theory"]], domain), truth, f1_contexts, seed).mean_f1
-    online = session_ledger(config, session.examples(), domain, session.entries())
+    online = session_ledger(config, read_examples(folder), domain, entries)
     offline = offline_run_ledger(config.offline_run)
     supervision = {"offline": offline.to_dict(), "online": online.to_dict(), "total": offline.merged(online).to_dict(),
-                   "expert_answers": expert_answers(session.entries(), domain)}
+                   "expert_answers": expert_answers(entries, domain)}
     images = sorted(str(p.relative_to(folder)) for p in (folder / "images").glob("*.png")) \
         if (folder / "images").is_dir() else []
     return {"session": str(folder), "expert": config.expert, "backend": config.backend,
