@@ -76,7 +76,7 @@ def test_a_folder_as_the_lock_is_located_and_show_still_reads(session: Path) -> 
     error = _resume_error(session)
     assert str(error.position) == str(session / LOCK_FILE) and "is a folder" in error.message
     config, entries = read_session(session)
-    assert config.scenarios == ("scenario1",) and len(entries) == 5
+    assert config.scenarios == ("scenario1",) and len(entries) == 7  # two answers, steps and transitions; the end
 
 
 def test_a_lock_linked_to_a_users_file_is_never_followed(session: Path, tmp_path: Path) -> None:
@@ -102,12 +102,13 @@ def _answer(line: str, value: object) -> str:
     (lambda lines: [lines[0], *lines], 2, "the line repeats line 1"),
     (lambda lines: [line for line in lines for _ in (0, 1)], 2, "the line repeats line 1"),
     (lambda lines: lines[::-1], 1, "scenario scenario1 ends after 2 actions but the log executed 0"),
-    (lambda lines: lines[:1] + lines[2:], 2, "an answer at step 1 of scenario1 after 0 executed actions"),
-    (lambda lines: [lines[0], lines[3], lines[2], lines[1], lines[4]], 2, "executed step 2 of scenario1 out of order"),
+    (lambda lines: lines[:1] + lines[3:], 2, "an answer at step 1 of scenario1 after 0 executed actions"),
+    (lambda lines: [lines[0], lines[4], lines[5], lines[3], lines[1], lines[2], lines[6]], 2,
+     "executed step 2 of scenario1 out of order"),
     (lambda lines: [*lines[:1], '{"type": "note", "text": "hello"}', *lines[1:]], 2, 'unknown entry type "note"'),
     (lambda lines: [_answer(lines[0], "bogus"), *lines[1:]], 1, 'answer = "bogus" is not true or false'),
     (lambda lines: [_answer(lines[0], 1), *lines[1:]], 1, "answer = 1 is not true or false"),
-    (lambda lines: [*lines, lines[1]], 6, "the line repeats line 2"),
+    (lambda lines: [*lines, lines[1]], 8, "the line repeats line 2"),
 ])
 def test_a_corrupted_log_is_refused_at_its_line(session: Path, corrupt, line: int, words: str) -> None:  # type: ignore[no-untyped-def]
     _write(session, corrupt(_lines(session)))
