@@ -39,7 +39,7 @@ ANSWER_PENALTY = 1_000_000
 #: How many training-stream states the questions are chosen among (per session).
 POOL_STATES = 300
 #: The alternatives' weight exp(−ΔΓ / T): chosen on the validation stream (docs/refinement.md).
-TEMPERATURE = 1.0
+TEMPERATURE = 0.5
 
 
 @dataclass(frozen=True)
