@@ -116,8 +116,9 @@ class Ledger:
             if not any(key[0] == source for key in self.rows):
                 continue
             row = self.total(source)
-            parts.append(f"{source} {row.judgements} judgements ({row.positive}+ / {row.negative}−), "
-                         f"{row.transitions} transitions")
+            said = [f"{row.judgements} judgements ({row.positive}+ / {row.negative}−)"] if row.judgements else []
+            said += [f"{row.transitions} transitions"] if row.transitions else []
+            parts.append(f"{source} {', '.join(said) or 'nothing'}")
         return "; ".join(parts) or "no labels"
 
 
