@@ -20,7 +20,7 @@ session_app = typer.Typer(help="Refinement sessions: look at what happened in on
 def show_command(
     folder: Annotated[Path, typer.Argument(metavar="DIR", help="A session folder (sessions/NNN).")],
     f1_contexts: Annotated[int, typer.Option("--f1-contexts", parser=count(0, MAX_CONTEXTS), metavar="N", help=(
-        f"Measure every theory version's mean F1 on this many random contexts (0: do not measure; at most "
+        f"Measure every theory version's micro F1 (actions) on this many test-stream states (0: do not measure; at most "
         f"{MAX_CONTEXTS})."))] = 0,
     seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
                                       help=f"Seed of the random contexts of the F1 (0 to {MAX_SEED}).")] = 0,
@@ -61,7 +61,7 @@ def _print(payload: dict[str, Any]) -> None:
             learned = ", ".join(f"{c['kind']} {c['status']} cost {c['cost']}" for c in call["calls"])
             out.print(f"relearn {call['index'] + 1} after {call['why']}: {learned} -> {call['theory']}",
                       markup=False, highlight=False)
-    versions = ", ".join(f"{t['theory']}" + (f" (F1 {t['f1']})" if t["f1"] is not None else "")
+    versions = ", ".join(f"{t['theory']}" + (f" (micro F1 {t['f1']})" if t["f1"] is not None else "")
                          for t in payload["theories"])
     out.print(f"theory versions: {versions}", markup=False, highlight=False)
     supervision = payload["supervision"]

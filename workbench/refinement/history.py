@@ -58,7 +58,7 @@ def session_history(folder: Path, f1_contexts: int = 0, seed: int = 0,
         for row in theories:
             if progress:
                 progress(f"F1 of {row['theory']} on {f1_contexts} contexts")
-            row["f1"] = evaluate(load_theory([folder / row["theory"]], domain), truth, f1_contexts, seed).mean_f1
+            row["f1"] = evaluate(load_theory([folder / row["theory"]], domain), truth, f1_contexts, seed).micro["mean_f1"]
     online = session_ledger(config, read_examples(folder), domain, entries)
     offline = offline_run_ledger(config.offline_run)
     supervision = {"offline": offline.to_dict(), "online": online.to_dict(), "total": offline.merged(online).to_dict(),
