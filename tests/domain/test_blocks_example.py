@@ -56,7 +56,9 @@ def test_the_refine_command_reproduces_the_readme(readme: str, tmp_path: Path) -
     assert row and summary["goal_reached"] == [True]
     assert (summary["actions"], summary["forbidden"], summary["expert_choices"]) == tuple(map(int, row.groups()))
     assert f"learner calls: {summary['relearn_calls']}," in readme
-    assert f"mean F1 {summary['f1_before']} -> {summary['f1_after']}" in readme
+    assert f"micro F1 (test stream) actions {summary['micro_before']} -> {summary['micro_after']}" \
+        in " ".join(readme.split())
+    assert f"expert answers (yes/no judgements): {summary['expert_answers']};" in readme
     session = tmp_path / "session"
     assert json.loads((session / "config.json").read_text(encoding="utf-8"))["backend"] == "sim"
     assert (session / "images" / "tower-000.png").is_file()

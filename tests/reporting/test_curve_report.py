@@ -38,9 +38,11 @@ def test_curve_on_the_example_recording_and_two_simulated_executions(repo_root: 
     assert len(table) == 3
     for line, row in zip(table, rows):
         cells = [c.strip() for c in line.strip("|").split("|")]
-        assert cells == [str(row["executions"]), str(row["segments"]), f"{row['phi_accuracy']:.3f}",
-                         f"**{row['micro_mean_f1']:.3f}**", f"{row['micro_effects_mean_f1']:.3f}",
-                         f"{row['learn_seconds']:.1f}"]
+        assert cells[:5] + cells[6:] == [str(row["executions"]), str(row["segments"]), f"{row['phi_accuracy']:.3f}",
+                                         f"**{row['micro_mean_f1']:.3f}**", f"{row['micro_effects_mean_f1']:.3f}",
+                                         f"{row['learn_seconds']:.1f}"]
+        # The ledger: the real recording's labels through Φ, and the ground truth's once it planned executions.
+        assert cells[5].startswith("recordings ") and ("ground truth" in cells[5]) == (row["executions"] > 0)
     # The per-head table: a column per size, a row per head and per effect fluent, the JSON's values.
     per_head = text.split("## Micro F1 per head")[1]
     assert "| head | N = 0 | N = 1 | N = 2 |" in per_head
