@@ -276,7 +276,7 @@ def render_answers(payload: dict[str, Any], command: str, figure: str, created: 
              "yes/no judgement of one action in one state; a list of a state's allowed actions counts one per "
              "ground action it judges (docs/refinement.md). The paper's protocol has no randomness and runs once; "
              f"the others run with the seeds {', '.join(str(s) for s in payload['seeds'])} (mean ± sd). Knobs: "
-             "the question selection's weight (exp(−ΔΓ)) and the offline weight were chosen on the validation stream "
+             "the question selection's weight (exp(−ΔΓ/T)) and the offline weight were chosen on the validation stream "
              "(docs/refinement.md); nothing here was tuned on the test stream.", "",
              "| protocol | expert answers | micro F1, actions | micro F1, effects | online labels from the ground truth |",
              "|---|---|---|---|---|"]
