@@ -27,7 +27,7 @@ from workbench.learner.instances import Instance, UnsupportedTaskError, matches
 from workbench.learner.syntax import Atom, BodyLiteral, Rule, SyntaxProblem, Term, parse_rule, render_term, term_vars
 from workbench.learner.task import LearningTask
 
-__all__ = ["RuleEffect", "Signature", "PreparedSpace", "compute_coverage", "hypothesis_masks", "parse_space",
+__all__ = ["RuleEffect", "Signature", "PreparedSpace", "compute_coverage", "hypothesis_masks", "parse_space", "set_bits",
            "learned_predicates", "prepare_space", "rule_signatures", "collapse", "instance_pairs", "effect_of"]
 
 
@@ -287,12 +287,12 @@ class _Signatures:
         excluded, supplied = self.atom(atom)
         relevant = excluded if normal else 0
         if supplied:
-            for n in _bits(supplied):
+            for n in set_bits(supplied):
                 relevant |= 1 << self.pairs[n][0]
         return excluded, supplied, relevant
 
 
-def _bits(mask: int) -> list[int]:
+def set_bits(mask: int) -> list[int]:
     """The positions of the set bits of ``mask``, lowest first."""
     out = []
     while mask:
@@ -309,7 +309,7 @@ def instance_pairs(instances: Sequence[Instance]) -> list[tuple[int, int]]:
 
 def effect_of(violates: int, supplies: int, pairs: Sequence[tuple[int, int]]) -> RuleEffect:
     """A signature's bitmasks as sets: violated instances, supplied pairs (bit n is ``pairs[n]``)."""
-    return RuleEffect(frozenset(_bits(violates)), frozenset(pairs[n] for n in _bits(supplies)))
+    return RuleEffect(frozenset(set_bits(violates)), frozenset(pairs[n] for n in set_bits(supplies)))
 
 
 Signature = tuple[int, int]  # (violated instances, supplied pairs), as bitmasks

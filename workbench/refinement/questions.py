@@ -28,6 +28,7 @@ import numpy as np
 
 from workbench.domain import Domain
 from workbench.learner import Example
+from workbench.learner.coverage import set_bits
 from workbench.learner.feasibility import CONSTRAINT, PRECONDITION, FeasibilityLearner, SearchState, pool_hits
 from workbench.learner.syntax import render_term
 from workbench.refinement.examples import context_text
@@ -59,15 +60,6 @@ def answer_example(example_id: str, state: Sequence[str], action: str, allowed: 
     """An answer as an example of the action's label: the action included (yes) or excluded (no)."""
     inclusions, exclusions = ((action,), ()) if allowed else ((), (action,))
     return Example(example_id, "pos", ANSWER_PENALTY, inclusions, exclusions, context_text(state))
-
-
-def _bits(mask: int) -> list[int]:
-    out = []
-    while mask:
-        low = mask & -mask
-        out.append(low.bit_length() - 1)
-        mask ^= low
-    return out
 
 
 class LabelQuestions:
