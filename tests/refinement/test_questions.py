@@ -45,7 +45,7 @@ def test_a_question_is_about_a_training_state_and_disputed_by_the_candidates(tmp
     assert question is not None and question.kind == "move_ring"
     assert question.state in pool and context_purpose(question.state) == TRAIN
     assert question.action in domain.groundings("move_ring")
-    assert 0 < question.flips <= 500  # the share of the weight on the losing side, in thousandths
+    assert 0 < question.split <= 500  # the share of the weight on the losing side, in thousandths
     # Answering it against the current optimum's prediction changes that prediction there.
     answer = answer_example("q1", question.state, question.action, not question.predicted)
     searched = []

@@ -85,7 +85,7 @@ class QuestionLoop(RefinementLoop):
                 open_questions = [q.best for q in labels.values() if q.best is not None]
                 if not open_questions:
                     break
-                question = max(open_questions, key=lambda q: (q.flips, -q.margin, q.kind))
+                question = max(open_questions, key=lambda q: (q.split, -q.margin, q.kind))
                 self.asked.append(question)
                 self.expert.context = {"scenario": QUESTIONS, "number": number}
                 self.observe({"event": "question", "scenario": QUESTIONS, "step": number, "state": list(question.state),

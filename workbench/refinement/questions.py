@@ -1,20 +1,19 @@
 """The learner's own questions: "is action a allowed in state s?", where its candidates disagree most.
 
 For one label, the learner's current optimum H* (cost Γ*) predicts, for every ground action of the
-label in every state of a *pool* (random legal states of the training stream), whether it is
-feasible. A question is worth asking where a hypothesis almost as cheap as H* predicts the opposite:
-the *margin* of a pair (s, a) is the least increase of Γ at which some hypothesis flips its
-prediction there. The exact margin needs one search per pair; we take the cheapest *single change*
-of H* instead — add one candidate of the space (a precondition that derives a, or a constraint that
-blocks it) or remove one chosen rule — and compute its ΔΓ exactly: its length change plus the
-penalties of the examples it uncovers minus those it covers. That is an upper bound of the margin
-that is cheap to compute for every candidate at once (bitmasks over the learner's pairs).
+label in every state of a *pool* (random legal states of the train stream), whether it is feasible.
+Its *alternatives* are the single changes of H* — add one candidate of the space (a precondition
+that derives an action, or a constraint that blocks one) or remove one chosen rule — each with its
+exact ΔΓ: its length change plus the penalties of the examples it uncovers minus those it covers
+(bitmasks over the learner's pairs, so every candidate is priced at once). Each alternative weighs
+exp(−ΔΓ / T) and H* itself 1; a pool pair's votes are the weight of the alternatives that flip its
+prediction. The question is the pair whose votes split the weight most evenly, min(flipping,
+keeping) / total: whichever the answer, it rules out the most weight. Ties are drawn with the
+session's seed, so seeds give different question streams. A first design asked about the pair of
+the single cheapest change; on the validation stream it did worse (docs/refinement.md).
 
-The question asked is about a pool pair flipped by the change of least ΔΓ; ties go to the change
-that flips the most pool pairs (it moves the most of what the evaluation scores), then to the
-candidate's place in the space. Which of its flipped pairs is asked is drawn with the session's
-seed, so seeds give different question streams. An answer is a mandatory-weight example of the
-label (:data:`ANSWER_PENALTY`), so the next optimum agrees with every answer.
+An answer is a mandatory-weight example of the label (:data:`ANSWER_PENALTY`), so the next optimum
+agrees with every answer.
 """
 
 from __future__ import annotations
@@ -50,8 +49,8 @@ class Question:
     kind: str
     state: tuple[str, ...]
     action: str
-    margin: int  # ΔΓ of the cheapest change of mind that flips this pair
-    flips: int  # pool pairs that change flips
+    margin: int  # ΔΓ of the cheapest alternative that flips this pair
+    split: int  # the weight on the losing side of the answer, in thousandths of the total (at most 500)
     predicted: bool  # what the current optimum says (True: allowed)
     change: str  # the change: "add precondition", "add constraint", "remove rule"
 
