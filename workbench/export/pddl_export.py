@@ -276,28 +276,33 @@ class _Translator:
         return literal.ast_type == ast.ASTType.Literal and literal.atom.ast_type == ast.ASTType.SymbolicAtom \
             and str(literal.atom.symbol) == str(action)
 
+    def _bound_body(self, kind: Kind, rule: TheoryRule) -> "tuple[_Scope, list[str], list[str]] | None":
+        """The rule's action bound to ``kind``'s parameters, and the rest of its body: the scope, the
+        body's new variables and its conditions, the binding equalities first (``None``: the rule is
+        about another kind)."""
+        scope = _Scope(["?" + _name(v) for v in kind.head.variable_order()])
+        action = self._action_atom(rule)
+        equalities = self.bind(kind, action, scope, rule)
+        if equalities is None:
+            return None
+        rest = [literal for literal in rule.statement.body if not self._is_action(literal, action)]
+        new, conditions = self.body(rest, scope, rule)
+        return scope, new, equalities + conditions
+
     def condition(self, kind: Kind, rule: TheoryRule) -> str | None:
         """A precondition's or constraint's body for ``kind`` as one closed formula (``None``: the rule
         is about another kind)."""
-        parameters = ["?" + _name(v) for v in kind.head.variable_order()]
-        scope = _Scope(parameters)
-        action = self._action_atom(rule)
-        equalities = self.bind(kind, action, scope, rule)
-        if equalities is None:
+        bound = self._bound_body(kind, rule)
+        if bound is None:
             return None
-        rest = [literal for literal in rule.statement.body if not self._is_action(literal, action)]
-        new, conditions = self.body(rest, scope, rule)
-        return _exists(new, _and(equalities + conditions))
+        _, new, conditions = bound
+        return _exists(new, _and(conditions))
 
     def effect(self, kind: Kind, rule: TheoryRule) -> str | None:
-        parameters = ["?" + _name(v) for v in kind.head.variable_order()]
-        scope = _Scope(parameters)
-        action = self._action_atom(rule)
-        equalities = self.bind(kind, action, scope, rule)
-        if equalities is None:
+        bound = self._bound_body(kind, rule)
+        if bound is None:
             return None
-        rest = [literal for literal in rule.statement.body if not self._is_action(literal, action)]
-        new, conditions = self.body(rest, scope, rule)
+        scope, new, conditions = bound
         head = rule.statement.head.atom.symbol
         fluent = head.arguments[0]
         local: list[str] = []
@@ -305,7 +310,7 @@ class _Translator:
         if local:
             raise _fail("an effect's fluent with a variable its body does not bind", rule)
         effect = atom if head.name == "initiated" else f"(not {atom})"
-        condition = _and(equalities + conditions)
+        condition = _and(conditions)
         if condition != "(and)":
             effect = f"(when {condition} {effect})"
         return f"(forall ({' '.join(new)}) {effect})" if new else effect
