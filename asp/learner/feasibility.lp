@@ -8,6 +8,8 @@
 % dead(K)        instance K matches an exclusion already
 % incl(K,P)      instance K needs the actions of class P feasible (an inclusion)
 % excl(K,P)      instance K needs the actions of class P not feasible (matching an exclusion)
+% poss(K,P)      instance K needs the actions of class P derived (a possible example: the simulator
+%                saw them succeed; a constraint may still forbid them)
 % example(E,S)   merged example E has sign S (pos/neg); member(E,I): task example I is one of them
 % penalty(E,P)   E may be left uncovered at penalty P (the sum of its members'); mandatory(E)
 % max_length(N)  bound on the hypothesis length (#max_penalty)
@@ -22,6 +24,7 @@ feasible(P) :- derived(P), not blocked(P).
 bad(K) :- dead(K).
 bad(K) :- incl(K,P), not feasible(P).
 bad(K) :- excl(K,P), feasible(P).
+bad(K) :- poss(K,P), not derived(P).
 sat(K) :- inst(K,_), not bad(K).
 
 covered(E) :- example(E,pos), inst(K,E), sat(K).

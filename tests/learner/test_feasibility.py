@@ -4,7 +4,8 @@ The brute force knows nothing of the learner: for every subset of candidates (ea
 precondition and as a constraint) it writes the theory the planner would run —
 ``possible(A) :- body.`` per precondition, ``blocked(A) :- body.`` per constraint, ``feasible(A) :-
 possible(A), not blocked(A).`` — solves it with clingo on each example's context, judges the
-example on the ``feasible`` atoms, and keeps the cheapest subset.
+example on the ``feasible`` atoms (a possible example on the ``possible`` ones), and keeps the
+cheapest subset.
 """
 
 from __future__ import annotations
@@ -52,15 +53,19 @@ def tasks(draw: st.DrawFn) -> LearningTask:
         inclusions = draw(st.lists(st.sampled_from(ATOMS), max_size=2, unique=True))
         rest = [a for a in ATOMS if a not in inclusions] + ["h(_)"] * (not inclusions)
         exclusions = draw(st.lists(st.sampled_from(rest), max_size=2, unique=True)) if rest else []
-        kind = draw(st.sampled_from(["pos", "pos", "pos", "neg"]))
+        kind = draw(st.sampled_from(["pos", "pos", "pos", "neg", "possible"]))
         penalty = draw(st.one_of(st.none(), st.integers(1, 9), st.integers(1, 9)))
+        if kind == "possible":  # the simulator saw the inclusions succeed: derived, maybe blocked
+            examples.append(Example(f"e{index}", "pos", penalty, tuple(inclusions), (),
+                                    " ".join(f + "." for f in facts), possible=True))
+            continue
         examples.append(Example(f"e{index}", kind, penalty, tuple(inclusions), tuple(exclusions),
                                 " ".join(f + "." for f in facts)))
     max_penalty = draw(st.one_of(st.none(), st.integers(0, 9)))
     return LearningTask(background, tuple(examples), Modes(max_penalty=max_penalty), space)
 
 
-def _feasible(task: LearningTask, chosen: list[tuple[str, str]], context: str) -> set[str]:
+def _feasible(task: LearningTask, chosen: list[tuple[str, str]], context: str, name: str = "feasible") -> set[str]:
     lines = [task.background, context, "feasible(A) :- possible(A), not blocked(A)."]
     for kind, text in chosen:
         head, body = text.rstrip(".").split(" :- ", 1)
@@ -70,11 +75,13 @@ def _feasible(task: LearningTask, chosen: list[tuple[str, str]], context: str) -
     control.ground([("base", [])])
     found: set[str] = set()
     control.solve(on_model=lambda m: found.update(str(s.arguments[0]) for s in m.symbols(atoms=True)
-                                                  if s.match("feasible", 1)))
+                                                  if s.match(name, 1)))
     return found
 
 
 def _covered(task: LearningTask, chosen: list[tuple[str, str]], example: Example) -> bool:
+    if example.possible:
+        return set(example.inclusions) <= _feasible(task, chosen, example.context, "possible")
     feasible = _feasible(task, chosen, example.context)
     excluded = {a for a in feasible if any(p == a or (p.endswith("(_)") and a.startswith(p[:-3] + "("))
                                            for p in example.exclusions)}
@@ -138,6 +145,21 @@ def test_a_constraint_removes_one_grounding_and_keeps_the_others() -> None:
     result = learn_feasibility(LearningTask("", examples, Modes(), space), max_rule_length=5)
     assert (result.status, sorted(result.hypothesis), result.cost) == \
         ("optimal", [":- h(X), q(X).", "h(X) :- p(X)."], 4)
+
+
+def test_a_possible_example_asks_a_precondition_and_lets_a_constraint_block_it() -> None:
+    """The simulator saw h(b) succeed (possible), the expert forbade it (an exclusion): a
+    precondition derives it and a constraint blocks it; h(a), demonstrated, stays allowed."""
+    space = (SpaceRule(2, "h(X) :- p(X)."), SpaceRule(2, "h(X) :- q(X)."))
+    examples = (Example("seen", "pos", None, ("h(b)",), (), "p(b). q(b).", possible=True),
+                Example("told", "pos", None, (), ("h(b)",), "p(b). q(b)."),
+                Example("shown", "pos", None, ("h(a)",), (), "p(a)."))
+    result = learn_feasibility(LearningTask("", examples, Modes(), space), max_rule_length=5)
+    assert (result.status, sorted(result.hypothesis), result.cost) == \
+        ("optimal", [":- h(X), q(X).", "h(X) :- p(X)."], 4)
+    # Without the precondition nothing derives h(b): the possible example alone then costs its rule.
+    alone = learn_feasibility(LearningTask("", examples[:1], Modes(), space), max_rule_length=5)
+    assert (alone.status, alone.cost, len(alone.hypothesis)) == ("optimal", 2, 1)
 
 
 @settings(max_examples=40, deadline=None)

@@ -68,6 +68,19 @@ def test_sample_task() -> None:
     assert parse_task(write_task(task)) == task
 
 
+def test_a_possible_example_reads_back_and_is_a_positive_one_for_ilasp() -> None:
+    """``#possible(id@P, {inc}, {ctx}).``: inclusions that must be derived (the simulator saw
+    them); written back as it is, and as ``#pos`` for the ILASP binary (no constraints there)."""
+    text = "2 ~ h(X) :- q(X).\n#possible(try3@100, {h(a)}, {q(a).}).\n"
+    task = parse_task(text, "possible.las")
+    (example,) = task.examples
+    assert (example.id, example.kind, example.penalty, example.inclusions, example.exclusions,
+            example.context, example.possible) == ("try3", "pos", 100, ("h(a)",), (), "q(a).", True)
+    assert parse_task(write_task(task)) == task
+    assert "#pos(try3@100, {h(a)}, {}, {q(a).})." in write_task(task, ilasp=True)
+    assert parse_task(write_task(task, ilasp=True)).examples[0].possible is False
+
+
 def test_both_body_separators_give_the_same_rule() -> None:
     semicolons = parse_rule("h(X) :- not q(X); r(X,Y); Y != a.")
     commas = parse_rule("h(X) :- not q(X), r(X,Y), Y != a.")
@@ -92,6 +105,7 @@ def test_both_body_separators_give_the_same_rule() -> None:
     ("3000000000 ~ p.\n", 1, 1, "exceeds clingo's 32-bit limit"),
     ("#bias(\"p.\n:- q.\n", 1, 7, "unterminated string"),
     ("#pos(e1, {}, {}, {}).\n#neg(e1, {}, {}, {}).\n", 2, 1, "duplicate example id"),
+    ("#possible(e1, {h(a)}, {}, {}).\n", 1, 1, "#possible takes id, {inclusions}, {context}"),
 ])
 def test_errors_name_line_column_and_text(text: str, line: int, column: int, words: str) -> None:
     with pytest.raises(TaskSyntaxError) as caught:

@@ -76,3 +76,26 @@ def test_truth_contexts_take_no_recording_options(app: typer.Typer) -> None:
     result = CliRunner().invoke(app, ["offline", "--truth-contexts", "5", "--phi", "kin"])
     assert result.exit_code == 2
     assert "--truth-contexts" in result.output and "Traceback" not in result.output
+
+
+def test_offline_learns_from_the_robots_attempts_and_counts_them_as_the_simulators(
+        app: typer.Typer, tiny: Path, tmp_path: Path) -> None:
+    """``--sim-attempts 1``: one episode of attempts beside the recordings; the run keeps them
+    (attempts.jsonl), its tasks hold them as examples, its ledger counts them as the simulator's."""
+    from workbench.pipeline.practice import ATTEMPTS_FILE, STEPS, read_trials
+    from workbench.streams import TRAIN, context_purpose
+
+    result = CliRunner().invoke(app, ["offline", "--phi", "oracle", "--data", str(tiny), "--out",
+                                      str(tmp_path / "runs"), "--sim-attempts", "1", "--seed", "3", "--json"])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    run_dir = Path(payload["run_dir"])
+    trials = read_trials(run_dir / ATTEMPTS_FILE)
+    assert len(trials) == STEPS and {context_purpose(t.state) for t in trials} == {TRAIN}
+    rows = {row["source"]: row for row in payload["supervision"]["rows"]}
+    successes = sum(t.succeeded for t in trials)
+    assert (rows["simulator"]["positive"], rows["simulator"]["negative"]) == (successes, STEPS - successes)
+    assert payload["supervision"]["ground_truth_labels"] == 0
+    tasks = "".join((run_dir / f"{kind}.las").read_text() for kind in payload["actions"])
+    assert tasks.count("#possible(try") == successes
+    assert tasks.count("#pos(try") == STEPS - successes

@@ -98,6 +98,11 @@ def test_blocks_attempts_run_without_the_ground_truth(tmp_path: Path) -> None:
         assert empty.status == "faulted" and _faults(empty) == {"empty_grasp"}
     with scene_of(domain).open_scene() as scene:  # a bare scene works too, with the domain named
         assert attempt(scene, start, f"move(arm1,block,{base})", domain).status == "succeeded"
+    # The robot's practice (wb offline --sim-attempts) runs on the same world, with no ground truth.
+    from workbench.pipeline.practice import practise
+
+    trials = practise(1, 0, domain, steps=4)
+    assert len(trials) == 4 and all(t.status in ("succeeded", "failed", "faulted") for t in trials)
 
 
 @pytest.mark.parametrize("name, scenario", [("peg_transfer", "1"), ("blocks", "tower")])
@@ -111,10 +116,10 @@ def test_every_step_of_a_ground_truth_plan_succeeds_without_fault(name: str, sce
 
 
 def test_the_world_reads_no_ground_truth() -> None:
-    """No code of the simulator, the domain scenes or the attempts calls the ground-truth theory."""
+    """No code of the simulator, the domain scenes, the attempts or the practice calls the ground-truth theory."""
     calls = re.compile(r"\b(ground_truth|feasible_actions|batch_feasible|successor)\(")
     files = [*(ROOT / "sim").glob("*.py"), *(ROOT / "asp" / "domain").glob("*/scene*.py"),
-             *(ROOT / "asp" / "domain").glob("*/scene/*.py")]
+             *(ROOT / "asp" / "domain").glob("*/scene/*.py"), ROOT / "workbench" / "pipeline" / "practice.py"]
     assert len(files) > 10
     assert [str(f.relative_to(ROOT)) for f in files if calls.search(f.read_text(encoding="utf-8"))] == []
 

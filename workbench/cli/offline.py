@@ -77,8 +77,13 @@ def offline_command(
         "--sim-executions", parser=count(0, MAX_EXECUTIONS), metavar="N",
         help="Also learn from N simulated executions from random legal initial states (planned by the ground "
              "truth, recorded with noise, segmented and identified like the real ones; no labels).")] = 0,
-    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N", help="Seed of the simulated executions (initial states and "
-                                       "noise); never the evaluation's contexts.")] = 0,
+    sim_attempts: Annotated[int, typer.Option(
+        "--sim-attempts", parser=count(0, MAX_EXECUTIONS), metavar="N",
+        help="Also learn from N episodes of the robot's own attempts in the simulator: from training-stream "
+             "states it tries random actions; physics and perception say what happened (a success is a "
+             "possible example, a failure or fault an exclusion, no ground truth; docs/offline.md).")] = 0,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N", help="Seed of the simulated executions and attempts (initial states, "
+                                       "noise, actions tried); never the evaluation's contexts.")] = 0,
     noise_filter: Annotated[NoiseFilter, typer.Option(
         "--noise-filter", help="fitting: also keep a tuple below its label's mean ρ when its change fits its kind "
                                "(the default); mean: the paper's filter alone (docs/offline.md).")]
@@ -103,10 +108,10 @@ def offline_command(
     if explore and not sim_executions:
         raise BadInputError("--oracle-explore describes the simulated executions: give --sim-executions N too")
     if truth_contexts is not None and (data or baseline or phi != Phi.sem or others != Others.group
-                                      or sim_executions or naming != Naming.description
+                                      or sim_executions or sim_attempts or naming != Naming.description
                                       or noise_filter != NoiseFilter.fitting):
         raise BadInputError("--truth-contexts learns from the ground truth's labels: it takes no --data, --phi, "
-                            "--baseline, --others, --naming, --noise-filter or --sim-executions")
+                            "--baseline, --others, --naming, --noise-filter, --sim-executions or --sim-attempts")
     from workbench.pipeline.cdpi import RULE_LENGTH
 
     max_rule_length = RULE_LENGTH if max_rule_length is None else max_rule_length
@@ -143,10 +148,15 @@ def offline_command(
                                      progress=lambda name: progress.update(sim_bar, advance=1))
             dirs = dirs + [target / "traces"]
         if truth_contexts is None:
+            from workbench.pipeline.practice import STEPS
+
+            attempt_bar = progress.add_task(f"{sim_attempts} attempt episodes in the simulator",
+                                            total=sim_attempts * STEPS, visible=bool(sim_attempts))
             result = run_offline(dirs, phi.value, baseline, out or DEFAULT_OUT, workers=workers,
                                  max_rule_length=max_rule_length, others=others.value, on_task=on_task,
                                  on_start=on_start, naming=naming.value, domain=domain,
-                                 noise_filter=noise_filter.value)
+                                 noise_filter=noise_filter.value, attempts=sim_attempts, attempt_seed=seed,
+                                 on_attempt=lambda trial: progress.update(attempt_bar, advance=1))
         else:
             result = run_truth_labelled(truth_contexts, out=out or DEFAULT_OUT, workers=workers,
                                         max_rule_length=max_rule_length, on_task=on_task, on_start=on_start,

@@ -72,6 +72,7 @@ class _Pairs:
         self.bit: dict[tuple[int, Term], int] = {}
         self.included: list[list[int]] = [[] for _ in instances]  # pair ids that must be feasible
         self.excluded: list[list[int]] = [[] for _ in instances]  # pair ids that must not be
+        self.derived: list[list[int]] = [[] for _ in instances]  # pair ids that must be derived (possible)
         self.relevance: dict[Term, tuple[int, tuple[tuple[int, int], ...]]] = {}
         self.cache: dict[tuple[Term, int], int] = {}
         for k, instance in enumerate(instances):
@@ -81,7 +82,7 @@ class _Pairs:
                     raise UnsupportedTaskError(
                         "an inclusion with `_` cannot be learned under the planner's semantics "
                         f"(example {instance.example}): name the ground action")
-                self._claim(k, inclusion, self.included)
+                self._claim(k, inclusion, self.derived if instance.possible else self.included)
 
     def joined(self, other: "_Pairs") -> "_Pairs":
         """These pairs, then ``other``'s (its instances numbered after these, its pair ids after
@@ -94,6 +95,7 @@ class _Pairs:
         out.bit.update(((k + offset, atom), pair + n) for (k, atom), pair in other.bit.items())
         out.included = [list(x) for x in self.included] + [[p + n for p in x] for x in other.included]
         out.excluded = [list(x) for x in self.excluded] + [[p + n for p in x] for x in other.excluded]
+        out.derived = [list(x) for x in self.derived] + [[p + n for p in x] for x in other.derived]
         out.relevance, out.cache = {}, {}
         return out
 
@@ -275,12 +277,13 @@ def _collapsed_facts(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, i
     keys = {pair: tuple(hitters.get(pair, ())) for pair in range(len(pairs.bit))}
     classes: dict[tuple[int, ...], int] = {key: number for number, key in enumerate(sorted(set(keys.values())))}
     class_of = {pair: classes[key] for pair, key in keys.items()}
-    by_example: dict[int, list[tuple[bool, frozenset[int], frozenset[int]]]] = {}
+    Shape = tuple[bool, frozenset[int], frozenset[int], frozenset[int]]
+    by_example: dict[int, list[Shape]] = {}
     for k, instance in enumerate(instances):
         by_example.setdefault(instance.example, []).append(
             (instance.dead, frozenset(class_of[p] for p in pairs.included[k]),
-             frozenset(class_of[p] for p in pairs.excluded[k])))
-    merged: dict[tuple[str, frozenset[tuple[bool, frozenset[int], frozenset[int]]]], list[int]] = {}
+             frozenset(class_of[p] for p in pairs.excluded[k]), frozenset(class_of[p] for p in pairs.derived[k])))
+    merged: dict[tuple[str, frozenset[Shape]], list[int]] = {}
     for index, example in enumerate(task.examples):
         merged.setdefault((example.kind, frozenset(by_example.get(index, ()))), []).append(index)
     lines = [f"max_length({max_length})."]
@@ -290,12 +293,14 @@ def _collapsed_facts(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, i
         lines.append(f"example({number},{kind}).")
         lines.append(f"mandatory({number})." if None in penalties
                      else f"penalty({number},{sum(p or 0 for p in penalties)}).")
-        for s, (dead, included, excluded) in enumerate(sorted(shapes, key=lambda t: (t[0], sorted(t[1]), sorted(t[2])))):
+        for s, (dead, included, excluded, derived) in enumerate(
+                sorted(shapes, key=lambda t: (t[0], sorted(t[1]), sorted(t[2]), sorted(t[3])))):
             lines.append(f"inst(({number},{s}),{number}).")
             if dead:
                 lines.append(f"dead(({number},{s})).")
             lines.extend(f"incl(({number},{s}),{c})." for c in sorted(included))
             lines.extend(f"excl(({number},{s}),{c})." for c in sorted(excluded))
+            lines.extend(f"poss(({number},{s}),{c})." for c in sorted(derived))
     for cid, (candidate, _) in options.items():
         lines.append(f"rule({cid},{candidate.kind},{candidate.length}).")
     for key, c in classes.items():
@@ -429,19 +434,24 @@ def _learn(language: _Language, examples: Sequence[Example], instances: list[Ins
                 del options[other]
             seen[key] = cid
             options[cid] = (candidate, hit)
-    pos_incl = pos_excl = neg_incl = neg_excl = 0
+    pos_incl = pos_excl = neg_incl = neg_excl = pos_derived = neg_derived = 0
     for k, instance in enumerate(instances):
         positive = task.examples[instance.example].kind == "pos"
         incl = sum(1 << p for p in pairs.included[k])
         excl = sum(1 << p for p in pairs.excluded[k])
+        derived = sum(1 << p for p in pairs.derived[k])
         if positive:
             pos_incl |= incl
             pos_excl |= excl
+            pos_derived |= derived
         else:
             neg_incl |= incl
             neg_excl |= excl
-    good = {PRECONDITION: pos_incl | neg_excl, CONSTRAINT: pos_excl | neg_incl}
-    bad = {PRECONDITION: pos_excl | neg_incl, CONSTRAINT: pos_incl | neg_excl}
+            neg_derived |= derived
+    # A pair that must only be derived (a possible example's) is a precondition's help or harm; a
+    # constraint never changes whether it is derived.
+    good = {PRECONDITION: pos_incl | neg_excl | pos_derived, CONSTRAINT: pos_excl | neg_incl}
+    bad = {PRECONDITION: pos_excl | neg_incl | neg_derived, CONSTRAINT: pos_incl | neg_excl}
     options = prune_hits(options, good, bad, task.max_penalty)
     outcome = _search(options, pairs, instances, task, task.max_penalty, check)
     timings["search"] = time.perf_counter() - t1

@@ -162,7 +162,7 @@ def run_ilasp(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LEN
     started = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="wb-ilasp-") as folder:
         path = Path(folder) / "task.las"
-        path.write_text(write_task(task), encoding="utf-8")
+        path.write_text(write_task(task, ilasp=True), encoding="utf-8")
         try:
             completed = subprocess.run([binary, "--version=4", str(path)], capture_output=True, text=True,
                                        timeout=time_limit, check=False)

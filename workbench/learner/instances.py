@@ -73,6 +73,7 @@ class Instance:
     exclusions: tuple[Term, ...]
     dead: bool = False  # M itself matches an exclusion: no hypothesis satisfies this instance
     need: tuple[int, ...] = field(default=())  # inclusions (indices) M does not satisfy yet
+    possible: bool = False  # the example's inclusions need only be derived (Example.possible)
 
 
 def _inspect(program: str, origin: str | None, learned: set[tuple[str, int]],
@@ -232,7 +233,7 @@ def compute_instances(task: LearningTask, learned: set[tuple[str, int]],
             models = _answer_sets(task, example, learned, where)
             answer_sets[example.context] = models
         for atoms in models:
-            instances.append(_instance(index, atoms, inclusions, exclusions))
+            instances.append(_instance(index, atoms, inclusions, exclusions, example.possible))
     return instances
 
 
@@ -270,7 +271,7 @@ def _answer_sets(task: LearningTask, example: Example, learned: set[tuple[str, i
 
 
 def _instance(example: int, atoms: frozenset[Term], inclusions: tuple[Term, ...],
-              exclusions: tuple[Term, ...]) -> Instance:
+              exclusions: tuple[Term, ...], possible: bool = False) -> Instance:
     dead = any(matches(p, a) for p in exclusions for a in atoms)
     need = tuple(i for i, p in enumerate(inclusions) if not any(matches(p, a) for a in atoms))
-    return Instance(example, atoms, inclusions, exclusions, dead, need)
+    return Instance(example, atoms, inclusions, exclusions, dead, need, possible)

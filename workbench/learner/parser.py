@@ -247,6 +247,11 @@ def _example(source: _Source, statement: str, offset: int, kind: str, line: int,
     """``#pos(id@P, {inc}, {exc}, {ctx}).`` and the shorter forms ILASP accepts: without the id
     (``#pos({inc}, {exc}[, {ctx}])``, named ``ex<number>``), without the context."""
     args = _arguments(source, statement, offset, kind)
+    if kind == "possible":  # #possible(id@P, {inc}, {ctx}): an inclusion-only example
+        if len(args) != 3 or args[0][0].strip().startswith("{"):
+            raise source.error(f"#possible takes id, {{inclusions}}, {{context}}: found {len(args)} arguments",
+                               offset, statement[:120])
+        args = [args[0], args[1], (" {}", args[1][1]), args[2]]
     ident, ident_at = args[0][0].strip(), args[0][1] + len(args[0][0]) - len(args[0][0].lstrip())
     if ident.startswith("{"):
         ident, ident_at = f"ex{number}", offset
@@ -283,8 +288,8 @@ def _example(source: _Source, statement: str, offset: int, kind: str, line: int,
     context = ""
     if len(braced) == 3:
         context, _ = _braced(source, braced[2][0], braced[2][1], "context")
-    return Example(ident, "pos" if kind == "pos" else "neg", penalty, atoms[0], atoms[1], context.strip(),
-                   position=source.at_line(offset, line))
+    return Example(ident, "neg" if kind == "neg" else "pos", penalty, atoms[0], atoms[1], context.strip(),
+                   position=source.at_line(offset, line), possible=kind == "possible")
 
 
 def _integer(source: _Source, statement: str, offset: int, name: str) -> int:
@@ -431,7 +436,7 @@ def parse_task(text: str, path: str | None = None) -> LearningTask:
         if first == "#":
             directive = _DIRECTIVE.match(statement)
             name = directive.group(1) if directive else ""
-            if name in ("pos", "neg"):
+            if name in ("pos", "neg", "possible"):
                 example = _example(source, statement, offset, name, line, len(examples) + 1)
                 if example.id in seen_ids:
                     raise source.error(f"duplicate example id {example.id!r} (an example without an id is "

@@ -40,7 +40,11 @@ class Example:
     """A CDPI: ``#pos``/``#neg`` with inclusions, exclusions and a context program.
 
     ``penalty`` is ``None`` for a mandatory example (ILASP: no ``@P``). Inclusion and exclusion
-    atoms are kept as text; ``_`` inside them matches any term.
+    atoms are kept as text; ``_`` inside them matches any term. A *possible* example
+    (``#possible(id@P, {inc}, {ctx}).``, ``possible=True``, positive, no exclusions) says its
+    inclusions can happen (the simulator saw them succeed), not that they are allowed: under the
+    planner's semantics some precondition must derive them, and a constraint may still block them
+    (a task convention). ILASP's semantics has no constraints on actions, so there it is ``#pos``.
     """
 
     id: str
@@ -50,6 +54,7 @@ class Example:
     exclusions: tuple[str, ...] = ()
     context: str = ""
     position: Position | None = field(default=None, compare=False, repr=False)
+    possible: bool = False
 
 
 @dataclass(frozen=True)

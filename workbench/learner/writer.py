@@ -11,10 +11,14 @@ from workbench.learner.task import Example, LearningTask, ModeDecl
 __all__ = ["write_task", "write_example"]
 
 
-def write_example(example: Example) -> str:
+def write_example(example: Example, ilasp: bool = False) -> str:
+    """One example; ``ilasp``: a possible example as ILASP reads it (``#pos``, the same meaning
+    under its semantics, which has no constraints on actions)."""
     ident = example.id if example.penalty is None else f"{example.id}@{example.penalty}"
     inclusions = ", ".join(example.inclusions)
     exclusions = ", ".join(example.exclusions)
+    if example.possible and not ilasp:
+        return f"#possible({ident}, {{{inclusions}}}, {{{example.context}}})."
     return f"#{example.kind}({ident}, {{{inclusions}}}, {{{exclusions}}}, {{{example.context}}})."
 
 
@@ -33,8 +37,9 @@ def _bias(program: str) -> str:
     return f'#bias("{escaped}").'
 
 
-def write_task(task: LearningTask) -> str:
-    """The task in ILASP syntax: background, bias, explicit space, then the examples."""
+def write_task(task: LearningTask, ilasp: bool = False) -> str:
+    """The task in ILASP syntax: background, bias, explicit space, then the examples (``ilasp``:
+    possible examples written as ``#pos``, for the ILASP binary)."""
     lines: list[str] = []
     if task.background.strip():
         lines.append(task.background.strip())
@@ -50,5 +55,5 @@ def write_task(task: LearningTask) -> str:
     for rule in task.space:
         text = rule.text.strip()
         lines.append(f"{rule.length} ~ {text if text.endswith('.') else text + '.'}")
-    lines.extend(write_example(e) for e in task.examples)
+    lines.extend(write_example(e, ilasp) for e in task.examples)
     return "\n".join(lines) + "\n"

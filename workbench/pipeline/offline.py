@@ -30,12 +30,19 @@ from workbench.pipeline.theory import (Provenance, TaskReport, background_defini
                                        utc_timestamp)
 from workbench.pipeline.tuples import (ActionContextTuple, build_tuples, effect_evidence, filter_noise, motion_kinds,
                                       same_group)
-from workbench.supervision import Ledger, example_judgements, recording_source
+from workbench.pipeline import practice
+from workbench.pipeline.weighting import offline_weighted
+from workbench.supervision import SIMULATOR, Ledger, example_judgements, recording_source
 
 __all__ = ["Prepared", "OfflineResult", "prepare", "run_offline", "learn_and_write", "write_effect_tasks", "EFFECT_TASKS", "claim_run_dir", "DEFAULT_OUT",
            "recording_summary", "LISTED_RECORDINGS", "NOISE_FILTERS", "offline_ledger", "SourceOf",
-           "OTHERS", "NAMINGS"]
+           "OTHERS", "NAMINGS", "ATTEMPT_PRIOR"]
 
+#: Beside the robot's attempts, each recorded example is split into its inclusions (what Φ says was
+#: done) and its exclusions (the policy assumption), weighing these two numbers: a wrong Φ label then
+#: costs less than a longer rule, and physics' labels decide. Chosen on the validation stream
+#: (docs/offline.md, "The robot's own attempts").
+ATTEMPT_PRIOR = (5, 1)
 #: Where runs go when no ``--out`` is given (relative to the working directory).
 DEFAULT_OUT = Path("runs") / "offline"
 
@@ -88,6 +95,7 @@ class OfflineResult:
     noise_filter: str | None = None  # NOISE_FILTERS; None when no filter ran (truth-labelled contexts)
     transitions: int | None = None  # tuples whose transitions taught effects (None: the kept ones)
     ledger: Ledger = field(default_factory=Ledger)  # the labels that reached the learner, by source
+    attempts: dict[str, object] | None = None  # the robot's attempts learned from (wb offline --sim-attempts)
 
     def to_json(self) -> dict[str, object]:
         return {
@@ -109,6 +117,7 @@ class OfflineResult:
             "semantics": "planner" if self.engine == "builtin" else "ilasp",
             "motion_labels": list(self.motions),
             "supervision": self.ledger.to_dict(),
+            "attempts": self.attempts,
             "actions": {r.kind: {"status": r.status, "hypothesis": list(r.hypothesis), "cost": r.cost,
                                  "length": r.length, "penalty": r.penalty, "seconds": round(r.seconds, 3),
                                  "examples": r.examples, "task": r.task_path} for r in self.reports},
@@ -199,22 +208,25 @@ SourceOf = Callable[[int], tuple[str, str]]
 
 
 def _number(example_id: str) -> int:
-    """The segment (or context) number an offline example is named by (``ex12`` → 12, ``c3`` → 3)."""
-    return int(example_id.lstrip("abcdefghijklmnopqrstuvwxyz_"))
+    """The segment (or context) number an offline example is named by (``ex12`` → 12, ``c3`` → 3,
+    ``ex12_in`` → 12: a split example's part)."""
+    return int(example_id.lstrip("abcdefghijklmnopqrstuvwxyz_").split("_", 1)[0])
 
 
 def offline_ledger(tasks: dict[str, LearningTask], transitions: Sequence[ActionContextTuple], source_of: SourceOf,
                    domain: Domain) -> Ledger:
     """The offline run's ledger: every judgement of its action tasks' examples and every transition
-    that taught effects, each counted by the source of its segment (:func:`recording_source`)."""
+    that taught effects, each counted by the source of its segment (:func:`recording_source`), or
+    the simulator's for an attempt's (:mod:`~workbench.pipeline.practice`)."""
     ledger = Ledger()
     for kind, task in tasks.items():
         groundings = domain.groundings(kind)
         for example in task.examples:
             positive, negative = example_judgements(example.inclusions, example.exclusions, groundings)
-            ledger.add(*source_of(_number(example.id)), positive=positive, negative=negative)
+            source = (SIMULATOR, practice.VIA) if practice.is_trial(example.id) else source_of(_number(example.id))
+            ledger.add(*source, positive=positive, negative=negative)
     for t in transitions:
-        ledger.add(*source_of(t.index), transitions=1)
+        ledger.add(*((SIMULATOR, practice.VIA) if practice.is_trial_tuple(t) else source_of(t.index)), transitions=1)
     return ledger
 
 
@@ -268,24 +280,43 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
                 max_rule_length: int = RULE_LENGTH, bias_dir: str | Path | None = None, others: str = "group",
                 on_task: Callable[[str, LearningResult], None] | None = None,
                 on_start: Callable[[list[str]], None] | None = None, domain: Domain | None = None,
-                naming: str = "description", noise_filter: str = "fitting") -> OfflineResult:
-    """The whole offline pipeline; ``on_task(kind, result)`` is called as each action is learned."""
+                naming: str = "description", noise_filter: str = "fitting", attempts: int = 0,
+                attempt_seed: int = 0,
+                on_attempt: Callable[[practice.Trial], None] | None = None) -> OfflineResult:
+    """The whole offline pipeline; ``on_task(kind, result)`` is called as each action is learned.
+    ``attempts``: episodes of the robot's own attempts in the simulator (:mod:`.practice`, seeded
+    by ``attempt_seed``; ``on_attempt`` after each), learned from beside the recordings."""
     started = time.perf_counter()
     prepared = prepare(data, phi, baseline, bias_dir, others, domain, naming, noise_filter)
-    run_dir = claim_run_dir(out, phi, baseline)
+    tasks, transitions = prepared.tasks, list(prepared.transitions)
+    trials: list[practice.Trial] = []
+    if attempts:
+        trials = practice.practise(attempts, attempt_seed, prepared.domain, on_trial=on_attempt)
+        tasks = {kind: replace(task, examples=tuple(offline_weighted(task, ATTEMPT_PRIOR).examples)
+                               + tuple(practice.trial_examples(trials, kind)))
+                 for kind, task in tasks.items()}
+        transitions += practice.trial_transitions(trials, prepared.domain, len(prepared.dataset))
+    run_dir = claim_run_dir(out, phi if not attempts else f"{phi}-a{attempts}s{attempt_seed}", baseline)
+    if trials:
+        practice.write_trials(run_dir / practice.ATTEMPTS_FILE, trials)
+    tried = (f"{attempts} attempt episodes in the simulator (seed {attempt_seed}, {len(trials)} attempts, "
+             f"{practice.ATTEMPTS_FILE})",) if attempts else ()
     provenance = Provenance(
-        data=recording_summary(prepared.dataset.paths()), phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
+        data=recording_summary(prepared.dataset.paths()) + tried, phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
         engine=engine, bias=tuple(prepared.bias[k] for k in prepared.domain.kind_names),
         examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
                   + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")
                   + f"; noise filter: {noise_filter}"),
         created=utc_timestamp(), version=__version__,
         domain=f"{prepared.domain.name} ({portable_path(prepared.domain.folder)})")
-    return learn_and_write(run_dir, prepared.tasks, prepared.kept, provenance, started, engine, workers,
+    return learn_and_write(run_dir, tasks, prepared.kept, provenance, started, engine, workers,
                            max_rule_length, on_task, on_start, segments=len(prepared.dataset),
                            motions=prepared.motions, others=others, domain=prepared.domain,
                            naming=(prepared.naming, prepared.naming_agreement), noise_filter=noise_filter,
-                           transitions=prepared.transitions, source_of=prepared.sources.__getitem__)
+                           transitions=transitions, source_of=prepared.sources.__getitem__,
+                           attempts={"episodes": attempts, "seed": attempt_seed, "attempts": len(trials),
+                                     "steps": practice.STEPS, "recording_weight": list(ATTEMPT_PRIOR),
+                                     "file": practice.ATTEMPTS_FILE} if attempts else None)
 
 
 #: The run folder's effect tasks (one per learned (kind, effect head); relearning starts from them).
@@ -311,7 +342,8 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
                     motions: Sequence[str] = (), others: str = "group", domain: Domain | None = None,
                     naming: tuple[str, float] | None = None, noise_filter: str | None = None,
                     transitions: Sequence[ActionContextTuple] | None = None,
-                    source_of: SourceOf | None = None) -> OfflineResult:
+                    source_of: SourceOf | None = None,
+                    attempts: dict[str, object] | None = None) -> OfflineResult:
     """Write the tasks into ``run_dir``, learn them (in parallel processes), learn the effects of
     ``transitions`` (default ``kept``, :func:`~workbench.pipeline.tuples.effect_evidence`) and write the
     theory (never overwriting one) and ``run.json`` (with the ledger of supervision: ``source_of`` gives
@@ -372,6 +404,6 @@ def learn_and_write(run_dir: Path, tasks: dict[str, LearningTask], kept: Sequenc
                             provenance.baseline, provenance.phi_accuracy, seconds, reports, effects, len(kept),
                             segments, list(motions), others, results, max_rule_length, engine,
                             naming[0] if naming else None, naming[1] if naming else None, noise_filter,
-                            None if transitions is None else len(transitions), ledger)
+                            None if transitions is None else len(transitions), ledger, attempts)
     (run_dir / "run.json").write_text(json.dumps(outcome.to_json(), indent=2) + "\n", encoding="utf-8")
     return outcome

@@ -142,7 +142,7 @@ class RefinementLoop:
         # transitions are then complete examples of every effect slot, and the offline examples only
         # break ties (their weight, OFFLINE_WEIGHT; docs/refinement.md).
         self.complete_effects = config.feedback in ("state", "query")
-        self.offline_weight: OfflineWeight = (query_prior(config.extra) if config.feedback == "query"
+        self.offline_weight: OfflineWeight = (query_prior(config.extra, self.offline_run) if config.feedback == "query"
                                               else OFFLINE_WEIGHT) if self.complete_effects else None
         self.search_states: dict[str, SearchState] = {}  # the last search of each relearned label
         self.reviewed: dict[frozenset[str], list[str]] = {}  # the expert's allowed actions per state

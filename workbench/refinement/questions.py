@@ -130,7 +130,7 @@ class LabelQuestions:
         feasible = derived & ~blocked
         pool_feasible = pool_derived & ~pool_blocked
         coverage = _Coverage(state)
-        base = coverage.penalty(feasible)
+        base = coverage.penalty(feasible, derived)
         moves: list[tuple[int, int, str]] = []
         damage: dict[tuple[str, int], int] = {}
         for cid, candidate in enumerate(listed):
@@ -142,51 +142,56 @@ class LabelQuestions:
             hit = hits.get(candidate.rule, 0)
             if candidate.kind == PRECONDITION:
                 flipped = pool_hit & ~pool_derived & ~pool_blocked
-                changed = hit & ~derived & ~blocked
-                after = feasible | changed
+                changed = hit & ~derived
+                after, derived_after = feasible | (changed & ~blocked), derived | hit
             else:
                 flipped = pool_hit & pool_feasible
                 changed = hit & feasible
-                after = feasible & ~changed
+                after, derived_after = feasible & ~changed, derived
             if not flipped:
                 continue
             key = (candidate.kind, changed)
             if key not in damage:
-                damage[key] = coverage.penalty(after) - base
+                damage[key] = coverage.penalty(after, derived_after) - base
             moves.append((candidate.length + damage[key], flipped,
                           f"add {'precondition' if candidate.kind == PRECONDITION else 'constraint'}"))
         for cid in state.chosen:
             candidate = listed[cid]
             rest = [c for c in (pre if candidate.kind == PRECONDITION else con) if c != cid]
             if candidate.kind == PRECONDITION:
-                after = union(rest, hits) & ~blocked
+                derived_after = union(rest, hits)
+                after = derived_after & ~blocked
                 flipped = pool_feasible & ~union(rest, pool)
             else:
+                derived_after = derived
                 after = derived & ~union(rest, hits)
                 flipped = pool_derived & pool_blocked & ~union(rest, pool)
             if flipped:
-                moves.append((coverage.penalty(after) - base - candidate.length, flipped, "remove rule"))
+                moves.append((coverage.penalty(after, derived_after) - base - candidate.length, flipped,
+                              "remove rule"))
         return moves, pool_feasible
 
 
 class _Coverage:
-    """The penalty of the examples a set of feasible pairs leaves uncovered (one search's examples)."""
+    """The penalty of the examples a set of feasible (and of derived) pairs leaves uncovered (one
+    search's examples; a possible example's pairs need only be derived)."""
 
     #: Stands for a mandatory example left uncovered (no change may do that).
     MANDATORY = 10**12
 
     def __init__(self, state: SearchState) -> None:
         self.examples = state.examples
-        self.instances: list[tuple[int, bool, int, int]] = []
+        self.instances: list[tuple[int, bool, int, int, int]] = []
         for k, instance in enumerate(state.instances):
             incl = sum(1 << p for p in state.pairs.included[k])
             excl = sum(1 << p for p in state.pairs.excluded[k])
-            self.instances.append((instance.example, instance.dead, incl, excl))
+            need = sum(1 << p for p in state.pairs.derived[k])
+            self.instances.append((instance.example, instance.dead, incl, excl, need))
 
-    def penalty(self, feasible: int) -> int:
+    def penalty(self, feasible: int, derived: int) -> int:
         satisfied: dict[int, bool] = {}
-        for number, dead, incl, excl in self.instances:
-            ok = not dead and not incl & ~feasible and not excl & feasible
+        for number, dead, incl, excl, need in self.instances:
+            ok = not dead and not incl & ~feasible and not excl & feasible and not need & ~derived
             satisfied[number] = satisfied.get(number, False) or ok
         total = 0
         for index, example in enumerate(self.examples):

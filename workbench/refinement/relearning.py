@@ -40,6 +40,7 @@ from workbench.learner.feasibility import FeasibilityLearner, SearchState, learn
 from workbench.pipeline.cdpi import bias_path, read_bias
 from workbench.domain import Domain, load_domain
 from workbench.pipeline.effects import fluent_signature, lift
+from workbench.pipeline.weighting import OfflineWeight, offline_weighted
 from workbench.pipeline.theory import theory_file
 from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
@@ -48,7 +49,7 @@ from workbench.textio import read_text
 from workbench.theory import DEFINITION, TheoryRule, load_theory
 
 __all__ = ["Knowledge", "Learners", "body_kinds", "precondition_task", "relearn_label", "update_effects",
-           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "QUERY_PRIOR", "OfflineWeight", "offline_weighted", "query_prior", "weighted_key", "run_rule_length",
+           "MAX_RULE_LENGTH", "OFFLINE_WEIGHT", "QUERY_PRIOR", "OfflineWeight", "offline_weighted", "query_prior", "learned_beside_attempts", "weighted_key", "run_rule_length",
            "label_learner"]
 
 #: Literals per rule for a run that does not record its own (runs made before ``run.json`` kept
@@ -61,16 +62,25 @@ OFFLINE_WEIGHT = 1
 #: what was not done is not allowed) the second. Chosen on the validation stream (docs/refinement.md).
 QUERY_PRIOR = (100, 1)
 
-#: How offline examples weigh when relearning: as they are (None), all alike (an int), or split into
-#: their inclusions and their exclusions, each part with its own weight (a pair).
-OfflineWeight = int | tuple[int, int] | None
+
+def learned_beside_attempts(offline_run: Path | None) -> bool:
+    """Whether the run learned from the robot's attempts too (its ``run.json`` records them): its
+    tasks then hold the recordings' examples already weighed for that (``ATTEMPT_PRIOR``)."""
+    if offline_run is None or not (offline_run / "run.json").is_file():
+        return False
+    try:
+        record = json.loads(read_text(offline_run / "run.json", "run record"))
+    except json.JSONDecodeError:
+        raise BadInputError("run.json is not JSON", Position(str(offline_run / "run.json"))) from None
+    return isinstance(record, dict) and bool(record.get("attempts"))
 
 
-def query_prior(extra: dict[str, object]) -> OfflineWeight:
+def query_prior(extra: dict[str, object], offline_run: Path | None = None) -> OfflineWeight:
     """A query session's offline weight: its config's ``extra["prior"]`` (an int, a pair, or null for
-    ρ·100, as ``wb bench questions --prior`` sets it), else :data:`QUERY_PRIOR`."""
+    ρ·100, as ``wb bench questions --prior`` sets it), else :data:`QUERY_PRIOR`; for a run learned
+    beside the robot's attempts, its examples as they are (:func:`learned_beside_attempts`)."""
     if "prior" not in extra:
-        return QUERY_PRIOR
+        return None if learned_beside_attempts(offline_run) else QUERY_PRIOR
     value = extra["prior"]
     if value is None or (isinstance(value, int) and not isinstance(value, bool) and value >= 0):
         return value
@@ -79,28 +89,6 @@ def query_prior(extra: dict[str, object]) -> OfflineWeight:
         return (int(value[0]), int(value[1]))
     raise BadInputError(f"bad session config: extra.prior = {json.dumps(value)[:40]} is not an integer, a pair "
                         "of integers or null")
-
-
-def offline_weighted(task: LearningTask, weight: OfflineWeight) -> LearningTask:
-    """``task`` with every example that has a penalty weighing ``weight`` (``None``: as it is; a pair
-    (inclusions, exclusions): each example split into its inclusions and its exclusions, with the
-    ids ``<id>_in`` and ``<id>_ex``)."""
-    if weight is None:
-        return task
-    if isinstance(weight, int):
-        return replace(task, examples=tuple(e if e.penalty is None else replace(e, penalty=weight)
-                                            for e in task.examples))
-    included, excluded = weight
-    examples: list[Example] = []
-    for e in task.examples:
-        if e.penalty is None or e.kind != "pos":
-            examples.append(e)
-            continue
-        if e.inclusions:
-            examples.append(replace(e, id=f"{e.id}_in", penalty=included, exclusions=()))
-        if e.exclusions and excluded > 0:
-            examples.append(replace(e, id=f"{e.id}_ex", penalty=excluded, inclusions=()))
-    return replace(task, examples=tuple(examples))
 
 
 def weighted_key(key: str, weight: OfflineWeight) -> str:
