@@ -282,16 +282,19 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
                 on_start: Callable[[list[str]], None] | None = None, domain: Domain | None = None,
                 naming: str = "description", noise_filter: str = "fitting", attempts: int = 0,
                 attempt_seed: int = 0,
-                on_attempt: Callable[[practice.Trial], None] | None = None) -> OfflineResult:
+                on_attempt: Callable[[practice.Trial], None] | None = None,
+                tried: Sequence[practice.Trial] | None = None) -> OfflineResult:
     """The whole offline pipeline; ``on_task(kind, result)`` is called as each action is learned.
     ``attempts``: episodes of the robot's own attempts in the simulator (:mod:`.practice`, seeded
-    by ``attempt_seed``; ``on_attempt`` after each), learned from beside the recordings."""
+    by ``attempt_seed``; ``on_attempt`` after each), learned from beside the recordings; ``tried``:
+    those attempts made already (the first ``attempts`` episodes of them are used)."""
     started = time.perf_counter()
     prepared = prepare(data, phi, baseline, bias_dir, others, domain, naming, noise_filter)
     tasks, transitions = prepared.tasks, list(prepared.transitions)
     trials: list[practice.Trial] = []
     if attempts:
-        trials = practice.practise(attempts, attempt_seed, prepared.domain, on_trial=on_attempt)
+        trials = [t for t in tried if t.episode < attempts] if tried is not None else \
+            practice.practise(attempts, attempt_seed, prepared.domain, on_trial=on_attempt)
         tasks = {kind: replace(task, examples=tuple(offline_weighted(task, ATTEMPT_PRIOR).examples)
                                + tuple(practice.trial_examples(trials, kind)))
                  for kind, task in tasks.items()}
@@ -299,10 +302,10 @@ def run_offline(data: Sequence[str | Path], phi: str = "sem", baseline: bool = F
     run_dir = claim_run_dir(out, phi if not attempts else f"{phi}-a{attempts}s{attempt_seed}", baseline)
     if trials:
         practice.write_trials(run_dir / practice.ATTEMPTS_FILE, trials)
-    tried = (f"{attempts} attempt episodes in the simulator (seed {attempt_seed}, {len(trials)} attempts, "
-             f"{practice.ATTEMPTS_FILE})",) if attempts else ()
+    episodes = (f"{attempts} attempt episodes in the simulator (seed {attempt_seed}, {len(trials)} attempts, "
+                f"{practice.ATTEMPTS_FILE})",) if attempts else ()
     provenance = Provenance(
-        data=recording_summary(prepared.dataset.paths()) + tried, phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
+        data=recording_summary(prepared.dataset.paths()) + episodes, phi=phi, phi_accuracy=prepared.phi_accuracy, baseline=baseline,
         engine=engine, bias=tuple(prepared.bias[k] for k in prepared.domain.kind_names),
         examples=(f"other-label examples from {'the same group' if others == 'group' else 'all labels'}"
                   + (f" (motions: {', '.join(prepared.motions)})" if others == "group" else "")
