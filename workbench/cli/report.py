@@ -270,3 +270,83 @@ def answers_report_command(
         emit_json({"report": str(out), "figure": str(out.with_name(figure)), **payload})
     else:
         console.print(f"wrote {out}")
+
+
+@report_app.command("attempts", context_settings=LIST_SETTINGS)
+@cli_errors
+def attempts_report_command(
+    ctx: typer.Context,
+    data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folders (default: as wb offline).")] = None,
+    seeds: Annotated[Optional[list[str]], typer.Option("--seeds", help=(
+        "Seeds of the attempts and the questions: --seeds 0 1 2 3 4 (the default).")) ] = None,
+    sizes: Annotated[Optional[list[str]], typer.Option("--sizes", help=(
+        "Attempt episode counts learned from: --sizes 0 5 10 20 (the default; 0 is the recordings alone).")) ] = None,
+    budget: Annotated[int, typer.Option("--budget", min=1, max=10_000, help=(
+        "The learner's questions after the largest episode count (as wb refine --feedback query --queries B).")) ] = 42,
+    backend: Annotated[str, typer.Option("--backend", metavar="sim|symbolic", help=(
+        "Where the questions' allowed actions run: sim (pybullet and its camera) or symbolic.")) ] = "sim",
+    contexts: Annotated[int, typer.Option("--contexts", min=1, max=100_000, help="Test-stream states scored.")] = 1000,
+    runs: Annotated[Path, typer.Option("--runs", file_okay=False, help="Where the runs and sessions are kept.")]
+    = Path("runs/attempts"),
+    out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
+        "The Markdown report (the PNG goes beside it); default docs/results/attempts.md, for another domain "
+        "docs/results/NAME-attempts.md.")) ] = None,
+    domain_name: DomainOption = None,
+    json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Micro F1 on the test stream against the robot's attempt episodes, then against the expert's
+    answers to the learner's questions (docs/results/attempts.md and its PNG)."""
+    import datetime as _dt
+
+    from rich.console import Console
+
+    from workbench.data.locate import default_data_dirs
+    from workbench.errors import BadInputError, Position
+    from workbench.experiments.attempts import MARKER, SIZES, attempts_study, render_attempts, write_attempts_figure
+    from workbench.io import write_text_atomic
+    from workbench.pipeline.theory import portable_path
+    from workbench.refinement.choices import BACKENDS
+    from workbench.reporting import report_path
+
+    if backend not in BACKENDS:
+        raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
+
+    def numbers_of(values: Optional[list[str]], option: str, default: list[int], most: int) -> list[int]:
+        found: list[int] = []
+        for value in spaced_list(values, ctx, option) or [str(n) for n in default]:
+            if not value.isascii() or not value.isdigit() or int(value) > most:
+                raise BadInputError(f"{option} takes whole numbers from 0 to {most}, got {value!r}")
+            found.append(int(value))
+        return found
+
+    if seeds and sizes and ctx.args:
+        raise BadInputError("--seeds and --sizes both given: write one of them with commas (--sizes 0,5,10,20), "
+                            "the extra values cannot be told apart")
+    seed_numbers = numbers_of(seeds, "--seeds", [0, 1, 2, 3, 4], MAX_SEED)
+    size_numbers = numbers_of(sizes, "--sizes", list(SIZES), MAX_EXECUTIONS)
+    domain = domain_of(domain_name)
+    out = out or report_path("attempts", domain)
+    old = out.read_text(encoding="utf-8", errors="replace") if out.exists() else None
+    if old is not None and MARKER not in old:
+        raise BadInputError("refusing to overwrite a file that is not a generated report", Position(str(out)))
+    dirs = list(data) if data else default_data_dirs(domain)
+    console = Console(stderr=True)
+    with console.status("the robot practises") as status:
+        payload = attempts_study(dirs, seed_numbers, size_numbers, budget, backend, runs, contexts, domain,
+                                 progress=lambda m: status.update(m))
+    for point in payload["points"]:
+        point["theory"] = portable_path(point["theory"])
+    for curve in payload["curves"]:
+        curve["session"] = portable_path(curve["session"])
+    command = "wb report attempts" + domain_flag(domain) + \
+        (" --seeds " + " ".join(str(n) for n in seed_numbers) if seeds else "") + \
+        (" --sizes " + " ".join(str(n) for n in size_numbers) if sizes else "") + \
+        (f" --budget {budget}" if budget != 42 else "") + (f" --backend {backend}" if backend != "sim" else "") + \
+        (f" --contexts {contexts}" if contexts != 1000 else "")
+    figure = write_attempts_figure(payload, out)
+    created = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    write_text_atomic(out, render_attempts(payload, command, figure, created), overwrite=True)
+    if json_:
+        emit_json({"report": str(out), "figure": str(out.with_name(figure)), **payload})
+    else:
+        console.print(f"wrote {out}")
