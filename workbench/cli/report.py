@@ -339,8 +339,8 @@ def attempts_report_command(
     for curve in payload["curves"]:
         curve["session"] = portable_path(curve["session"])
     command = "wb report attempts" + domain_flag(domain) + \
-        (" --seeds " + " ".join(str(n) for n in seed_numbers) if seeds else "") + \
-        (" --sizes " + " ".join(str(n) for n in size_numbers) if sizes else "") + \
+        (" --seeds " + ",".join(str(n) for n in seed_numbers) if seeds else "") + \
+        (" --sizes " + ",".join(str(n) for n in size_numbers) if sizes else "") + \
         (f" --budget {budget}" if budget != 42 else "") + (f" --backend {backend}" if backend != "sim" else "") + \
         (f" --contexts {contexts}" if contexts != 1000 else "")
     figure = write_attempts_figure(payload, out)
