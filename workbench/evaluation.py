@@ -36,7 +36,7 @@ import clingo
 import numpy as np
 
 from workbench.domain import Domain, load_domain
-from workbench.errors import BadInputError
+from workbench.errors import BadInputError, Position
 from workbench.resources import asp_path
 from workbench.solving import Solver
 from workbench.streams import PURPOSES, TEST, context_purpose, draw_contexts, random_contexts
@@ -87,7 +87,10 @@ def _batch(theory: Theory, contexts: Sequence[Iterable[str]], actions: Sequence[
     def on_model(model: clingo.Model) -> None:
         symbols.extend(model.symbols(shown=True))
 
-    solver.solve(on_model=on_model)
+    if solver.solve(on_model=on_model).unsatisfiable:
+        raise BadInputError("the theory has no answer set in the states evaluated (a rule such as `a :- not a.` "
+                            "rules them out): nothing can be scored",
+                            Position(str(theory.files[0])) if theory.files else None)
     return symbols
 
 
