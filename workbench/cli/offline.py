@@ -246,6 +246,9 @@ def rules_command(
 
     header, rules = read_theory(theory, domain_of(domain_name))
     if tasks is not None:
+        from workbench.pipeline.inspection import check_complete_run
+
+        check_complete_run(tasks)
         counted = []
         by_group: dict[str, list[str]] = {}
         for rule in rules:

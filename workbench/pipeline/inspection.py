@@ -7,6 +7,7 @@ inclusions and none of its exclusions (``_`` in an exclusion matches any term), 
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -26,7 +27,7 @@ from workbench.textio import read_text
 if TYPE_CHECKING:
     from workbench.domain import Domain
 
-__all__ = ["ExampleRow", "example_rows", "task_files", "TheoryRule", "read_theory",
+__all__ = ["ExampleRow", "example_rows", "task_files", "check_complete_run", "TheoryRule", "read_theory",
            "covers", "coverage", "Coverage", "matches", "rule_examples", "context_statements"]
 
 
@@ -61,13 +62,24 @@ def context_statements(context: str, origin: str = "<context>") -> tuple[str, ..
     return tuple(found)
 
 
+def check_complete_run(folder: Path) -> None:
+    """Refuse a run folder that ``wb offline`` did not finish: a folder named as runs are
+    (``NNN-…``, :func:`~workbench.pipeline.offline.claim_run_dir`) holding tasks but no ``run.json``,
+    which the run writes last (a kill leaves one behind)."""
+    if re.match(r"\d+-", folder.name) and any(folder.glob("*.las")) and not (folder / "run.json").exists():
+        raise BadInputError("an incomplete run: it has tasks but no run.json, which wb offline writes last "
+                            "(stopped before it finished?); learn it again", Position(str(folder)))
+
+
 def task_files(path: str | Path, action: str | None = None) -> list[Path]:
-    """``path`` itself if it is a .las file, else the .las files in it (``action``: only that one)."""
+    """``path`` itself if it is a .las file, else the .las files in it (``action``: only that one); a
+    run folder only when complete (:func:`check_complete_run`)."""
     path = Path(path)
     if path.is_file():
         return [path]
     if not path.is_dir():
         raise BadInputError.missing_file(path, "task file or folder")
+    check_complete_run(path)
     files = sorted(path.glob("*.las"))
     if action is not None:
         files = [f for f in files if f.stem == action]
