@@ -700,8 +700,9 @@ def new_domain(name: str, parent: Path) -> Path:
     target = parent / name
     if target.exists():
         raise BadInputError("already exists: wb domain new never overwrites a folder", Position(str(target)))
-    if not parent.is_dir():
-        raise BadInputError("no such folder", Position(str(parent)))
+    if parent.exists() and not parent.is_dir():
+        raise BadInputError("not a folder", Position(str(parent)))
+    parent.mkdir(parents=True, exist_ok=True)  # --out names where the domain goes, as mkdir -p would
     skeleton = asp_path("skeleton")
     staging = parent / f".{name}.new"
     if staging.exists():

@@ -110,6 +110,7 @@ class Solver:
         try:
             self.control.add(name, list(parameters), text)
         except RuntimeError as error:
+            _missing_period(text, [m for _, m in self.messages], origin)
             self._raise(origin, error)
 
     def add_statements(self, statements: Iterable[ast.AST]) -> None:
@@ -183,6 +184,16 @@ def check_text_limits(text: str, origin: str | None = None, integers: bool = Tru
             raise BadInputError(problem, Position(origin, line, column))
 
 
+def _missing_period(text: str, messages: Sequence[str], origin: str | None) -> None:
+    """clingo reads a last statement without its '.' as "unexpected EOF" on the line after the end:
+    name the statement instead, at its last character."""
+    ending = text.rstrip()
+    if ending and not ending.endswith(".") and any("unexpected EOF" in m for m in messages):
+        lines = ending.splitlines()
+        raise AspError("missing '.' at the end of the last statement",
+                       Position(origin, len(lines), len(lines[-1]) + 1), excerpt=lines[-1].strip()) from None
+
+
 def parse_program(path: str | Path) -> list[ast.AST]:
     """The statements of an .lp file, parsed by clingo, with every location naming ``path``.
 
@@ -205,6 +216,7 @@ def parse_program(path: str | Path) -> list[ast.AST]:
         else:  # the bytes are valid UTF-8 as they are: clingo reads the file and names it itself
             ast.parse_files([str(path)], statements.append, logger=logger, message_limit=5)
     except RuntimeError as error:
+        _missing_period(text, messages, str(path))
         solver = Solver()
         solver.messages = [(clingo.MessageCode.RuntimeError, m) for m in messages]
         solver._raise(str(path), error)

@@ -27,22 +27,24 @@ def plan_command(
     """Plan from an initial state to the goal and print a shortest plan."""
     from workbench.errors import BadInputError
     from workbench.planning import plan
-    from workbench.scenarios import list_scenarios, load_scenario
+    from workbench.scenarios import heldout_scenarios, list_scenarios, load_scenario
     from workbench.states import read_state
 
     domain = domain_of(domain_name)
     if list_:
-        scenarios = list_scenarios(domain)
+        # Every scenario --scenario accepts, the held-out ones marked (never learned from, docs/refinement.md).
+        scenarios = [(s, False) for s in list_scenarios(domain)] + [(s, True) for s in heldout_scenarios(domain)]
         if json_:
-            emit_json([{"name": s.name, "number": s.number, "title": s.title, "file": str(s.path)} for s in scenarios])
+            emit_json([{"name": s.name, "number": s.number, "title": s.title, "file": str(s.path), "held_out": held}
+                       for s, held in scenarios])
             return
         from rich.table import Table
 
         table = Table(title="Scenarios")
         for column in ("number", "name", "description"):
             table.add_column(column)
-        for s in scenarios:
-            table.add_row("" if s.number is None else str(s.number), s.name, s.title)
+        for s, held in scenarios:
+            table.add_row("" if s.number is None else str(s.number), s.name + (" (held out)" if held else ""), s.title)
         stdout().print(table)
         return
     if state is None and scenario is None:
