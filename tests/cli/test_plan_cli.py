@@ -83,5 +83,7 @@ def test_a_learned_theory_without_effects_finds_no_plan(tmp_path: Path) -> None:
 def test_list_json() -> None:
     result = runner.invoke(app, ["plan", "--list", "--json"])
     assert result.exit_code == 0
-    names = [s["name"] for s in json.loads(result.stdout)]
-    assert names == ["scenario1", "scenario2", "scenario3", "blue_red", "fail_test", "full"]
+    listed = json.loads(result.stdout)
+    assert [s["name"] for s in listed if not s["held_out"]] == ["scenario1", "scenario2", "scenario3", "blue_red",
+                                                               "fail_test", "full"]
+    assert [s["name"] for s in listed if s["held_out"]] == ["heldout1", "heldout2", "heldout3"]

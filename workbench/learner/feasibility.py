@@ -310,9 +310,7 @@ def _collapsed_facts(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, i
 
 def _search(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, instances: Sequence[Instance],
             task: LearningTask, max_length: int, check: Callable[[], None] | None) -> FeasibilityOutcome:
-    # Core shrinking (min) proves the optimum of the many-conflict tasks beside attempts ~6x faster
-    # (docs/learner.md, "How it is fast"); the optimum is exact either way.
-    solver = Solver(["--opt-mode=opt", "--opt-strategy=usc", "--opt-usc-shrink=min", "--warn=none"])
+    solver = Solver(["--opt-mode=opt", "--opt-strategy=usc", "--warn=none"])
     solver.load(asp_path("learner", "feasibility.lp"))
     solver.add(_collapsed_facts(options, pairs, instances, task, max_length), origin="<feasibility facts>")
     solver.ground()

@@ -360,6 +360,8 @@ class Session:
         self._produced_examples += 1
         record = {"scenario": scenario, "label": label, **asdict(example)}
         record.pop("position", None)
+        if not record.get("possible"):  # an online example is never a possible one: logs stay as they were
+            record.pop("possible", None)
         if index < self._written_examples:
             if self._stored[index] != json.loads(json.dumps(record)):
                 raise BadInputError(f"resumed session diverged at example {index + 1} ({example.id})",
