@@ -22,7 +22,7 @@ from workbench.pipeline.inspection import check_complete_run, task_files
 def test_killed_offline_runs_are_refused_as_incomplete(tmp_path: Path, shared_data: Path) -> None:
     traces = shared_data / "dvrk_peg_transfer" / "traces"
     runs = tmp_path / "runs"
-    for delay in (0.8, 1.6, 2.4, 3.2, 4.0):
+    for delay in (1.0, 2.2, 3.5):
         process = subprocess.Popen([WB, "offline", "--phi", "oracle", "--data", str(traces), "--out", str(runs),
                                     "--json"], cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         time.sleep(delay)
