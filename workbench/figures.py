@@ -22,7 +22,7 @@ from workbench.io import write_bytes_atomic
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["per_head_figure", "per_head_plot", "learning_curve_figure", "learning_curve_plot", "head_labels",
+__all__ = ["save_figure", "per_head_figure", "per_head_plot", "learning_curve_figure", "learning_curve_plot", "head_labels",
            "NOT_SCORED", "ZERO_HEIGHT", "PER_HEAD_TITLE", "CURVE_TITLE"]
 
 #: The legend entry of a head without a score.
@@ -50,7 +50,8 @@ def _pyplot() -> Any:
     return plt
 
 
-def _save(figure: Figure, path: Path) -> Path:
+def save_figure(figure: Figure, path: Path) -> Path:
+    """A finished figure as a PNG at ``path`` (atomically, without the Software stamp), closed."""
     plt = _pyplot()
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight", metadata={"Software": None})
@@ -115,7 +116,7 @@ def per_head_figure(panels: Sequence[tuple[str, Mapping[str, Mapping[str, float 
                     heads: Sequence[str], path: str | Path, labels: Sequence[str] | None = None,
                     title: str = PER_HEAD_TITLE) -> Path:
     """:func:`per_head_plot`, written as a PNG to ``path``."""
-    return _save(per_head_plot(panels, heads, labels, title), Path(path))
+    return save_figure(per_head_plot(panels, heads, labels, title), Path(path))
 
 
 def learning_curve_plot(curves: Mapping[str, Sequence[tuple[int, float | None]]],
@@ -159,4 +160,4 @@ def learning_curve_figure(curves: Mapping[str, Sequence[tuple[int, float | None]
                           xlabel: str = "expert answers so far", ylabel: str = "micro F1 (mean over action heads)",
                           steps: bool = True, title: str = CURVE_TITLE) -> Path:
     """:func:`learning_curve_plot`, written as a PNG to ``path``."""
-    return _save(learning_curve_plot(curves, references, xlabel, ylabel, steps, title), Path(path))
+    return save_figure(learning_curve_plot(curves, references, xlabel, ylabel, steps, title), Path(path))

@@ -218,7 +218,7 @@ def write_answers_figure(payload: dict[str, Any], out: Path) -> str:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from workbench.io import write_bytes_atomic
+    from workbench.figures import save_figure
 
     curves = _curves(payload)
     figure, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
@@ -249,12 +249,7 @@ def write_answers_figure(payload: dict[str, Any], out: Path) -> str:
     figure.suptitle("Correct knowledge per expert answer, from the real-data A_sem theory (oracle expert)")
     figure.tight_layout(rect=(0, 0.14, 1, 0.95))
     name = out.with_suffix(".png").name
-    import io
-
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=110)
-    plt.close(figure)
-    write_bytes_atomic(out.with_name(name), buffer.getvalue(), overwrite=True)
+    save_figure(figure, out.with_name(name))
     return name
 
 

@@ -117,15 +117,13 @@ def _curve(payload: dict[str, Any]) -> Curve:
 def write_attempts_figure(payload: dict[str, Any], out: Path) -> str:
     """The PNG beside the report: micro F1 against attempt episodes, and against expert answers
     after the largest number of episodes (mean over the seeds, ±sd band, targets dashed)."""
-    import io
-
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from workbench.io import write_bytes_atomic
+    from workbench.figures import save_figure
 
     figure, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
     sizes = payload["sizes"]
@@ -160,11 +158,8 @@ def write_attempts_figure(payload: dict[str, Any], out: Path) -> str:
     figure.suptitle(f"What the robot learns by trying, then by asking ({payload['domain']}, {seeds} seed"
                     f"{'s' if seeds != 1 else ''}, oracle expert)")
     figure.tight_layout(rect=(0, 0, 1, 0.94))
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=110)
-    plt.close(figure)
     name = out.with_suffix(".png").name
-    write_bytes_atomic(out.with_name(name), buffer.getvalue(), overwrite=True)
+    save_figure(figure, out.with_name(name))
     return name
 
 
