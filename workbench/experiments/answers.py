@@ -31,7 +31,7 @@ from workbench.supervision import answer_judgements
 from workbench.theory import load_theory
 
 __all__ = ["PROTOCOLS", "Curve", "run_protocol", "curve_of", "summarise", "step_at", "answers_study",
-           "write_answers_figure", "render_answers", "MARKER", "TARGET"]
+           "write_answers_figure", "render_answers", "MARKER", "TARGET", "spread", "mean_sd"]
 
 #: The protocols compared, in the order the figure draws them.
 PROTOCOLS = ("action", "state", "query")
@@ -140,6 +140,17 @@ def step_at(curve: Curve, answers: int, metric: str = "actions") -> float:
     return found
 
 
+def spread(values: Sequence[float]) -> dict[str, float]:
+    """Mean and sample sd over the seeds (sd 0 for one seed), rounded as the reports print them."""
+    return {"mean": round(statistics.fmean(values), 4),
+            "sd": round(statistics.stdev(values), 4) if len(values) > 1 else 0.0}
+
+
+def mean_sd(stats: dict[str, float], digits: int = 3) -> str:
+    """``mean ± sd`` of a :func:`spread`, as a report cell."""
+    return f"{stats['mean']:.{digits}f} ± {stats['sd']:.{digits}f}"
+
+
 def summarise(curves: Sequence[Curve]) -> dict[str, dict[str, Any]]:
     """Per protocol: the final F1 (mean ± sd over its seeds), the answers it took, the ground-truth labels."""
     out: dict[str, dict[str, Any]] = {}
@@ -148,17 +159,13 @@ def summarise(curves: Sequence[Curve]) -> dict[str, dict[str, Any]]:
         if not mine:
             continue
 
-        def stats(values: list[float]) -> dict[str, float]:
-            return {"mean": round(statistics.fmean(values), 4),
-                    "sd": round(statistics.stdev(values), 4) if len(values) > 1 else 0.0}
-
         out[protocol] = {
             "seeds": [c.seed for c in mine],
-            "answers": stats([float(c.total_answers) for c in mine]),
-            "actions": stats([c.actions[-1] for c in mine]),
-            "effects": stats([c.effects[-1] for c in mine]),
+            "answers": spread([float(c.total_answers) for c in mine]),
+            "actions": spread([c.actions[-1] for c in mine]),
+            "effects": spread([c.effects[-1] for c in mine]),
             "start_actions": mine[0].actions[0], "start_effects": mine[0].effects[0],
-            "ground_truth_labels": stats([float(c.supervision["supervision"]["online"]["ground_truth_labels"])
+            "ground_truth_labels": spread([float(c.supervision["supervision"]["online"]["ground_truth_labels"])
                                           for c in mine]),
         }
     return out
@@ -259,9 +266,6 @@ def render_answers(payload: dict[str, Any], command: str, figure: str, created: 
 
     summary = payload["summary"]
 
-    def pm(stats: dict[str, float], digits: int = 3) -> str:
-        return f"{stats['mean']:.{digits}f} ± {stats['sd']:.{digits}f}"
-
     lines = [MARKER, "# Correct knowledge per expert answer: three protocols", "",
              f"Generated on {created} by `{command}`. Every session starts from "
              f"`{portable_path(payload['theory'])}` (the real-data A_sem theory) with the oracle expert on the "
@@ -276,9 +280,9 @@ def render_answers(payload: dict[str, Any], command: str, figure: str, created: 
              "| protocol | expert answers | micro F1, actions | micro F1, effects | online labels from the ground truth |",
              "|---|---|---|---|---|"]
     for protocol, row in summary.items():
-        lines.append(f"| {NAMES[protocol]} | {pm(row['answers'], 0)} | {row['start_actions']:.3f} → "
-                     f"{pm(row['actions'])} | {row['start_effects']:.3f} → {pm(row['effects'])} | "
-                     f"{pm(row['ground_truth_labels'], 0)} |")
+        lines.append(f"| {NAMES[protocol]} | {mean_sd(row['answers'], 0)} | {row['start_actions']:.3f} → "
+                     f"{mean_sd(row['actions'])} | {row['start_effects']:.3f} → {mean_sd(row['effects'])} | "
+                     f"{mean_sd(row['ground_truth_labels'], 0)} |")
     lines += ["", f"![micro F1 against expert answers, per protocol]({figure})", ""]
     reached = {p: r["actions"]["mean"] >= TARGET for p, r in summary.items()}
     lines.append("What the numbers say (computed from the table above):")
