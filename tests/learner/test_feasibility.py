@@ -13,6 +13,7 @@ from __future__ import annotations
 import itertools
 
 import clingo
+import pytest
 from hypothesis import given, settings, strategies as st
 
 from workbench.learner import Example, LearningTask, Modes, SpaceRule
@@ -121,11 +122,12 @@ def _as_candidates(hypothesis: list[str]) -> list[tuple[str, str]]:
     return out
 
 
+@pytest.mark.parametrize("core_shrinking", [False, True])
 @settings(max_examples=50, deadline=None)
-@given(tasks())
-def test_feasibility_learner_matches_brute_force(task: LearningTask) -> None:
+@given(task=tasks())
+def test_feasibility_learner_matches_brute_force(task: LearningTask, core_shrinking: bool) -> None:
     expected = brute_force(task)
-    result = learn_feasibility(task, max_rule_length=5)
+    result = learn_feasibility(task, max_rule_length=5, core_shrinking=core_shrinking)
     if expected is None:
         assert result.status == "unsatisfiable"
         return
@@ -167,7 +169,8 @@ def test_a_possible_example_asks_a_precondition_and_lets_a_constraint_block_it()
 def test_the_incremental_learner_gives_learn_feasibilitys_answer(task: LearningTask, split: int,
                                                                   data: st.DataObject) -> None:
     """FeasibilityLearner(base).learn(extra), call after call on a growing extra, is learn_feasibility
-    on base + extra (the base's contexts are solved once; relearning in wb refine rests on this)."""
+    on base + extra (the base's contexts are solved once; relearning in wb refine rests on this), or
+    the last call's optimum kept at the same Γ when the new examples do not contradict it."""
     from dataclasses import replace
 
     from workbench.learner.feasibility import FeasibilityLearner
@@ -175,10 +178,32 @@ def test_the_incremental_learner_gives_learn_feasibilitys_answer(task: LearningT
     base, extra = task.examples[:split], task.examples[split:]
     learner = FeasibilityLearner(replace(task, examples=base), max_rule_length=5)
     cut = data.draw(st.integers(0, len(extra)))
+    last = None
     for appended in (extra[:cut], extra):
         if not base + appended:
             continue
         expected = learn_feasibility(replace(task, examples=base + appended), max_rule_length=5)
         got = learner.learn(appended)
-        assert (got.status, got.hypothesis, got.cost, got.uncovered) == (
-            expected.status, expected.hypothesis, expected.cost, expected.uncovered)
+        assert (got.status, got.cost) == (expected.status, expected.cost)
+        if (got.hypothesis, got.uncovered) != (expected.hypothesis, expected.uncovered):
+            assert last is not None and got.hypothesis == last.hypothesis and got.timings["search"] == 0.0
+        last = got
+
+
+def test_an_example_the_optimum_covers_keeps_it_without_a_search() -> None:
+    """Appending an example the optimum already covers cannot lower Γ, so the learner keeps its mind;
+    an example it contradicts makes it search again."""
+    from workbench.learner.feasibility import FeasibilityLearner
+
+    space = (SpaceRule(2, "h(X) :- p(X)."), SpaceRule(2, "h(X) :- q(X)."))
+    base = [Example("a", "pos", None, ("h(a)",), (), "p(a).")]
+    learner = FeasibilityLearner(LearningTask("", base, Modes(), space), max_rule_length=5)
+    first = learner.learn([])
+    assert first.hypothesis == ["h(X) :- p(X)."] and first.timings["search"] > 0.0
+    agreeing = Example("b", "pos", 3, ("h(c)",), (), "p(c).")
+    kept = learner.learn([agreeing])
+    assert (kept.hypothesis, kept.cost, kept.timings["search"]) == (first.hypothesis, first.cost, 0.0)
+    contradicting = Example("c", "pos", None, ("h(d)",), (), "q(d).")
+    again = learner.learn([agreeing, contradicting])
+    assert (again.hypothesis, again.cost) == (["h(X) :- p(X).", "h(X) :- q(X)."], 4)
+    assert again.timings["search"] > 0.0

@@ -126,3 +126,92 @@ def test_the_command_line_asks_questions_without_scenarios(tmp_path: Path) -> No
     assert refused.exit_code == 2 and "no --scenario" in json.loads(refused.stdout)["error"]
     missing = runner.invoke(app, ["refine", "--feedback", "query", "--expert", "oracle", "--theory", theory, "--json"])
     assert missing.exit_code == 2 and "budget" in json.loads(missing.stdout)["error"]
+
+
+def test_every_change_of_mind_flips_what_the_planner_would_flip(tmp_path: Path) -> None:
+    """The flipped pool pairs of a sample of moves (adds, removals and swaps of a chosen rule for
+    another) are what the planner predicts differently with the changed theory."""
+    from workbench.learner.feasibility import render_candidate
+    from workbench.pipeline.theory import background_definitions
+
+    domain = load_domain()
+    pool = random_contexts(60, 5, domain, purpose=TRAIN)
+    learner = FeasibilityLearner(offline_weighted(read_task(EXAMPLE_RUN / "move_ring.las"), (100, 1)),
+                                 max_rule_length=4)
+    questions = LabelQuestions("move_ring", learner, pool, domain, swaps=True)
+    searched: list[SearchState] = []
+    learner.learn([], searched)
+    state = searched[0]
+    moves = questions.moves(state)
+    by_kind: dict[str, list] = {}
+    for move in moves:
+        by_kind.setdefault(move.what.split()[0], []).append(move)
+    assert {"add", "remove", "swap"} <= set(by_kind)
+    listed, rules = state.language.listed, state.language.rules
+    definitions = background_definitions([state.language.task.background], domain.static_signatures)
+
+    def predicted(chosen: list[int], name: str) -> set[tuple[int, str]]:
+        path = tmp_path / f"{name}.lp"
+        path.write_text("\n".join([*definitions, *(render_candidate(rules[listed[c].rule], listed[c].kind)
+                                                   for c in chosen)]) + "\n", encoding="utf-8")
+        return {(k, a) for k, s in enumerate(pool) for a in feasible_actions(s, [path])
+                if a in domain.groundings("move_ring")}
+
+    before = predicted(list(state.chosen), "before")
+    rng = random.Random(1)
+    for kind, found in sorted(by_kind.items()):
+        for n, move in enumerate(rng.sample(found, min(3, len(found)))):
+            chosen = [c for c in state.chosen if c != move.removed] + ([move.added] if move.added is not None else [])
+            after = predicted(chosen, f"{kind}{n}")
+            flipped = {questions.pair_of[bit] for bit in range(len(questions.pair_of)) if move.flipped >> bit & 1}
+            assert flipped == before ^ after, (kind, move.what)
+
+
+@pytest.mark.parametrize(("key", "value", "says"), [("policy_weight", 2, "from 0 to 1"), ("policy_weight", True, "from 0 to 1"),
+                                                    ("swaps", "no", "true or false"), ("policy", "never", "one of")])
+def test_a_bad_question_knob_in_the_session_config_is_refused_with_its_file(tmp_path: Path, key: str, value: object,
+                                                                          says: str) -> None:
+    from dataclasses import replace
+
+    config = replace(_config(1), extra={key: value})
+    with pytest.raises(BadInputError, match=says) as caught:
+        QuestionLoop(create_session(tmp_path / "s", config), OracleExpert(), RecordingBackend()).run()
+    assert caught.value.position is not None and str(caught.value.position.path).endswith("config.json")
+
+
+def test_each_label_trusts_the_policy_exclusions_while_they_predict_the_answers_as_well(tmp_path: Path) -> None:
+    """With the prequential policy, every relearning says how many answers the beliefs with and
+    without the recordings' policy exclusions had missed before they were given, and keeps the
+    exclusions exactly while the belief with them missed no more."""
+    import re
+
+    from dataclasses import replace
+
+    folder = tmp_path / "s"
+    config = replace(_config(5, seed=2), extra={"policy": "prequential"})
+    QuestionLoop(create_session(folder, config), OracleExpert(), RecordingBackend()).run()
+    entries = open_session(folder).entries()
+    answers = [e for e in entries if e.get("type") == "answer"]
+    relearns = [e for e in entries if e.get("type") == "relearn" and e["why"].startswith("the expert's answer")]
+    assert len(relearns) == len(answers) == 5
+    last: dict[str, tuple[int, int]] = {}
+    for answer, relearn in zip(answers, relearns):
+        found = re.search(r"policy exclusions (kept|dropped): answers missed with them (\d+), without (\d+)",
+                          relearn["why"])
+        assert found is not None, relearn["why"]
+        kind = relearn["kinds"][0]
+        with_them, without = int(found.group(2)), int(found.group(3))
+        before = last.get(kind, (0, 0))
+        assert with_them - before[0] in (0, 1) and without - before[1] in (0, 1)
+        assert found.group(1) == ("kept" if with_them <= without else "dropped")
+        last[kind] = (with_them, without)
+
+
+def test_without_policy_drops_the_demonstrators_exclusions_only() -> None:
+    from workbench.pipeline.weighting import without_policy
+
+    task = offline_weighted(read_task(EXAMPLE_RUN / "move_ring.las"), (100, 1))
+    plain = without_policy(task)
+    assert [e.id for e in plain.examples] == [e.id for e in task.examples if not e.id.endswith("_ex")]
+    assert len(plain.examples) < len(task.examples) and all(e.exclusions == () for e in plain.examples
+                                                            if e.id.endswith("_in"))

@@ -80,7 +80,7 @@ def test_constraints_block_the_pair_in_exactly_its_context(tmp_path: Path) -> No
 def test_loop_never_executes_or_reproposes_a_forbidden_pair(truth_file: Path, run_session, monkeypatch) -> None:
     """The learner is replaced by one that always returns the permissive rule: the relearned theory
     keeps allowing the forbidden move, and only the session's constraints keep it out."""
-    def stubborn(kind, offline_run, online, spaces=None, domain=None, offline_weight=None, state=None):
+    def stubborn(kind, offline_run, online, spaces=None, domain=None, offline_weight=None, state=None, policy=True):
         return LearningTask(), LearningResult("optimal", [PERMISSIVE] if kind == "move_ring" else [])
 
     monkeypatch.setattr(loop_module, "relearn_label", stubborn)

@@ -136,6 +136,16 @@ def bench_questions_command(
         "exclusions, or rho (their own ρ·100); default the shipped choice, relearning.QUERY_PRIOR.")) ] = None,
     temperature: Annotated[Optional[float], typer.Option("--temperature", min=0.01, max=100.0, help=(
         "T of the alternatives' weight exp(-ΔΓ/T); default the shipped choice, questions.TEMPERATURE.")) ] = None,
+    policy_weight: Annotated[Optional[float], typer.Option("--policy-weight", min=0.0, max=1.0, help=(
+        "How much a recording's policy exclusion counts in an alternative's ΔΓ; default the shipped choice, "
+        "questions.POLICY_WEIGHT.")) ] = None,
+    policy: Annotated[Optional[str], typer.Option("--policy", metavar="keep|prequential", help=(
+        "How the recordings' policy exclusions take part in relearning: always (keep), or per label as long as "
+        "they predict the answers at least as well as their absence (prequential); default the shipped choice, "
+        "asking.POLICY_MODES[0].")) ] = None,
+    swaps: Annotated[Optional[bool], typer.Option("--swaps/--no-swaps", help=(
+        "Weigh swaps of a chosen rule among the alternatives, or only single additions and removals; default the "
+        "shipped choice, questions.SWAPS."))] = None,
     score: Annotated[int, typer.Option("--score", min=0, max=100_000, help=(
         "Also score the final theory on this many states of the VALIDATION stream (where knobs are chosen; "
         "0: do not score).")) ] = 0,
@@ -155,6 +165,16 @@ def bench_questions_command(
         extra["prior"] = _prior(prior)
     if temperature is not None:
         extra["temperature"] = temperature
+    if policy_weight is not None:
+        extra["policy_weight"] = policy_weight
+    if swaps is not None:
+        extra["swaps"] = swaps
+    if policy is not None:
+        from workbench.refinement.asking import POLICY_MODES
+
+        if policy not in POLICY_MODES:
+            raise BadInputError(f"--policy takes one of {', '.join(POLICY_MODES)}, got {policy!r}")
+        extra["policy"] = policy
     domain = domain_of(domain_name)
     started = time.perf_counter()
     validation: dict[str, Any] | None = None
@@ -178,7 +198,10 @@ def bench_questions_command(
     if json_:
         emit_json({"questions": len(seconds), "seconds": [round(s, 4) for s in seconds], "spread": middle,
                    "total_seconds": total, "prior": extra.get("prior", "default"),
-                   "temperature": extra.get("temperature", "default"), "validation": validation})
+                   "temperature": extra.get("temperature", "default"),
+                   "policy_weight": extra.get("policy_weight", "default"), "swaps": extra.get("swaps", "default"),
+                   "policy": extra.get("policy", "default"),
+                   "validation": validation})
         return
     median, iqr = middle["median"] or 0.0, middle["iqr"] or 0.0
     stdout().print(f"{len(seconds)} questions: median {median:.3f} s per question (relearning plus the next choice), "

@@ -40,7 +40,7 @@ from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, Example, LearningRes
 from workbench.resources import asp_path
 from workbench.solving import Solver
 
-__all__ = ["Candidate", "FeasibilityLearner", "FeasibilityOutcome", "SearchState", "pool_hits", "candidates", "hits_of", "prune_hits", "learn_feasibility",
+__all__ = ["Candidate", "Coverage", "FeasibilityLearner", "FeasibilityOutcome", "SearchState", "pool_hits", "candidates", "hits_of", "prune_hits", "learn_feasibility",
            "render_candidate", "PRECONDITION", "CONSTRAINT"]
 
 PRECONDITION = "pre"
@@ -54,6 +54,14 @@ class Candidate:
     rule: int  # index into the space
     kind: str  # PRECONDITION | CONSTRAINT
     length: int
+
+
+#: clingo's core-guided optimisation (``wb offline``: its optimum among equally cheap ones is what the
+#: committed runs hold).
+CORE_GUIDED = ("--opt-strategy=usc",)
+#: The same with one core at a time, each shrunk to a minimal one: several times faster on the tasks
+#: the expert's answers make hard (docs/learner.md), the same Γ, maybe another optimum of that Γ.
+CORE_SHRINKING = ("--opt-strategy=usc,one", "--opt-usc-shrink=min")
 
 
 @dataclass
@@ -309,8 +317,9 @@ def _collapsed_facts(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, i
 
 
 def _search(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, instances: Sequence[Instance],
-            task: LearningTask, max_length: int, check: Callable[[], None] | None) -> FeasibilityOutcome:
-    solver = Solver(["--opt-mode=opt", "--opt-strategy=usc", "--warn=none"])
+            task: LearningTask, max_length: int, check: Callable[[], None] | None,
+            core_shrinking: bool = False) -> FeasibilityOutcome:
+    solver = Solver(["--opt-mode=opt", *(CORE_SHRINKING if core_shrinking else CORE_GUIDED), "--warn=none"])
     solver.load(asp_path("learner", "feasibility.lp"))
     solver.add(_collapsed_facts(options, pairs, instances, task, max_length), origin="<feasibility facts>")
     solver.ground()
@@ -386,6 +395,42 @@ def _instances(language: _Language, examples: Sequence[Example], offset: int,
     return [replace(i, example=i.example + offset) for i in instances] if offset else instances
 
 
+class Coverage:
+    """Which examples a hypothesis covers, from its feasible and derived pairs (bitmasks over one
+    search's pairs; a possible example's pairs need only be derived), and the penalty of those it
+    leaves uncovered. Relearning uses it to keep an optimum the new examples do not contradict; the
+    learner's questions to price every change of mind."""
+
+    #: Stands for a mandatory example left uncovered (no change may do that).
+    MANDATORY = 10**12
+
+    def __init__(self, examples: Sequence[Example], instances: Sequence[Instance], pairs: "_Pairs",
+                 weights: Sequence[float] | None = None) -> None:
+        self.examples = tuple(examples)
+        self.weights = list(weights) if weights is not None else [
+            float(self.MANDATORY) if e.penalty is None else float(e.penalty) for e in self.examples]
+        self.instances: list[tuple[int, bool, int, int, int]] = []
+        for k, instance in enumerate(instances):
+            incl = sum(1 << p for p in pairs.included[k])
+            excl = sum(1 << p for p in pairs.excluded[k])
+            need = sum(1 << p for p in pairs.derived[k])
+            self.instances.append((instance.example, instance.dead, incl, excl, need))
+
+    def covered(self, feasible: int, derived: int) -> set[int]:
+        """The indices of the examples covered."""
+        satisfied: dict[int, bool] = {}
+        for number, dead, incl, excl, need in self.instances:
+            ok = not dead and not incl & ~feasible and not excl & feasible and not need & ~derived
+            satisfied[number] = satisfied.get(number, False) or ok
+        return {index for index, example in enumerate(self.examples)
+                if satisfied.get(index, False) == (example.kind == "pos")}
+
+    def penalty(self, feasible: int, derived: int) -> float:
+        """The weight of the examples left uncovered."""
+        covered = self.covered(feasible, derived)
+        return sum(w for index, w in enumerate(self.weights) if index not in covered)
+
+
 @dataclass
 class SearchState:
     """What one exact search saw and chose: the candidates (ids into ``language.listed``), the
@@ -402,9 +447,14 @@ class SearchState:
 
 def _learn(language: _Language, examples: Sequence[Example], instances: list[Instance], started: float,
            check: Callable[[], None] | None, covered: tuple[_Pairs, dict[int, int]] | None = None,
-           state: list[SearchState] | None = None) -> LearningResult:
+           state: list[SearchState] | None = None, keep: tuple[list[int], int] | None = None,
+           core_shrinking: bool = False) -> LearningResult:
     """The exact search over ``language`` for ``examples`` (whose instances are given; ``covered``:
-    their pairs and hits, when already known; ``state``: receives the :class:`SearchState`)."""
+    their pairs and hits, when already known; ``state``: receives the :class:`SearchState`).
+
+    ``keep``: an optimum (candidate ids, Γ) for a prefix of ``examples``. Examples only add penalties,
+    so when it covers every example after the prefix its Γ is unchanged and it is still optimal: it is
+    returned without a search (the learner keeps its mind where an answer agrees with it)."""
     task = replace(language.task, examples=tuple(examples))
     timings: dict[str, float] = {}
     if covered is None:
@@ -434,6 +484,11 @@ def _learn(language: _Language, examples: Sequence[Example], instances: list[Ins
                 del options[other]
             seen[key] = cid
             options[cid] = (candidate, hit)
+    kept = _kept(keep, listed, task.examples, instances, pairs, hits)
+    if kept is not None:
+        outcome = kept
+        timings["search"] = 0.0
+        return _result(language, task, outcome, started, timings, state, instances, pairs, hits)
     pos_incl = pos_excl = neg_incl = neg_excl = pos_derived = neg_derived = 0
     for k, instance in enumerate(instances):
         positive = task.examples[instance.example].kind == "pos"
@@ -453,8 +508,37 @@ def _learn(language: _Language, examples: Sequence[Example], instances: list[Ins
     good = {PRECONDITION: pos_incl | neg_excl | pos_derived, CONSTRAINT: pos_excl | neg_incl}
     bad = {PRECONDITION: pos_excl | neg_incl | neg_derived, CONSTRAINT: pos_incl | neg_excl}
     options = prune_hits(options, good, bad, task.max_penalty)
-    outcome = _search(options, pairs, instances, task, task.max_penalty, check)
+    outcome = _search(options, pairs, instances, task, task.max_penalty, check, core_shrinking)
     timings["search"] = time.perf_counter() - t1
+    return _result(language, task, outcome, started, timings, state, instances, pairs, hits)
+
+
+def _kept(keep: tuple[list[int], int] | None, listed: Sequence[Candidate], examples: Sequence[Example],
+          instances: list[Instance], pairs: _Pairs, hits: dict[int, int]) -> FeasibilityOutcome | None:
+    """``keep`` as this task's outcome when its Γ here is the Γ it had (see :func:`_learn`), else None."""
+    if keep is None:
+        return None
+    chosen, cost = keep
+    derived = blocked = 0
+    for c in chosen:
+        if listed[c].kind == PRECONDITION:
+            derived |= hits.get(listed[c].rule, 0)
+        else:
+            blocked |= hits.get(listed[c].rule, 0)
+    covered = Coverage(examples, instances, pairs).covered(derived & ~blocked, derived)
+    if any(e.penalty is None and i not in covered for i, e in enumerate(examples)):
+        return None
+    gamma = sum(listed[c].length for c in chosen) + sum(e.penalty or 0 for i, e in enumerate(examples)
+                                                         if i not in covered)
+    return FeasibilityOutcome(sorted(chosen), covered) if gamma == cost else None
+
+
+def _result(language: _Language, task: LearningTask, outcome: FeasibilityOutcome, started: float,
+            timings: dict[str, float], state: list[SearchState] | None, instances: list[Instance],
+            pairs: _Pairs, hits: dict[int, int]) -> LearningResult:
+    """The learning result (and the search state) of ``outcome``."""
+    listed = language.listed
+    examples = task.examples
     seconds = time.perf_counter() - started
     if state is not None:
         state.append(SearchState(language, tuple(examples), instances, pairs, hits, list(outcome.chosen or [])))
@@ -492,7 +576,7 @@ def _deadline_check(time_limit: float | None, started: float) -> Callable[[], No
 
 
 def learn_feasibility(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH, constraint_length: int | None = None,
-                      time_limit: float | None = None) -> LearningResult:
+                      time_limit: float | None = None, core_shrinking: bool = False) -> LearningResult:
     """An optimal set of preconditions and constraints for ``task`` under the planner's semantics.
 
     The space is the task's explicit space or its modes' (rules of at most ``max_rule_length``
@@ -506,7 +590,7 @@ def learn_feasibility(task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_
         raise BadInputError("the task has no examples (#pos/#neg)", Position(task.source) if task.source else None)
     language = _language(task, max_rule_length, constraint_length)
     instances = _instances(language, task.examples, 0, check)
-    return _learn(language, task.examples, instances, started, check)
+    return _learn(language, task.examples, instances, started, check, core_shrinking=core_shrinking)
 
 
 class FeasibilityLearner:
@@ -516,12 +600,16 @@ class FeasibilityLearner:
     depend on the appended examples, so they are computed once; each call solves the contexts of the
     appended examples it has not seen before and runs the exact search on base + appended. The result
     is :func:`learn_feasibility`'s on the combined task (only ``seconds`` and ``timings`` differ): the
-    hits and the search see the same instances in the same order.
+    hits and the search see the same instances in the same order. One exception keeps a learner's
+    mind: when the appended examples extend the last call's and its optimum covers the new ones, that
+    optimum is kept without a search (its Γ is the least there is; :func:`learn_feasibility` may
+    return another optimum of the same Γ).
     """
 
     def __init__(self, task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH,
-                 constraint_length: int | None = None) -> None:
+                 constraint_length: int | None = None, core_shrinking: bool = False) -> None:
         self.language = _language(task, max_rule_length, constraint_length)
+        self.core_shrinking = core_shrinking
         self.task = task
         self.base = tuple(task.examples)
         base_instances = _instances(self.language, self.base, 0, None)
@@ -532,6 +620,9 @@ class FeasibilityLearner:
         self._prefix: tuple[tuple[Example, ...], list[Instance], _Pairs, dict[int, int]] = (
             (), base_instances, pairs, hits_of(self.language.space, base_instances, pairs))
         self._base = self._prefix
+        # The last call's appended examples, its optimum (candidate ids) and Γ: a call that appends
+        # examples it covers keeps it (:func:`_learn`).
+        self._last: tuple[tuple[Example, ...], list[int], int] | None = None
 
     def learn(self, extra: Sequence[Example] = (), state: list[SearchState] | None = None) -> LearningResult:
         """The optimum for the base examples plus ``extra`` (``state`` receives the search's
@@ -558,4 +649,12 @@ class FeasibilityLearner:
                 joined[rule] = joined.get(rule, 0) | hit << shift
             instances, pairs, hits = instances + tail, pairs.joined(tail_pairs), joined
             self._prefix = (extra, instances, pairs, hits)
-        return _learn(self.language, examples, instances, started, None, (pairs, hits), state)
+        last = self._last
+        keep = (last[1], last[2]) if last is not None and extra[:len(last[0])] == last[0] else None
+        searched: list[SearchState] = []
+        result = _learn(self.language, examples, instances, started, None, (pairs, hits), searched, keep,
+                        self.core_shrinking)
+        if state is not None:
+            state.extend(searched)
+        self._last = (extra, searched[0].chosen, result.cost) if result.status == "optimal" else None
+        return result

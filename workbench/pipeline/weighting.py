@@ -12,7 +12,10 @@ from dataclasses import replace
 from workbench.learner import Example, LearningTask
 from workbench.pipeline.practice import is_trial
 
-__all__ = ["OfflineWeight", "offline_weighted"]
+__all__ = ["OfflineWeight", "offline_weighted", "is_policy_exclusion", "without_policy", "EXCLUSIONS_SUFFIX"]
+
+#: The id suffix of the exclusions split off a recording's example: the policy assumption's part.
+EXCLUSIONS_SUFFIX = "_ex"
 
 #: How offline examples weigh when relearning: as they are (None), all alike (an int), or split into
 #: their inclusions and their exclusions, each part with its own weight (a pair).
@@ -38,5 +41,17 @@ def offline_weighted(task: LearningTask, weight: OfflineWeight) -> LearningTask:
         if e.inclusions:
             examples.append(replace(e, id=f"{e.id}_in", penalty=included, exclusions=()))
         if e.exclusions and excluded > 0:
-            examples.append(replace(e, id=f"{e.id}_ex", penalty=excluded, inclusions=()))
+            examples.append(replace(e, id=f"{e.id}{EXCLUSIONS_SUFFIX}", penalty=excluded, inclusions=()))
     return replace(task, examples=tuple(examples))
+
+
+def is_policy_exclusion(example_id: str) -> bool:
+    """Whether an example is the exclusions split off a recording's example (:func:`offline_weighted`):
+    what the demonstrator did not do, read as not allowed."""
+    return example_id.endswith(EXCLUSIONS_SUFFIX) and not is_trial(example_id)
+
+
+def without_policy(task: LearningTask) -> LearningTask:
+    """``task`` without its policy exclusions (:func:`is_policy_exclusion`): what the recordings show
+    done and what physics showed, not what the demonstrator chose not to do."""
+    return replace(task, examples=tuple(e for e in task.examples if not is_policy_exclusion(e.id)))

@@ -25,14 +25,18 @@ from workbench.learner.feasibility import SearchState
 from workbench.refinement.experts import ExpertQuit
 from workbench.refinement.loop import RefinementLoop, ScenarioOutcome, SessionResult
 from workbench.errors import BadInputError, Position
-from workbench.refinement.questions import POOL_STATES, TEMPERATURE, LabelQuestions, Question, answer_example
+from workbench.refinement.questions import (POLICY_WEIGHT, POOL_STATES, SWAPS, TEMPERATURE, LabelQuestions,
+                                            Question, answer_example)
 from workbench.refinement.relearning import label_learner, relearn_label
 from workbench.streams import TRAIN, random_contexts
 
-__all__ = ["QuestionLoop", "QUESTIONS"]
+__all__ = ["QuestionLoop", "QUESTIONS", "POLICY_MODES"]
 
 #: The name the session's questions are logged under (in place of a scenario's).
 QUESTIONS = "questions"
+#: How the recordings' policy exclusions take part in relearning (``extra["policy"]``, the first is the
+#: default; chosen on the validation stream, docs/refinement.md).
+POLICY_MODES = ("keep", "prequential")
 
 
 class QuestionLoop(RefinementLoop):
@@ -47,19 +51,51 @@ class QuestionLoop(RefinementLoop):
         """The label's last search (relearning fills it; a replayed relearning does not: search again)."""
         found = self.search_states.get(kind)
         if found is None:
-            searched: list[SearchState] = []
-            relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners, self.domain,
-                          self.offline_weight, searched)
-            found = self.search_states[kind] = searched[0]
+            found = self.search_states[kind] = self._search(kind, kind not in self.without_policy)
         return found
+
+    def _search(self, kind: str, policy: bool) -> SearchState:
+        """The label's optimum from every answer so far, with the recordings' policy exclusions or without."""
+        searched: list[SearchState] = []
+        relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners, self.domain,
+                      self.offline_weight, searched, policy=policy)
+        return searched[0]
+
+    def _policy_mode(self) -> str:
+        """``extra["policy"]``: ``keep`` (default: always learn with the recordings' policy exclusions)
+        or ``prequential`` (per label, trust them while the belief with them has predicted the answers
+        at least as well as the belief without them)."""
+        value = self.session.config.extra.get("policy", POLICY_MODES[0])
+        if value not in POLICY_MODES:
+            raise BadInputError(f"bad session config: extra.policy = {value!r} is not one of {', '.join(POLICY_MODES)}",
+                                Position(str(self.session.folder / "config.json")))
+        return str(value)
+
+    def _knob(self, key: str, default: float, low: float, high: float) -> float:
+        """A number of the session's ``extra`` (a knob of the questions), else ``default``."""
+        value = self.session.config.extra.get(key, default)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
+            raise BadInputError(f"bad session config: extra.{key} = {value!r} is not a number from {low:g} to {high:g}",
+                                Position(str(self.session.folder / "config.json")))
+        return float(value)
 
     def _temperature(self) -> float:
         """exp(−ΔΓ / T) weighs the alternatives: the session's ``extra["temperature"]``, else the default."""
-        value = self.session.config.extra.get("temperature", TEMPERATURE)
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.01 <= value <= 100:
-            raise BadInputError(f"bad session config: extra.temperature = {value!r} is not a number from 0.01 to 100",
+        return self._knob("temperature", TEMPERATURE, 0.01, 100)
+
+    def _policy_weight(self) -> float:
+        """How much a policy exclusion counts in an alternative's ΔΓ: ``extra["policy_weight"]``, else the
+        default (:data:`~workbench.refinement.questions.POLICY_WEIGHT`)."""
+        return self._knob("policy_weight", POLICY_WEIGHT, 0, 1)
+
+    def _swaps(self) -> bool:
+        """Whether swaps of a chosen rule are weighed too: ``extra["swaps"]``, else the default
+        (:data:`~workbench.refinement.questions.SWAPS`)."""
+        value = self.session.config.extra.get("swaps", SWAPS)
+        if not isinstance(value, bool):
+            raise BadInputError(f"bad session config: extra.swaps = {value!r} is not true or false",
                                 Position(str(self.session.folder / "config.json")))
-        return float(value)
+        return value
 
     def _observe(self, question: Question) -> None:
         """The robot executes an allowed action from the question's state and learns its effects."""
@@ -75,11 +111,16 @@ class QuestionLoop(RefinementLoop):
             self.progress(f"drawing {POOL_STATES} training states for the questions")
             pool = random_contexts(POOL_STATES, config.seed, self.domain, purpose=TRAIN)
             rng = random.Random(config.seed)
+            prequential = self._policy_mode() == "prequential"
+            # Per label: how many answers the belief with (True) and without (False) the recordings'
+            # policy exclusions predicted wrongly, before each answer was given.
+            missed: dict[str, dict[bool, int]] = {kind: {True: 0, False: 0} for kind in self.domain.kind_names}
             labels: dict[str, LabelQuestions] = {}
             for kind in self.domain.kind_names:
                 self.progress(f"preparing the questions about {kind}")
                 learner = label_learner(kind, self.offline_run, self.learners, self.domain, self.offline_weight)
-                labels[kind] = LabelQuestions(kind, learner, pool, self.domain, self._temperature())
+                labels[kind] = LabelQuestions(kind, learner, pool, self.domain, self._temperature(),
+                                              self._policy_weight(), self._swaps())
                 labels[kind].update(self._state_of(kind), rng)
             for number in range(1, config.queries + 1):
                 open_questions = [q.best for q in labels.values() if q.best is not None]
@@ -93,10 +134,21 @@ class QuestionLoop(RefinementLoop):
                 allowed = self.expert.judge(question.state, question.action, question.predicted)
                 outcome.answers += 1
                 started = time.perf_counter()
+                kind = question.kind
+                why = f"the expert's answer to question {number}"
+                if prequential:
+                    trusted = kind not in self.without_policy
+                    other = labels[kind].predicts(self._search(kind, not trusted), question.state, question.action)
+                    missed[kind][trusted] += question.predicted != allowed
+                    missed[kind][not trusted] += other != allowed
+                    trust = missed[kind][True] <= missed[kind][False]
+                    (self.without_policy.discard if trust else self.without_policy.add)(kind)
+                    why += (f" (policy exclusions {'kept' if trust else 'dropped'}: answers missed with them "
+                            f"{missed[kind][True]}, without {missed[kind][False]})")
                 self._example(QUESTIONS, answer_example(self._next_id("q"), question.state, question.action, allowed),
-                              question.kind)
-                self.search_states.pop(question.kind, None)
-                self._relearn(QUESTIONS, [question.kind], [], f"the expert's answer to question {number}")
+                              kind)
+                self.search_states.pop(kind, None)
+                self._relearn(QUESTIONS, [kind], [], why)
                 labels[question.kind].update(self._state_of(question.kind), rng)
                 self.question_seconds.append(time.perf_counter() - started)
                 if allowed:

@@ -145,6 +145,9 @@ class RefinementLoop:
         self.offline_weight: OfflineWeight = (query_prior(config.extra, self.offline_run) if config.feedback == "query"
                                               else OFFLINE_WEIGHT) if self.complete_effects else None
         self.search_states: dict[str, SearchState] = {}  # the last search of each relearned label
+        # Labels relearned without the recordings' policy exclusions (the learner's questions decide,
+        # workbench/refinement/asking.py).
+        self.without_policy: set[str] = set()
         self.reviewed: dict[frozenset[str], list[str]] = {}  # the expert's allowed actions per state
         self.transitions: dict[EffectSlot, list[Example]] = {}  # state feedback: per effect slot
         self.query_states: list[tuple[str, ...]] | None = None
@@ -189,7 +192,8 @@ class RefinementLoop:
             self.progress(f"{scenario}: relearning {kind}")
             searched: list[SearchState] = []
             task, result = relearn_label(kind, self.offline_run, self.online.get(kind, []), self.learners,
-                                         self.domain, self.offline_weight, searched)
+                                         self.domain, self.offline_weight, searched,
+                                         policy=kind not in self.without_policy)
             if searched:
                 self.search_states[kind] = searched[0]
             task_path = self.session.new_file(kind, ".las", write_task(task), under="tasks")

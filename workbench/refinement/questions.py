@@ -2,10 +2,14 @@
 
 For one label, the learner's current optimum H* (cost Γ*) predicts, for every ground action of the
 label in every state of a *pool* (random legal states of the train stream), whether it is feasible.
-Its *alternatives* are the single changes of H* — add one candidate of the space (a precondition
-that derives an action, or a constraint that blocks one) or remove one chosen rule — each with its
-exact ΔΓ: its length change plus the penalties of the examples it uncovers minus those it covers
-(bitmasks over the learner's pairs, so every candidate is priced at once). Each alternative weighs
+Its *alternatives* are the changes of H* one step away — add one candidate of the space (a
+precondition that derives an action, or a constraint that blocks one), remove one chosen rule, and
+with :data:`SWAPS` swap a chosen rule for a candidate of the same kind (a constraint that blocks
+what the old one blocked for another reason: removing or adding alone would uncover the examples
+both cover; on the validation stream the questions did better without swaps) — each with its ΔΓ: its length change plus the penalties of the examples it uncovers minus those it covers
+(bitmasks over the learner's pairs, so every candidate is priced at once). In ΔΓ a policy exclusion
+of the recordings (what the demonstrator did not do) counts :data:`POLICY_WEIGHT` times its penalty.
+Each alternative weighs
 exp(−ΔΓ / T) and H* itself 1; a pool pair's votes are the weight of the alternatives that flip its
 prediction. The question is the pair whose votes split the weight most evenly, min(flipping,
 keeping) / total: whichever the answer, it rules out the most weight. Ties are drawn with the
@@ -22,17 +26,21 @@ import math
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from workbench.domain import Domain
 from workbench.learner import Example
 from workbench.learner.coverage import set_bits
-from workbench.learner.feasibility import CONSTRAINT, PRECONDITION, FeasibilityLearner, SearchState, pool_hits
+from workbench.learner.feasibility import (CONSTRAINT, PRECONDITION, Coverage, FeasibilityLearner, SearchState,
+                                          pool_hits)
 from workbench.learner.syntax import render_term
+from workbench.pipeline.weighting import is_policy_exclusion
 from workbench.refinement.examples import context_text
 
-__all__ = ["Question", "LabelQuestions", "answer_example", "ANSWER_PENALTY", "POOL_STATES", "TEMPERATURE"]
+__all__ = ["Question", "Move", "LabelQuestions", "answer_example", "ANSWER_PENALTY", "POOL_STATES", "TEMPERATURE",
+           "POLICY_WEIGHT", "SWAPS"]
 
 #: The penalty of an answered question: far above any offline task's total, as a state answer's.
 ANSWER_PENALTY = 1_000_000
@@ -40,6 +48,12 @@ ANSWER_PENALTY = 1_000_000
 POOL_STATES = 300
 #: The alternatives' weight exp(−ΔΓ / T): chosen on the validation stream (docs/refinement.md).
 TEMPERATURE = 0.5
+#: How much a policy exclusion of the recordings (an action the demonstrator did not do) counts in an
+#: alternative's ΔΓ, times its penalty. A demonstrator's choreography repeats, so its exclusions are not
+#: independent evidence; but lower weights did not do better on the validation stream (docs/refinement.md).
+POLICY_WEIGHT = 1.0
+#: Whether swaps of a chosen rule are among the alternatives (validation: without them, docs/refinement.md).
+SWAPS = False
 
 
 @dataclass(frozen=True)
@@ -52,7 +66,7 @@ class Question:
     margin: int  # ΔΓ of the cheapest alternative that flips this pair
     split: int  # the weight on the losing side of the answer, in thousandths of the total (at most 500)
     predicted: bool  # what the current optimum says (True: allowed)
-    change: str  # the change: "add precondition", "add constraint", "remove rule"
+    change: str  # the change: "add precondition", "add constraint", "remove rule", "swap a constraint", ...
 
 
 def answer_example(example_id: str, state: Sequence[str], action: str, allowed: bool) -> Example:
@@ -61,11 +75,22 @@ def answer_example(example_id: str, state: Sequence[str], action: str, allowed: 
     return Example(example_id, "pos", ANSWER_PENALTY, inclusions, exclusions, context_text(state))
 
 
+class Move(NamedTuple):
+    """One change of the optimum: its ΔΓ, the pool pairs it flips (a bitmask), what it is, and the
+    candidate ids it removes and adds (None: none)."""
+
+    delta: float
+    flipped: int
+    what: str
+    removed: int | None
+    added: int | None
+
+
 class LabelQuestions:
     """One label's pool and, after each search, the cheapest change of its optimum."""
 
     def __init__(self, kind: str, learner: FeasibilityLearner, pool: Sequence[tuple[str, ...]], domain: Domain,
-                 temperature: float = TEMPERATURE) -> None:
+                 temperature: float = TEMPERATURE, policy_weight: float = POLICY_WEIGHT, swaps: bool = SWAPS) -> None:
         self.kind = kind
         self.pool = [tuple(s) for s in pool]
         groundings = domain.groundings(kind)
@@ -75,8 +100,11 @@ class LabelQuestions:
         self.pair_of: dict[int, tuple[int, str]] = {}
         for (k, atom), bit in pairs.bit.items():
             self.pair_of[bit] = (instances[k].example, render_term(atom))
+        self.bit_of = {pair: bit for bit, pair in self.pair_of.items()}
         self.best: Question | None = None
         self.temperature = temperature
+        self.policy_weight = policy_weight
+        self.swaps = swaps  # also weigh swaps of a chosen rule (False: the single additions and removals)
 
     def update(self, state: SearchState, rng: random.Random) -> Question | None:
         """The most disputed pool pair under ``state``'s optimum and its near alternatives (``None``:
@@ -85,7 +113,7 @@ class LabelQuestions:
         self.best = self._disputed(moves, pool_feasible, rng)
         return self.best
 
-    def _disputed(self, moves: list[tuple[int, int, str]], pool_feasible: int, rng: random.Random) -> Question | None:
+    def _disputed(self, moves: list[Move], pool_feasible: int, rng: random.Random) -> Question | None:
         """Each alternative H* + change weighs exp(−ΔΓ / T) (H* itself 1); a pool pair's votes are
         the weight of the alternatives that flip it. The question splits the weight most evenly:
         max over pairs of min(flipping, keeping) / total (ties drawn with ``rng``)."""
@@ -95,7 +123,7 @@ class LabelQuestions:
         votes = np.zeros(size)
         total = 1.0
         width = (size + 7) // 8
-        for delta, flipped, _ in moves:
+        for delta, flipped, *_ in moves:
             weight = math.exp(-max(delta, 0) / self.temperature)
             total += weight
             votes += weight * np.unpackbits(np.frombuffer(flipped.to_bytes(width, "little"), dtype=np.uint8),
@@ -107,12 +135,36 @@ class LabelQuestions:
         candidates = [int(i) for i in np.flatnonzero(split >= best - 1e-12)]
         bit = rng.choice(candidates)
         number, action = self.pair_of[bit]
-        cheapest = min((m for m in moves if m[1] >> bit & 1), key=lambda m: m[0])
-        return Question(self.kind, self.pool[number], action, cheapest[0], int(round(best * 1000)),
-                        bool(pool_feasible >> bit & 1), cheapest[2])
+        cheapest = min((m for m in moves if m.flipped >> bit & 1), key=lambda m: m.delta)
+        return Question(self.kind, self.pool[number], action, int(round(cheapest.delta)), int(round(best * 1000)),
+                        bool(pool_feasible >> bit & 1), cheapest.what)
 
-    def _moves(self, state: SearchState) -> tuple[list[tuple[int, int, str]], int]:
-        """Every single change of the optimum that flips a pool pair: (ΔΓ, flipped pool pairs, what)."""
+    def _weights(self, state: SearchState) -> list[float]:
+        """Each example's penalty in an alternative's ΔΓ, a policy exclusion's times the policy weight."""
+        return [float(Coverage.MANDATORY) if e.penalty is None
+                else e.penalty * (self.policy_weight if is_policy_exclusion(e.id) else 1.0) for e in state.examples]
+
+    def predicts(self, state: SearchState, pool_state: tuple[str, ...], action: str) -> bool:
+        """Whether ``state``'s optimum allows ``action`` in ``pool_state`` (a state of the pool)."""
+        listed = state.language.listed
+        derived = blocked = 0
+        for c in state.chosen:
+            hit = self.pool_hits.get(listed[c].rule, 0)
+            if listed[c].kind == PRECONDITION:
+                derived |= hit
+            else:
+                blocked |= hit
+        bit = self.bit_of[(self.pool.index(tuple(pool_state)), action)]
+        return bool((derived & ~blocked) >> bit & 1)
+
+    def moves(self, state: SearchState) -> list[Move]:
+        """Every change of ``state``'s optimum one step away that flips a pool pair."""
+        return self._moves(state)[0]
+
+    def _moves(self, state: SearchState) -> tuple[list[Move], int]:
+        """Every change of the optimum that flips a pool pair, one step away: add a candidate, remove a
+        chosen rule, or swap a chosen rule for a candidate of the same kind (a constraint that blocks
+        what the old one blocked for another reason, say). Each as (ΔΓ, flipped pool pairs, what)."""
         listed = state.language.listed
         hits, pool = state.hits, self.pool_hits
         chosen = set(state.chosen)
@@ -127,12 +179,35 @@ class LabelQuestions:
 
         derived, blocked = union(pre, hits), union(con, hits)
         pool_derived, pool_blocked = union(pre, pool), union(con, pool)
-        feasible = derived & ~blocked
         pool_feasible = pool_derived & ~pool_blocked
-        coverage = _Coverage(state)
-        base = coverage.penalty(feasible, derived)
-        moves: list[tuple[int, int, str]] = []
-        damage: dict[tuple[str, int], int] = {}
+        coverage = Coverage(state.examples, state.instances, state.pairs, self._weights(state))
+        base = coverage.penalty(derived & ~blocked, derived)
+        damage: dict[tuple[int, int], float] = {}
+        moves: list[Move] = []
+
+        def consider(d: int, b: int, pd: int, pb: int, length: int, what: str, removed: int | None,
+                     added: int | None) -> None:
+            flipped = (pd & ~pb) ^ pool_feasible
+            if not flipped:
+                return
+            key = (d & ~b, d)
+            if key not in damage:
+                damage[key] = coverage.penalty(key[0], d) - base
+            moves.append(Move(length + damage[key], flipped, what, removed, added))
+
+        # The rules each move starts from: the optimum itself, or it without one chosen rule.
+        starts: list[tuple[int | None, int, int, int, int, int]] = [(None, derived, blocked, pool_derived, pool_blocked, 0)]
+        for cid in state.chosen:
+            candidate = listed[cid]
+            if candidate.kind == PRECONDITION:
+                rest = [c for c in pre if c != cid]
+                d, pd, b, pb = union(rest, hits), union(rest, pool), blocked, pool_blocked
+            else:
+                rest = [c for c in con if c != cid]
+                d, pd, b, pb = derived, pool_derived, union(rest, hits), union(rest, pool)
+            consider(d, b, pd, pb, -candidate.length, "remove rule", cid, None)
+            if self.swaps:
+                starts.append((cid, d, b, pd, pb, -candidate.length))
         for cid, candidate in enumerate(listed):
             if cid in chosen:
                 continue
@@ -140,64 +215,14 @@ class LabelQuestions:
             if not pool_hit:
                 continue
             hit = hits.get(candidate.rule, 0)
-            if candidate.kind == PRECONDITION:
-                flipped = pool_hit & ~pool_derived & ~pool_blocked
-                changed = hit & ~derived
-                after, derived_after = feasible | (changed & ~blocked), derived | hit
-            else:
-                flipped = pool_hit & pool_feasible
-                changed = hit & feasible
-                after, derived_after = feasible & ~changed, derived
-            if not flipped:
-                continue
-            key = (candidate.kind, changed)
-            if key not in damage:
-                damage[key] = coverage.penalty(after, derived_after) - base
-            moves.append((candidate.length + damage[key], flipped,
-                          f"add {'precondition' if candidate.kind == PRECONDITION else 'constraint'}"))
-        for cid in state.chosen:
-            candidate = listed[cid]
-            rest = [c for c in (pre if candidate.kind == PRECONDITION else con) if c != cid]
-            if candidate.kind == PRECONDITION:
-                derived_after = union(rest, hits)
-                after = derived_after & ~blocked
-                flipped = pool_feasible & ~union(rest, pool)
-            else:
-                derived_after = derived
-                after = derived & ~union(rest, hits)
-                flipped = pool_derived & pool_blocked & ~union(rest, pool)
-            if flipped:
-                moves.append((coverage.penalty(after, derived_after) - base - candidate.length, flipped,
-                              "remove rule"))
+            is_pre = candidate.kind == PRECONDITION
+            noun = "precondition" if is_pre else "constraint"
+            for removed, d, b, pd, pb, length in starts:
+                if removed is not None and listed[removed].kind != candidate.kind:
+                    continue
+                what = f"add {noun}" if removed is None else f"swap a {noun}"
+                if is_pre:
+                    consider(d | hit, b, pd | pool_hit, pb, length + candidate.length, what, removed, cid)
+                else:
+                    consider(d, b | hit, pd, pb | pool_hit, length + candidate.length, what, removed, cid)
         return moves, pool_feasible
-
-
-class _Coverage:
-    """The penalty of the examples a set of feasible (and of derived) pairs leaves uncovered (one
-    search's examples; a possible example's pairs need only be derived)."""
-
-    #: Stands for a mandatory example left uncovered (no change may do that).
-    MANDATORY = 10**12
-
-    def __init__(self, state: SearchState) -> None:
-        self.examples = state.examples
-        self.instances: list[tuple[int, bool, int, int, int]] = []
-        for k, instance in enumerate(state.instances):
-            incl = sum(1 << p for p in state.pairs.included[k])
-            excl = sum(1 << p for p in state.pairs.excluded[k])
-            need = sum(1 << p for p in state.pairs.derived[k])
-            self.instances.append((instance.example, instance.dead, incl, excl, need))
-
-    def penalty(self, feasible: int, derived: int) -> int:
-        satisfied: dict[int, bool] = {}
-        for number, dead, incl, excl, need in self.instances:
-            ok = not dead and not incl & ~feasible and not excl & feasible and not need & ~derived
-            satisfied[number] = satisfied.get(number, False) or ok
-        total = 0
-        for index, example in enumerate(self.examples):
-            sat = satisfied.get(index, False)
-            covered = sat if example.kind == "pos" else not sat
-            if not covered:
-                total += self.MANDATORY if example.penalty is None else example.penalty
-        return total
-

@@ -40,7 +40,7 @@ from workbench.learner.feasibility import FeasibilityLearner, SearchState, learn
 from workbench.pipeline.cdpi import bias_path, read_bias
 from workbench.domain import Domain, load_domain
 from workbench.pipeline.effects import fluent_signature, lift
-from workbench.pipeline.weighting import OfflineWeight, offline_weighted
+from workbench.pipeline.weighting import OfflineWeight, offline_weighted, without_policy
 from workbench.pipeline.theory import theory_file
 from workbench.planning import effects_of
 from workbench.refinement.examples import EffectExample, label_of
@@ -210,19 +210,27 @@ def _base_task(kind: str, source: Path, domain: Domain) -> LearningTask:
 
 
 def precondition_task(kind: str, offline_run: Path | None, online: Sequence[Example],
-                      domain: Domain | None = None, offline_weight: OfflineWeight = None) -> LearningTask:
+                      domain: Domain | None = None, offline_weight: OfflineWeight = None,
+                      policy: bool = True) -> LearningTask:
     """The offline task of ``kind`` (or its bare bias; its examples weighing ``offline_weight``,
-    :func:`offline_weighted`) with the online examples appended."""
+    :func:`offline_weighted`; ``policy=False``: without the recordings' policy exclusions) with the
+    online examples appended."""
     domain = domain or load_domain()
     source = _task_source(kind, offline_run, domain)
-    task = offline_weighted(_base_task(kind, source, domain), offline_weight)
+    task = _weighted(_base_task(kind, source, domain), offline_weight, policy)
     return replace(task, examples=tuple(task.examples) + tuple(online), source=str(source))
+
+
+def _weighted(task: LearningTask, offline_weight: OfflineWeight, policy: bool) -> LearningTask:
+    """The offline task weighed for relearning, with its policy exclusions or without them."""
+    weighted = offline_weighted(task, offline_weight)
+    return weighted if policy else without_policy(weighted)
 
 
 def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example],
                   learners: Learners | None = None, domain: Domain | None = None,
                   offline_weight: OfflineWeight = None,
-                  state: list[SearchState] | None = None) -> tuple[LearningTask, LearningResult]:
+                  state: list[SearchState] | None = None, policy: bool = True) -> tuple[LearningTask, LearningResult]:
     """Learn ``kind``'s preconditions again; ``result.seconds`` is the whole call's wall time.
 
     The offline task (read once), its hypothesis space (generated once, with the run's own rule-length
@@ -239,10 +247,10 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
     domain = domain or load_domain()
     source = _task_source(kind, offline_run, domain)
     if learners is None:
-        task = precondition_task(kind, offline_run, online, domain, offline_weight)
-        result = learn_feasibility(task, max_rule_length=run_rule_length(offline_run))
+        task = precondition_task(kind, offline_run, online, domain, offline_weight, policy)
+        result = learn_feasibility(task, max_rule_length=run_rule_length(offline_run), core_shrinking=True)
     else:
-        learner = label_learner(kind, offline_run, learners, domain, offline_weight)
+        learner = label_learner(kind, offline_run, learners, domain, offline_weight, policy)
         base = learner.task
         task = replace(base, examples=tuple(base.examples) + tuple(online), source=str(source))
         result = learner.learn(online, state)
@@ -251,13 +259,14 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
 
 
 def label_learner(kind: str, offline_run: Path | None, learners: Learners, domain: Domain,
-                  offline_weight: OfflineWeight) -> FeasibilityLearner:
-    """The session's learner of ``kind`` (made on first use, as :func:`relearn_label` makes it)."""
+                  offline_weight: OfflineWeight, policy: bool = True) -> FeasibilityLearner:
+    """The session's learner of ``kind`` (made on first use, as :func:`relearn_label` makes it);
+    ``policy=False``: the one without the recordings' policy exclusions."""
     source = _task_source(kind, offline_run, domain)
-    key = weighted_key(f"{kind}:{source}", offline_weight)
+    key = weighted_key(f"{kind}:{source}", offline_weight) + ("" if policy else ":without policy")
     if key not in learners:
-        learners[key] = FeasibilityLearner(offline_weighted(_base_task(kind, source, domain), offline_weight),
-                                           max_rule_length=run_rule_length(offline_run))
+        learners[key] = FeasibilityLearner(_weighted(_base_task(kind, source, domain), offline_weight, policy),
+                                           max_rule_length=run_rule_length(offline_run), core_shrinking=True)
     return learners[key]
 
 
