@@ -40,7 +40,7 @@ from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH, Example, LearningRes
 from workbench.resources import asp_path
 from workbench.solving import Solver
 
-__all__ = ["Candidate", "Coverage", "FeasibilityLearner", "FeasibilityOutcome", "SearchState", "pool_hits", "candidates", "hits_of", "prune_hits", "learn_feasibility",
+__all__ = ["Candidate", "Coverage", "FeasibilityLearner", "hypothesis_masks", "FeasibilityOutcome", "SearchState", "pool_hits", "candidates", "hits_of", "prune_hits", "learn_feasibility",
            "render_candidate", "PRECONDITION", "CONSTRAINT"]
 
 PRECONDITION = "pre"
@@ -513,18 +513,24 @@ def _learn(language: _Language, examples: Sequence[Example], instances: list[Ins
     return _result(language, task, outcome, started, timings, state, instances, pairs, hits)
 
 
-def _kept(keep: tuple[list[int], int] | None, listed: Sequence[Candidate], examples: Sequence[Example],
-          instances: list[Instance], pairs: _Pairs, hits: dict[int, int]) -> FeasibilityOutcome | None:
-    """``keep`` as this task's outcome when its Γ here is the Γ it had (see :func:`_learn`), else None."""
-    if keep is None:
-        return None
-    chosen, cost = keep
+def hypothesis_masks(chosen: Sequence[int], listed: Sequence[Candidate], hits: dict[int, int]) -> tuple[int, int]:
+    """The pairs a hypothesis (candidate ids) derives and blocks, as bitmasks over ``hits``' pairs."""
     derived = blocked = 0
     for c in chosen:
         if listed[c].kind == PRECONDITION:
             derived |= hits.get(listed[c].rule, 0)
         else:
             blocked |= hits.get(listed[c].rule, 0)
+    return derived, blocked
+
+
+def _kept(keep: tuple[list[int], int] | None, listed: Sequence[Candidate], examples: Sequence[Example],
+          instances: list[Instance], pairs: _Pairs, hits: dict[int, int]) -> FeasibilityOutcome | None:
+    """``keep`` as this task's outcome when its Γ here is the Γ it had (see :func:`_learn`), else None."""
+    if keep is None:
+        return None
+    chosen, cost = keep
+    derived, blocked = hypothesis_masks(chosen, listed, hits)
     covered = Coverage(examples, instances, pairs).covered(derived & ~blocked, derived)
     if any(e.penalty is None and i not in covered for i, e in enumerate(examples)):
         return None

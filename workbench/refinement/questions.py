@@ -34,7 +34,7 @@ from workbench.domain import Domain
 from workbench.learner import Example
 from workbench.learner.coverage import set_bits
 from workbench.learner.feasibility import (CONSTRAINT, PRECONDITION, Coverage, FeasibilityLearner, SearchState,
-                                          pool_hits)
+                                          hypothesis_masks, pool_hits)
 from workbench.learner.syntax import render_term
 from workbench.pipeline.weighting import is_policy_exclusion
 from workbench.refinement.examples import context_text
@@ -146,14 +146,7 @@ class LabelQuestions:
 
     def predicts(self, state: SearchState, pool_state: tuple[str, ...], action: str) -> bool:
         """Whether ``state``'s optimum allows ``action`` in ``pool_state`` (a state of the pool)."""
-        listed = state.language.listed
-        derived = blocked = 0
-        for c in state.chosen:
-            hit = self.pool_hits.get(listed[c].rule, 0)
-            if listed[c].kind == PRECONDITION:
-                derived |= hit
-            else:
-                blocked |= hit
+        derived, blocked = hypothesis_masks(state.chosen, state.language.listed, self.pool_hits)
         bit = self.bit_of[(self.pool.index(tuple(pool_state)), action)]
         return bool((derived & ~blocked) >> bit & 1)
 
@@ -164,7 +157,7 @@ class LabelQuestions:
     def _moves(self, state: SearchState) -> tuple[list[Move], int]:
         """Every change of the optimum that flips a pool pair, one step away: add a candidate, remove a
         chosen rule, or swap a chosen rule for a candidate of the same kind (a constraint that blocks
-        what the old one blocked for another reason, say). Each as (ΔΓ, flipped pool pairs, what)."""
+        what the old one blocked for another reason, say; with :attr:`swaps`). Each a :class:`Move`."""
         listed = state.language.listed
         hits, pool = state.hits, self.pool_hits
         chosen = set(state.chosen)
