@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import random
+import re
 import shutil
 import time
 from collections.abc import Callable, Sequence
@@ -25,7 +26,7 @@ from workbench.textio import read_text
 
 __all__ = ["KINDS", "MUTATIONS", "FILE_MUTATIONS", "Outcome", "mutate", "fuzz", "examples_root"]
 
-KINDS = ("las", "theory", "state", "recording", "session")
+KINDS = ("las", "theory", "state", "recording", "session", "domain")
 
 
 def examples_root() -> Path:
@@ -161,19 +162,52 @@ def _invoke(arguments: Sequence[str]) -> tuple[int, str, str, BaseException | No
     return result.exit_code, result.stdout, result.stderr, error
 
 
-def _located(stderr: str, target: Path) -> bool:
-    line = stderr.strip().splitlines()[0] if stderr.strip() else ""
-    return line.startswith(f"error: {target}")
+def _location(text: str, target: Path) -> tuple[str, int | None] | None:
+    """``(FILE, LINE)`` of an error text that starts with a path under ``target`` (the file, or a
+    file of the folder), ``LINE`` None when only the file is named; None when it names neither."""
+    match = re.match(r"(?:error: )?(.+?)(?::(\d+))?(?::\d+)?: ", text)
+    if match is None or not (match.group(1) == str(target) or match.group(1).startswith(f"{target}/")):
+        return None
+    return match.group(1), int(match.group(2)) if match.group(2) else None
 
 
-def _plan_reaches_goal(stdout: str) -> bool:
+def _unlocated(stderr: str, stdout: str | None, target: Path, file_level: bool) -> str | None:
+    """Why an exit-2 error is not located (None when it is): the first stderr line must read
+    ``error: FILE:LINE: ...`` with FILE the mutated file (or one of the mutated folder's), and the
+    ``--json`` object on stdout must name the same FILE and LINE.  Only when the file itself was
+    replaced (a device, a link) is FILE alone enough: such a file has no line to point at."""
+    first = stderr.strip().splitlines()[0] if stderr.strip() else ""
+    place = _location(first, target)
+    if place is None or (place[1] is None and not file_level):
+        return f"exit 2 without FILE:LINE: {first!r}"
+    if stdout is None:  # the command ran without --json
+        return None
+    try:
+        payload = json.loads(stdout)
+    except ValueError:
+        return f"exit 2 without the JSON error object: {stdout[:80]!r}"
+    if not isinstance(payload, dict) or payload.get("exit_code") != 2:
+        return f"exit 2 without the JSON error object: {stdout[:80]!r}"
+    if (payload.get("file"), payload.get("line")) != place:
+        return f"the JSON error names {payload.get('file')}:{payload.get('line')}, stderr {place[0]}:{place[1]}"
+    return None
+
+
+def _plan_reaches_goal(stdout: str, theory: Path | None = None) -> bool:
+    """The plan is executable and reaches the goal: under the ground truth for a mutated state, under
+    the mutated theory itself (it was accepted, so its plans must be its own) for a mutated theory."""
+    from workbench.errors import NoResultError
     from workbench.planning import goal_holds, ground_truth, successor
+    from workbench.theory import load_theory
 
     payload = json.loads(stdout)
     state: tuple[str, ...] = tuple(payload["initial_state"])
-    truth = ground_truth()
-    for action in payload["plan"]:
-        state = successor(state, action, truth)
+    rules = ground_truth() if theory is None else load_theory([theory])
+    try:
+        for action in payload["plan"]:
+            state = successor(state, action, rules)
+    except NoResultError:
+        return False
     return goal_holds(state)
 
 
@@ -201,14 +235,14 @@ class _Case:
         target.write_bytes(data)
         return name
 
-    def _judge(self, arguments: Sequence[str], target: Path,
-               correct: Callable[[str], bool] | None = None) -> tuple[int, str, str | None]:
+    def _judge(self, arguments: Sequence[str], target: Path, correct: Callable[[str], bool] | None = None,
+               file_level: bool = False) -> tuple[int, str, str | None]:
         code, stdout, stderr, error = _invoke(arguments)
         message = stderr.strip().splitlines()[0] if stderr.strip() else ""
         if error is not None:
             return code, message, f"traceback: {type(error).__name__}: {error}"
         if code == 2:
-            return code, message, None if _located(stderr, target) else f"exit 2 without a location: {message!r}"
+            return code, message, _unlocated(stderr, stdout if "--json" in arguments else None, target, file_level)
         if code == 0 and correct is not None and not correct(stdout):
             return code, message, "exit 0 with a wrong result"
         if code not in (0, 1):
@@ -226,9 +260,9 @@ class _Case:
         target = folder / "theory.lp"
         name = self._file(self.examples / "refinement" / "runs" / "001-sem" / "theory-001.lp", target, rng)
         code, message, problem = self._judge(["plan", "-s", "1", "--theory", str(target), "--json"], target,
-                                             lambda out: bool(json.loads(out)["plan"]) or True)
+                                             lambda out: _plan_reaches_goal(out, target))
         if problem is None and code != 2:  # the theory is fine for plan: rules must accept it too
-            rules = self._judge(["rules", str(target)], target)
+            rules = self._judge(["rules", str(target), "--json"], target)
             if rules[2] is not None or rules[0] != 0:
                 problem = f"plan accepted the theory, rules exited {rules[0]}: {rules[1] or rules[2]}"
         return name, target, code, message, problem
@@ -247,7 +281,8 @@ class _Case:
         code, message, problem = self._judge(
             ["offline", "--phi", "oracle", "--data", str(recording), "--others", "all", "--max-rule-length", "3",
              "--workers", "1", "--out", str(folder / "runs"), "--json"], recording,
-            lambda out: Path(json.loads(out)["theory"]).is_file())
+            lambda out: Path(json.loads(out)["theory"]).is_file(),
+            file_level=name in FILE_MUTATIONS or part.suffix == ".npy")  # a binary file has no lines
         return f"{name} {part.name}", part, code, message, problem
 
     def _session(self, folder: Path, rng: random.Random) -> tuple[str, Path, int, str, str | None]:
@@ -275,6 +310,30 @@ class _Case:
         problem = None if len(ids) == len(set(ids)) and result.actions >= 0 else "duplicated example ids"
         return name, part, 0, "", problem
 
+
+    def _domain(self, folder: Path, rng: random.Random) -> tuple[str, Path, int, str, str | None]:
+        from workbench.domain import load_domain
+
+        domain = folder / "peg_transfer"
+        shutil.copytree(load_domain().folder, domain)
+        part = domain / rng.choice(["domain.toml", "domain.toml", "domain.toml", "signature.lp", "inertia.lp"])
+        name = self._file(part, part, rng, files=True)
+        code, stdout, stderr, error = _invoke(["domain", "check", str(domain), "--json"])
+        if error is not None:
+            return name, part, code, "", f"traceback: {type(error).__name__}: {error}"
+        try:
+            payload = json.loads(stdout)
+        except ValueError:
+            return name, part, code, "", f"no JSON object: {stdout[:80]!r}"
+        problems = payload.get("problems", []) if isinstance(payload, dict) else []
+        message = str(payload.get("error", "")) if isinstance(payload, dict) else ""
+        if code == 0:
+            return name, part, code, message, None if payload.get("ok") and not problems else "exit 0 with problems"
+        if code != 2 or not problems:
+            return name, part, code, message, f"exit {code} without a located problem: {stdout[:80]!r}"
+        unlocated = [p for p in problems if not (str(p.get("file", "")).startswith(f"{domain}/")
+                                                 and isinstance(p.get("line"), int))]
+        return name, part, code, message, f"problems without FILE:LINE: {unlocated[:2]}" if unlocated else None
 
 def _session_template(work: Path) -> Path:
     """A finished two-action oracle session of scenario 1 from the ground truth (symbolic backend)."""

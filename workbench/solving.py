@@ -94,11 +94,11 @@ class Solver:
         raise AspError(text.strip() or "clingo failed", Position(fallback_path) if fallback_path else None) from None
 
     def load(self, path: str | Path) -> None:
-        """Load an .lp file (decoded by :func:`workbench.textio.read_text`); a missing file, a bad
-        byte or a syntax error becomes a :class:`BadInputError` naming the file."""
-        text = read_text(path, "ASP file")
-        check_text_limits(text, str(path))
-        self.add(text, origin=str(path))
+        """Load an .lp file through :func:`parse_program` (a missing file, a bad byte or a syntax
+        error becomes a :class:`BadInputError` naming the file); its statements keep the file in their
+        locations, so an error clingo finds only when grounding (an unsafe variable) names the file
+        and line too, not clingo's anonymous ``<block>``."""
+        self.add_statements(parse_program(path))
 
     def load_all(self, paths: Iterable[str | Path]) -> None:
         for path in paths:

@@ -18,7 +18,7 @@ comment of valid_state.lp) the state breaks.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from functools import lru_cache
 from pathlib import Path
 
@@ -63,7 +63,7 @@ def read_state(path: str | Path, domain: Domain | None = None, legal: bool = Tru
     :data:`METADATA`); anything else is an error naming the file and line.
     """
     domain = domain or load_domain()
-    fluents: set[str] = set()
+    fluents: dict[str, int] = {}  # fluent -> the line that states it first
     for statement in parse_program(path):
         kind = statement.ast_type
         if kind == ast.ASTType.Comment or (kind == ast.ASTType.Program and statement.name == "base"
@@ -76,12 +76,12 @@ def read_state(path: str | Path, domain: Domain | None = None, legal: bool = Tru
             raise BadInputError("a state is a set of ground facts: no rules, choices, constraints, "
                                 "#external or other directives, variables or arithmetic", where, str(statement))
         if domain.is_fluent(symbol):
-            fluents.add(str(symbol))
+            fluents.setdefault(str(symbol), begin.line)
         elif symbol.type != clingo.SymbolType.Function or symbol.name not in METADATA:
             raise BadInputError(f"{symbol} is not a fluent of the {domain.name} domain", where)
     state = tuple(sorted(fluents))
     if legal:
-        check_state(state, path, domain)
+        check_state(state, path, domain, fluents)
     return state
 
 def _loc(node: ast.AST) -> ast.Location:
@@ -176,6 +176,12 @@ def _condition(path: Path, line: int) -> str:
 
 def state_problems(state: Iterable[str], domain: Domain | None = None) -> list[str]:
     """What makes ``state`` illegal (empty when it is a legal state of the domain)."""
+    return [text for _, text in _problems(state, domain)]
+
+
+def _problems(state: Iterable[str], domain: Domain | None = None) -> list[tuple[str | None, str]]:
+    """:func:`state_problems`, each with the given fluent it is about (None: a missing fluent or a
+    broken condition, about no one fact of the state)."""
     domain = domain or load_domain()
     solver = Solver(["--opt-mode=opt"])
     solver.load(domain.signature_file)
@@ -190,25 +196,36 @@ def state_problems(state: Iterable[str], domain: Domain | None = None) -> list[s
 
     solver.solve(on_model=on_model)
     if not best:
-        return ["no legal arrangement of the scene at all"]
-    problems: list[str] = []
+        return [(None, "no legal arrangement of the scene at all")]
+    problems: list[tuple[str | None, str]] = []
     for symbol in best[0]:
         if symbol.match("unexplained", 1):
-            problems.append(f"{symbol.arguments[0]} cannot hold with the other fluents")
+            problems.append((str(symbol.arguments[0]), f"{symbol.arguments[0]} cannot hold with the other fluents"))
         elif symbol.match("missing", 1):
-            problems.append(f"{symbol.arguments[0]} must hold as well")
+            problems.append((None, f"{symbol.arguments[0]} must hold as well"))
     for symbol in best[0]:
         if symbol.match("violated", 1):
-            problems.append(_condition(domain.valid_state_file, symbol.arguments[0].number))
+            problems.append((None, _condition(domain.valid_state_file, symbol.arguments[0].number)))
     return problems
 
 
-def check_state(state: Iterable[str], origin: str | Path | None = None, domain: Domain | None = None) -> None:
-    """Raise a :class:`BadInputError` naming ``origin`` and the broken conditions if ``state`` is illegal."""
-    problems = state_problems(state, domain)
+def check_state(state: Iterable[str], origin: str | Path | None = None, domain: Domain | None = None,
+                lines: Mapping[str, int] | None = None) -> None:
+    """Raise a :class:`BadInputError` naming ``origin`` and the broken conditions if ``state`` is illegal.
+
+    ``lines`` (a state file's fluent -> line) places the error: at the first fluent that cannot hold,
+    else at the file's first fact (a missing fluent or a broken condition is about the state as a
+    whole; line 1 of a file with none).
+    """
+    problems = _problems(state, domain)
     if problems:
-        where = Position(str(origin)) if origin is not None else None
-        shown = problems[:_SHOWN] + ([f"and {len(problems) - _SHOWN} more"] if len(problems) > _SHOWN else [])
+        where = None
+        if origin is not None:
+            placed = [lines[fluent] for fluent, _ in problems if lines and fluent in lines]
+            line = placed[0] if placed else min(lines.values(), default=1) if lines is not None else None
+            where = Position(str(origin), line)
+        texts = [text for _, text in problems]
+        shown = texts[:_SHOWN] + ([f"and {len(texts) - _SHOWN} more"] if len(texts) > _SHOWN else [])
         raise BadInputError("not a legal state of the domain: " + "; ".join(shown), where)
 
 

@@ -289,7 +289,7 @@ def load_theory(files: Iterable[str | Path], domain: Domain | None = None) -> Th
                                     _position(statement.location), str(statement))
             rules.append(_classify(statement, domain))
     if not rules:
-        raise BadInputError("the theory has no rules", Position(str(paths[0])) if paths else None)
+        raise BadInputError("the theory has no rules", Position(str(paths[0]), 1) if paths else None)
     return Theory(paths, rules, domain)
 
 

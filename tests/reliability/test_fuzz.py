@@ -1,8 +1,8 @@
 """The fuzz suite: seeded mutations of the shipped examples, per file kind, through the commands.
 
-Each case must end with exit 2 and a message naming the mutated file or folder, or with a correct
-0 (a plan that reaches the goal under the ground truth, an optimal learning result, a theory file)
-or a 1, never with a traceback or a hang.  A few cases per kind keep it under a minute;
+Each case must end with exit 2 and a message naming the mutated file and line (FILE:LINE, the
+--json object's too), or with a correct 0 (a plan that reaches the goal, an optimal learning result,
+a theory file, a domain without problems) or a 1, never with a traceback or a hang.  A few cases per kind keep it under a minute;
 ``wb bench fuzz N`` runs many more.  A hang aborts the run (faulthandler) instead of stalling CI.
 """
 
@@ -15,7 +15,7 @@ import pytest
 
 from workbench.fuzz import KINDS, MUTATIONS, fuzz
 
-CASES = {"las": 6, "theory": 4, "state": 5, "recording": 5, "session": 4}
+CASES = {"las": 6, "theory": 4, "state": 5, "recording": 5, "session": 4, "domain": 2}
 
 
 @pytest.fixture(scope="module")

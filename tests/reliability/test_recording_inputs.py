@@ -106,3 +106,15 @@ def test_a_unicode_digit_in_a_recording_is_located_not_a_decode_error(tmp_path: 
     error = _error(folder)
     assert str(error.position) == f"{folder / 'fluents.txt'}:5:7"
     assert f"unexpected non-ASCII character {digit!r}" in error.message
+
+
+@pytest.mark.parametrize("inserted", [b"f(f(f(", b"))", b"[" * 2000], ids=["unclosed", "unopened", "deep"])
+def test_a_coeffs_header_that_is_no_python_literal_is_refused(tmp_path: Path, inserted: bytes) -> None:
+    """numpy reads the header with tokenize and ast: an unbalanced or deep bracket was a TokenError,
+    a SyntaxError or a RecursionError (wb bench fuzz's seed 200030)."""
+    folder = write_recording(tmp_path / "r", TINY_FLUENTS)
+    data = (folder / "coeffs.npy").read_bytes()
+    (folder / "coeffs.npy").write_bytes(data[:20] + inserted + data[20:])
+    error = _error(folder)
+    assert error.position is not None and error.position.path == str(folder / "coeffs.npy")
+    assert error.message.startswith("not a numpy array file")

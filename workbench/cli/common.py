@@ -22,7 +22,7 @@ if TYPE_CHECKING:
 
     from workbench.domain import Domain
 
-__all__ = ["cli_errors", "emit_json", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
+__all__ = ["cli_errors", "emit_json", "error_object", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
            "domain_of", "domain_flag", "count", "seconds"]
 
 #: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
@@ -119,8 +119,8 @@ JSON_FLAGS = ("json_", "json_output", "as_json")
 def cli_errors(function: F) -> F:
     """Decorate a command so workbench errors and Ctrl-C end it cleanly with the right exit code.
 
-    With ``--json`` the error is also one JSON object on stdout, ``{"error": ..., "exit_code": N}``,
-    so a script that parses stdout always gets an object.
+    With ``--json`` the error is also one JSON object on stdout (:func:`error_object`), so a script
+    that parses stdout always gets an object.
     """
 
     @functools.wraps(function)
@@ -129,13 +129,22 @@ def cli_errors(function: F) -> F:
             return function(*args, **kwargs)
         except WorkbenchError as error:
             if any(kwargs.get(name) is True for name in JSON_FLAGS):
-                emit_json({"error": error.render(), "exit_code": error.exit_code})
+                emit_json(error_object(error))
             raise fail(error) from None
         except KeyboardInterrupt:
             sys.stderr.write("interrupted\n")
             raise typer.Exit(code=130) from None
 
     return wrapper  # type: ignore[return-value]
+
+
+def error_object(error: WorkbenchError) -> dict[str, Any]:
+    """The JSON error object: the rendered message, the exit code and, when the error has a place,
+    its ``file``, ``line`` and ``column`` (null when unknown), so a script need not parse the text."""
+    payload: dict[str, Any] = {"error": error.render(), "exit_code": error.exit_code}
+    if error.position is not None:
+        payload.update(file=error.position.path, line=error.position.line, column=error.position.column)
+    return payload
 
 
 def emit_json(payload: Any) -> None:

@@ -14,6 +14,7 @@ from typing import Annotated, Any, Optional
 import typer
 
 from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stderr, stdout
+from workbench.fuzz import KINDS
 from workbench.limits import MAX_REPEAT, MAX_SEED
 
 __all__ = ["bench_fuzz_command", "bench_guards_command"]
@@ -24,14 +25,13 @@ def bench_fuzz_command(
     cases: Annotated[int, typer.Argument(parser=count(1, MAX_REPEAT), metavar="CASES", help="Cases per file kind.")] = 50,
     seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
                                       help="Seed of the mutations (another seed, other cases).")] = 1,
-    kinds: Annotated[Optional[list[str]], typer.Option("--kind", help="Only these kinds (las, theory, state, "
-                                                       "recording, session).")] = None,
+    kinds: Annotated[Optional[list[str]], typer.Option("--kind", help=f"Only these kinds ({', '.join(KINDS)}).")] = None,
     budget: Annotated[float, typer.Option("--budget", min=0.1, help="Seconds a case may take.")] = 60.0,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Mutated copies of the shipped examples through the commands; exit 1 if any case has a problem."""
     from workbench.errors import BadInputError
-    from workbench.fuzz import KINDS, fuzz
+    from workbench.fuzz import fuzz
 
     chosen = list(kinds or KINDS)
     unknown = [k for k in chosen if k not in KINDS]

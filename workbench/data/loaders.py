@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import re
+import tokenize
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -176,7 +177,7 @@ def load_coeffs(path: str | Path, segments: int | None = None) -> np.ndarray:
     _check_npy_size(path)
     try:
         loaded = np.load(path, allow_pickle=False)
-    except (ValueError, OSError, EOFError, MemoryError) as error:
+    except (*_HEADER_ERRORS, MemoryError) as error:
         raise BadInputError(f"not a numpy array file ({error})", Position(str(path))) from None
     if not isinstance(loaded, np.ndarray):  # an .npz archive saved under the .npy name
         loaded.close()
@@ -198,6 +199,12 @@ def load_coeffs(path: str | Path, segments: int | None = None) -> np.ndarray:
     return array
 
 
+#: What numpy raises on a broken ``.npy`` header: it reads the header as a Python literal (with
+#: ``tokenize`` and ``ast``), so an unbalanced bracket is a TokenError or a SyntaxError and deep
+#: nesting a RecursionError, besides its own ValueError.
+_HEADER_ERRORS = (ValueError, OSError, EOFError, SyntaxError, RecursionError, tokenize.TokenError)
+
+
 def _check_npy_size(path: Path) -> None:
     """Refuse an ``.npy`` whose header claims more data than the file holds, before numpy allocates it
     (a header claiming shape (10**14, 96) made numpy try to allocate 68 PiB)."""
@@ -214,7 +221,7 @@ def _check_npy_size(path: Path) -> None:
             else:
                 return  # a later version: np.load reads and checks it
             header_end = stream.tell()
-    except (ValueError, OSError, EOFError) as error:
+    except _HEADER_ERRORS as error:
         raise BadInputError(f"not a numpy array file ({error})", Position(str(path))) from None
     count = 1
     for size in shape:
