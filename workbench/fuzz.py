@@ -1,13 +1,16 @@
 """Fuzzing the commands with mutated copies of the shipped examples (tests and ``wb bench fuzz``).
 
-Per file kind (a ``.las`` task, a theory, a state, a recording folder, a session folder) a seeded
-mutation of the shipped example (truncation, a flipped byte, a BOM, a huge number, deep nesting, a
-dropped or doubled line, a Unicode digit, an ``#include`` or ``#script``, all lines reversed or
-doubled; in a recording or session folder also a device, a link loop or a link out of the folder
-in a file's place) is run through the command that reads it, in this process.  Every outcome
-must be one of: exit 2 with a message naming the mutated file or folder; exit 0 with a correct result
-(a plan that reaches the goal under the ground truth, a learning result, a theory); exit 1 (no
-result).  A traceback, or a case slower than its budget, is a problem.
+Per file kind (a ``.las`` task, a theory, a state, a recording folder, a session folder, a domain
+folder) a seeded mutation of the shipped example (truncation, a flipped byte, a BOM, a huge number,
+deep nesting, a dropped or doubled line, a Unicode digit, an ``#include`` or ``#script``, all lines
+reversed or doubled; in a recording, session or domain folder also a device, a link loop or a link
+out of the folder in a file's place) is run through the command that reads it, in this process.
+Every outcome must be one of: exit 2 with the first stderr line ``error: FILE:LINE: ...`` naming the
+mutated file (or one of the mutated folder's) and, with ``--json``, the JSON error object naming the
+same file and line (FILE alone only for a replaced or binary file, which has no line); exit 0 with a
+correct result (a plan that is executable and reaches the goal, under the ground truth for a state
+and under the mutated theory for a theory; an optimal learning result; a theory file; a domain
+without problems); exit 1 (no result).  A traceback, or a case slower than its budget, is a problem.
 """
 
 from __future__ import annotations
@@ -298,7 +301,8 @@ class _Case:
         try:
             result = resume_session(session, OracleExpert())
         except WorkbenchError as error:
-            located = error.position is not None and str(error.position.path or "").startswith(str(session))
+            located = error.position is not None and str(error.position.path or "").startswith(str(session)) \
+                and (error.position.line is not None or name in FILE_MUTATIONS)
             return name, part, error.exit_code, error.render().splitlines()[0], \
                 None if located else f"error without a location in the session: {error.render()!r}"
         except Exception as error:  # noqa: BLE001 - what the fuzzer is looking for
@@ -310,13 +314,13 @@ class _Case:
         problem = None if len(ids) == len(set(ids)) and result.actions >= 0 else "duplicated example ids"
         return name, part, 0, "", problem
 
-
     def _domain(self, folder: Path, rng: random.Random) -> tuple[str, Path, int, str, str | None]:
         from workbench.domain import load_domain
 
         domain = folder / "peg_transfer"
         shutil.copytree(load_domain().folder, domain)
-        part = domain / rng.choice(["domain.toml", "domain.toml", "domain.toml", "signature.lp", "inertia.lp"])
+        part = domain / rng.choice(["domain.toml", "domain.toml", "domain.toml", "signature.lp", "inertia.lp",
+                                    "valid_state.lp", "bias/move_ring.las", "scenarios/scenario1.lp"])
         name = self._file(part, part, rng, files=True)
         code, stdout, stderr, error = _invoke(["domain", "check", str(domain), "--json"])
         if error is not None:
@@ -334,6 +338,7 @@ class _Case:
         unlocated = [p for p in problems if not (str(p.get("file", "")).startswith(f"{domain}/")
                                                  and isinstance(p.get("line"), int))]
         return name, part, code, message, f"problems without FILE:LINE: {unlocated[:2]}" if unlocated else None
+
 
 def _session_template(work: Path) -> Path:
     """A finished two-action oracle session of scenario 1 from the ground truth (symbolic backend)."""

@@ -198,10 +198,11 @@ def _problems(state: Iterable[str], domain: Domain | None = None) -> list[tuple[
     if not best:
         return [(None, "no legal arrangement of the scene at all")]
     problems: list[tuple[str | None, str]] = []
-    for symbol in best[0]:
+    for symbol in best[0]:  # the fluents that cannot hold first: they are the most telling
         if symbol.match("unexplained", 1):
             problems.append((str(symbol.arguments[0]), f"{symbol.arguments[0]} cannot hold with the other fluents"))
-        elif symbol.match("missing", 1):
+    for symbol in best[0]:
+        if symbol.match("missing", 1):
             problems.append((None, f"{symbol.arguments[0]} must hold as well"))
     for symbol in best[0]:
         if symbol.match("violated", 1):

@@ -7,41 +7,29 @@ that ``wb examples`` and ``wb rules --tasks`` read without a word. A run is comp
 
 from __future__ import annotations
 
-import signal
-import subprocess
-import time
 from pathlib import Path
 
 import pytest
 
-from tests.reliability.conftest import WB
 from workbench.errors import BadInputError
+from workbench.kills import kill_offline
 from workbench.pipeline.inspection import check_complete_run, task_files
 
 
 def test_killed_offline_runs_are_refused_as_incomplete(tmp_path: Path, shared_data: Path) -> None:
-    traces = shared_data / "dvrk_peg_transfer" / "traces"
-    runs = tmp_path / "runs"
-    for delay in (1.0, 2.2, 3.5):
-        process = subprocess.Popen([WB, "offline", "--phi", "oracle", "--data", str(traces), "--out", str(runs),
-                                    "--json"], cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        time.sleep(delay)
-        process.send_signal(signal.SIGKILL)
-        process.wait(timeout=30)
-    folders = sorted(p for p in runs.iterdir() if p.is_dir()) if runs.exists() else []
-    incomplete = 0
-    for folder in folders:
-        if (folder / "run.json").exists():
-            assert task_files(folder)  # a complete run reads as before
-            continue
-        if not any(folder.glob("*.las")):
-            continue  # claimed, nothing written yet: no command takes it for a run
-        incomplete += 1
+    """Three kills here (``wb bench kills 10`` runs ten); every incomplete folder is refused."""
+    left = kill_offline(3, [shared_data / "dvrk_peg_transfer" / "traces"], tmp_path, first=1.0, last=3.5)
+    incomplete = [run for run in left if run.state == "incomplete"]
+    assert incomplete  # the kills did land mid-run
+    assert [run for run in left if run.taken] == []
+    for run in incomplete:  # the readers, called here too
         with pytest.raises(BadInputError, match="incomplete run"):
-            task_files(folder)
+            task_files(Path(run.folder))
         with pytest.raises(BadInputError, match="incomplete run"):
-            check_complete_run(folder)
-    assert incomplete >= 1  # the kills did land mid-run
+            check_complete_run(Path(run.folder))
+    for run in left:
+        if run.state == "complete":
+            assert task_files(Path(run.folder))  # a complete run reads as before
 
 
 def test_an_incomplete_run_is_one_located_line_exit_2(tmp_path: Path) -> None:

@@ -64,6 +64,7 @@ def _register() -> None:
     report.report_app.command("refine")(refine.refine_report_command)
     bench.bench_app.command("sim", context_settings=lists)(sim.bench_sim)
     bench.bench_app.command("fuzz")(reliability.bench_fuzz_command)
+    bench.bench_app.command("kills")(reliability.bench_kills_command)
     bench.bench_app.command("guards")(reliability.bench_guards_command)
     app.add_typer(bench.bench_app, name="bench")
     app.add_typer(report.report_app, name="report")

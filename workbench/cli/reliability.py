@@ -1,4 +1,5 @@
-"""``wb bench fuzz`` (the long fuzz run) and ``wb bench guards`` (what the input checks cost).
+"""``wb bench fuzz`` (the long fuzz run), ``wb bench kills`` (killed offline runs) and ``wb bench
+guards`` (what the input checks cost).
 
 See docs/reliability.md.  The fuzz cases are those of ``tests/reliability/test_fuzz.py``, more of them.
 """
@@ -13,11 +14,11 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stderr, stdout
+from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, seconds, stderr, stdout
 from workbench.fuzz import KINDS
 from workbench.limits import MAX_REPEAT, MAX_SEED
 
-__all__ = ["bench_fuzz_command", "bench_guards_command"]
+__all__ = ["bench_fuzz_command", "bench_kills_command", "bench_guards_command"]
 
 
 @cli_errors
@@ -67,6 +68,50 @@ def bench_fuzz_command(
             stdout().print(f"{problem['kind']} seed {problem['seed']} ({problem['mutation']}): {problem['problem']}",
                            markup=False, highlight=False)
     if problems:
+        raise typer.Exit(code=1)
+
+
+#: Kills of one ``wb bench kills`` run (each one starts a real ``wb offline``).
+MAX_KILLS = 100
+
+
+@cli_errors
+def bench_kills_command(
+    kills: Annotated[int, typer.Argument(parser=count(1, MAX_KILLS), metavar="KILLS",
+                                         help=f"Runs of wb offline to SIGKILL (at most {MAX_KILLS}).")] = 10,
+    data: Annotated[Optional[Path], typer.Option("--data", metavar="DIR", help=(
+        "The recordings wb offline learns from; default: the default domain's (wb data fetch)."))] = None,
+    first: Annotated[float, typer.Option("--first", parser=seconds(600.0), metavar="SECONDS",
+                                         help="Delay of the first kill.")] = 0.5,
+    last: Annotated[float, typer.Option("--last", parser=seconds(600.0), metavar="SECONDS",
+                                        help="Delay of the last kill (the others spread evenly between).")] = 6.0,
+    json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """SIGKILL wb offline KILLS times mid-run; exit 1 if a reader takes a folder left behind for a complete run."""
+    from workbench.data.locate import default_data_dirs
+    from workbench.errors import BadInputError
+    from workbench.kills import kill_offline
+
+    if data is not None and not data.is_dir():
+        raise BadInputError.missing_file(data, "recording folder")
+    folders = [data] if data is not None else default_data_dirs()
+    with tempfile.TemporaryDirectory(prefix="wb-kills-") as scratch, \
+            stderr().status(f"killing wb offline {kills} times") as status:
+        left = kill_offline(kills, folders, Path(scratch), first, last,
+                            on_kill=lambda n, d: status.update(f"kill {n + 1}/{kills} after {d:g} s"))
+        rows = [{"folder": Path(r.folder).name, "state": r.state, "taken_by": r.taken} for r in left]
+    states = {state: sum(1 for r in left if r.state == state) for state in ("complete", "incomplete", "claimed")}
+    taken = [row for row in rows if row["taken_by"]]
+    if json_output:
+        emit_json({"kills": kills, "folders": states, "taken_for_complete": len(taken), "runs": rows})
+    else:
+        out = stdout()
+        out.print(f"{kills} kills of wb offline left {len(rows)} folders: {states['complete']} complete, "
+                  f"{states['incomplete']} incomplete, {states['claimed']} claimed but empty; "
+                  f"taken for a complete run: {len(taken)}", markup=False, highlight=False, soft_wrap=True)
+        for row in taken:
+            out.print(f"{row['folder']}: taken by {row['taken_by']}", markup=False, highlight=False)
+    if taken:
         raise typer.Exit(code=1)
 
 
