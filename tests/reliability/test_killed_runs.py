@@ -42,3 +42,19 @@ def test_an_incomplete_run_is_one_located_line_exit_2(tmp_path: Path) -> None:
         result = run_wb(arguments, tmp_path, timeout=60)
         assert result.returncode == 2, result.stderr
         assert "incomplete run" in result.stdout + result.stderr and "007-sem" in result.stdout + result.stderr
+
+
+def test_the_kills_benchmark_reports_every_folder_left_as_json(tmp_path: Path) -> None:
+    import json
+
+    from tests.reliability.conftest import run_wb
+
+    recording = Path(__file__).resolve().parents[2] / "examples" / "offline" / "recording"
+    result = run_wb(["bench", "kills", "2", "--data", str(recording), "--first", "0.2", "--last", "0.4", "--json"],
+                    tmp_path, timeout=120)
+    assert result.returncode == 0, result.stderr
+    payload = json.loads(result.stdout)
+    assert payload["kills"] == 2 and payload["taken_for_complete"] == 0
+    assert sum(payload["folders"].values()) == len(payload["runs"])
+    bad = run_wb(["bench", "kills", "101", "--json"], tmp_path, timeout=60)
+    assert bad.returncode == 2 and json.loads(bad.stdout)["exit_code"] == 2
