@@ -175,11 +175,6 @@ def _builder(term: Term, names: list[str]) -> Callable[[tuple[Term, ...]], Term]
 # --- the space ---------------------------------------------------------------------------------
 
 
-def _rule_position(task: LearningTask, index: int) -> Position | None:
-    line = task.space[index].line
-    return Position(task.source, line, 1) if (task.source or line) else None
-
-
 def parse_space(task: LearningTask) -> list[Rule]:
     """The space rules, parsed (a bad rule names its line when the task came from a file)."""
     rules = []
@@ -188,7 +183,7 @@ def parse_space(task: LearningTask) -> list[Rule]:
             rules.append(parse_rule(space_rule.text))
         except SyntaxProblem as problem:
             raise BadInputError(f"bad hypothesis-space rule {index}: {problem.message}",
-                                _rule_position(task, index), space_rule.text) from None
+                                task.rule_position(index), space_rule.text) from None
     return rules
 
 
@@ -221,7 +216,7 @@ def _check_rule(task: LearningTask, index: int, rule: Rule, learned: set[tuple[s
             raise UnsupportedTaskError(
                 f"the learned predicate {signature[0]}/{signature[1]} occurs in the body of space rule "
                 f"{index}: the built-in learner is exact only for non-recursive hypotheses",
-                _rule_position(task, index), task.space[index].text)
+                task.rule_position(index), task.space[index].text)
         if positive:
             positive_vars = positive_vars | literal_vars
             positives.append(id(literal))
@@ -231,7 +226,7 @@ def _check_rule(task: LearningTask, index: int, rule: Rule, learned: set[tuple[s
     if not needed <= positive_vars:
         unsafe = needed - positive_vars
         raise BadInputError(f"space rule {index} is unsafe (variables {', '.join(sorted(unsafe))})",
-                            _rule_position(task, index), task.space[index].text)
+                            task.rule_position(index), task.space[index].text)
     positives.sort()
     return tables.sorted_head_vars(head), tuple(positives), checks
 

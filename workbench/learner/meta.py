@@ -223,10 +223,6 @@ def _check_safety(context: _Context) -> None:
                    origin="<space>")
         solver.ground()
 
-    def where(index: int) -> Position | None:
-        line = context.task.space[index].line
-        return Position(context.task.source, line) if context.task.source and line else None
-
     general: list[int] = []
     for index, rule in enumerate(context.space):
         if not isinstance(rule, Rule):
@@ -244,7 +240,7 @@ def _check_safety(context: _Context) -> None:
                 term_vars(literal.right, needed)
         if not needed <= bound:
             raise AspError(f"space rule {index} is unsafe (variables {', '.join(sorted(needed - bound))})",
-                           where(index), context.task.space[index].text)
+                           context.task.rule_position(index), context.task.space[index].text)
     if not general:
         return
     try:
@@ -256,7 +252,7 @@ def _check_safety(context: _Context) -> None:
         try:
             ground([index])
         except AspError as error:
-            raise AspError(f"space rule {index}: {error.message}", where(index), context.task.space[index].text) \
+            raise AspError(f"space rule {index}: {error.message}", context.task.rule_position(index), context.task.space[index].text) \
                 from None
 
 

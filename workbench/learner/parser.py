@@ -322,6 +322,7 @@ def _mode(source: _Source, statement: str, offset: int, name: str, line: int) ->
     if len(pieces) != 1:
         raise source.error(f"#{name} must look like #{name}([recall,] atom[, (options)]).", offset, statement)
     atom_text, atom_at = pieces[0]
+    compared = False
     try:
         atom = parse_mode_atom(atom_text)
     except SyntaxProblem as problem:
@@ -331,7 +332,11 @@ def _mode(source: _Source, statement: str, offset: int, name: str, line: int) ->
                 from None
         if comparison is None:
             raise source.error(f"bad mode atom: {problem.message}", atom_at + problem.offset, atom_text) from None
-        atom = comparison
+        atom, compared = comparison, True
+    variables = sorted(set(re.findall(r"\b[A-Z][A-Za-z0-9_']*", atom))) if compared else sorted(term_vars(parse_atom(atom)))
+    if variables:  # var(Robot) or at(X, ring): clingo would read a variable, the space rule be unsafe
+        raise source.error(f"a mode declaration names types and constants, not the variable {variables[0]} "
+                           "(a type is lower case: var(robot))", atom_at, atom_text)
     if name == "modeh" and "(" not in atom and not atom.isidentifier():
         raise source.error("a head declaration needs an atom", atom_at, atom_text)
     if any(op in atom for op in _COMPARISON_TEXTS) and name != "modeb":

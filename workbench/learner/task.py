@@ -121,6 +121,17 @@ class LearningTask:
     def max_penalty(self) -> int:
         return self.modes.max_penalty if self.modes.max_penalty is not None else DEFAULT_MAX_PENALTY
 
+    def rule_position(self, index: int) -> Position | None:
+        """Where space rule ``index`` comes from: its line in the file, else (a rule generated from
+        the mode declarations) the first head declaration's, else the file."""
+        line = self.space[index].line if 0 <= index < len(self.space) else None
+        if line is not None:
+            return Position(self.source, line, 1) if self.source else Position(None, line, 1)
+        head = self.modes.heads[0].position if self.modes.heads else None
+        if head is not None and head.line is not None:
+            return head
+        return Position(self.source) if self.source else None
+
 
 @dataclass
 class LearningResult:
