@@ -26,19 +26,22 @@ from typing import Any, TypeVar
 from workbench.errors import NoResultError, WorkbenchError
 
 __all__ = ["die_with_parent", "run_with_deadline", "MAX_CONTEXTS", "MAX_STEPS", "MAX_RULE_LENGTH",
-           "MAX_TIME_LIMIT", "MAX_EXECUTIONS", "MAX_SEED", "MAX_RECALL", "MAX_SPACE_RULES", "MAX_REPEAT"]
+           "MAX_TIME_LIMIT", "MAX_EXECUTIONS", "MAX_SEED", "MAX_RECALL", "MAX_SPACE_RULES", "MAX_REPEAT",
+           "MAX_QUESTIONS", "MAX_ACTIONS", "MAX_WORKERS", "MAX_TEMPERATURE"]
 
 #: Random contexts of an evaluation, a diff, a session's F1 or ground-truth labels
-#: (``--contexts``, ``--f1-contexts``, ``--truth-contexts``); the reports use 1000.
+#: (``--contexts``, ``--f1-contexts``, ``--truth-contexts``, ``wb bench questions --score``), and the
+#: random states of ``wb bench attempts --attempts`` (one attempt per state); the reports use 1000.
 MAX_CONTEXTS = 100_000
 #: The longest plan searched (``--max-steps``, docs/planning.md).
 MAX_STEPS = 200
 #: The longest rule of a mode-declared space (``--max-rule-length``): at 20 the example task's
 #: space takes 1.5 s to prepare, at 50 more than a minute.
 MAX_RULE_LENGTH = 20
-#: Seconds of a time limit (``--time-limit``): one day.
+#: Seconds of a time limit (``--time-limit``, a fuzz case's ``wb bench fuzz --budget``): one day.
 MAX_TIME_LIMIT = 86_400.0
-#: Simulated executions per scenario (``--sim-executions``); the learning curve goes to 20.
+#: Simulated executions per scenario (``--sim-executions``, ``sim record --executions``) or attempt
+#: episodes (``--sim-attempts``), and each of ``wb report curve|attempts --sizes``; the learning curve goes to 20.
 MAX_EXECUTIONS = 1_000
 #: A random seed (``--seed``): clingo's seeds are unsigned 32-bit, ours stay in the signed range.
 MAX_SEED = 2**31 - 1
@@ -50,6 +53,20 @@ MAX_REPEAT = 10_000
 #: Rules of a hypothesis space generated from mode declarations (10 times the largest reference
 #: task's 10,160): 12 #modeb of one type already give 135,127 rules at length 5 (14 s), 40 never end.
 MAX_SPACE_RULES = 100_000
+#: Questions of the learner (``--budget``, ``wb refine --feedback query --queries``) or random unvisited
+#: states asked about per scenario (``--feedback state --queries``): each answer is a relearning of a
+#: label (seconds apiece), and the shipped reports ask at most 100.
+MAX_QUESTIONS = 10_000
+#: Actions per scenario of a refinement session (``--max-actions``; the default 60 is
+#: ``refinement.heldout.MAX_ACTIONS``): each one is planned, judged and perhaps relearned from.
+MAX_ACTIONS = 10_000
+#: Processes learning actions in parallel (``--workers``): the pool never exceeds the learnable
+#: actions or the CPUs (``pipeline.offline.learn_and_write``), so a larger number is a typo.
+MAX_WORKERS = 64
+#: The temperature T of the questions' weight exp(-ΔΓ/T) (``wb bench questions --temperature``, at least
+#: 0.01): 200 times the shipped ``questions.TEMPERATURE`` 0.5; the validation sweep went to 3
+#: (docs/refinement.md).
+MAX_TEMPERATURE = 100.0
 
 T = TypeVar("T")
 

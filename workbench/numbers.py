@@ -1,5 +1,5 @@
 """The one reader of every integer and duration a user writes: in a .las task, a bias, domain.toml,
-a recording and on the command line.
+a recording and on the command line (and every real number of an option: a fraction, a temperature).
 
 Python's ``int()`` and ``str.isdigit()`` accept more than ASCII: ``int("٣")`` is 3 and
 ``"²".isdigit()`` is true while ``int("²")`` raises, and clingo wraps any integer beyond 32 bits
@@ -15,7 +15,7 @@ import re
 
 from workbench.errors import BadInputError, Position
 
-__all__ = ["MAX_INTEGER", "MAX_WEIGHT", "read_integer", "read_seconds", "read_weight"]
+__all__ = ["MAX_INTEGER", "MAX_WEIGHT", "read_integer", "read_real", "read_seconds", "read_weight"]
 
 #: clingo's integers, weights and their sums are 32-bit signed: a larger literal is wrapped.
 MAX_INTEGER = 2**31 - 1
@@ -49,17 +49,33 @@ def read_integer(text: str, what: str, position: Position | None = None, *, low:
     return number
 
 
-def read_seconds(text: str, what: str, position: Position | None = None, *, high: float) -> float:
-    """``text`` as a finite, non-negative number of seconds at most ``high`` (``inf``, ``nan`` and
-    ``1e309`` are refused, not overflowed)."""
+def read_real(text: str, what: str, position: Position | None = None, *, low: float = 0.0, high: float,
+              unit: str = "") -> float:
+    """``text`` as a finite real number in ``[low, high]`` (a fraction, a temperature, seconds): ASCII
+    digits with an optional decimal point and exponent, a leading ``-`` only where ``low`` is negative.
+    Unicode digits (``float("٠.٥")`` is 0.5), ``inf``, ``nan`` and ``1e309`` (which overflows to
+    ``inf``) are refused, not read; ``unit`` (``" s"``) follows a bound in the message."""
     value = text.strip()
-    if not _DECIMAL.fullmatch(value):
+    unsigned = value[1:] if low < 0 and value.startswith("-") else value
+    if not _DECIMAL.fullmatch(unsigned):
+        kind = "a non-negative number" if low >= 0 else "a number"
+        raise BadInputError(f"{what} must be {kind} in ASCII digits (such as 0.5), found {_shown(value)!r}", position)
+    number = float(value)
+    if number > high or (not math.isfinite(number) and number > 0):
+        raise BadInputError(f"{what} {_shown(value)} exceeds the maximum {high:g}{unit}", position)
+    if number < low or not math.isfinite(number):
+        raise BadInputError(f"{what} {_shown(value)} is below the minimum {low:g}{unit}", position)
+    return number
+
+
+def read_seconds(text: str, what: str, position: Position | None = None, *, low: float = 0.0,
+                 high: float) -> float:
+    """``text`` as a finite number of seconds from ``low`` (0) to ``high`` (``inf``, ``nan`` and
+    ``1e309`` are refused, not overflowed): :func:`read_real` with a message about seconds."""
+    if not _DECIMAL.fullmatch(text.strip()):
         raise BadInputError(f"{what} must be a number of seconds in ASCII digits (such as 30 or 0.5), "
-                            f"found {_shown(value)!r}", position)
-    seconds = float(value)
-    if not math.isfinite(seconds) or seconds > high:
-        raise BadInputError(f"{what} {_shown(value)} exceeds the maximum {high:g} s", position)
-    return seconds
+                            f"found {_shown(text.strip())!r}", position)
+    return read_real(text, what, position, low=low, high=high, unit=" s")
 
 
 #: The largest weight a domain.toml may give (a Hamming weight of a feature).

@@ -9,8 +9,8 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stdout
-from workbench.limits import MAX_REPEAT
+from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, real, stdout
+from workbench.limits import MAX_CONTEXTS, MAX_QUESTIONS, MAX_REPEAT, MAX_SEED, MAX_TEMPERATURE
 from workbench.errors import BadInputError
 
 if TYPE_CHECKING:
@@ -127,18 +127,22 @@ def bench_relearn_command(
 @bench_app.command("questions")
 @cli_errors
 def bench_questions_command(
-    budget: Annotated[int, typer.Option("--budget", min=1, max=10_000, help="Questions to ask.")] = 30,
-    seed: Annotated[int, typer.Option("--seed", min=0, max=2**31 - 1, help="Seed of the questions' pool.")] = 0,
+    budget: Annotated[int, typer.Option("--budget", parser=count(1, MAX_QUESTIONS), metavar="N",
+                                        help=f"Questions to ask (at most {MAX_QUESTIONS}).")] = 30,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
+                                      help=f"Seed of the questions' pool (0 to {MAX_SEED}).")] = 0,
     theory: Annotated[Path, typer.Option("--theory", dir_okay=False, exists=True, help="The starting theory.")]
     = Path("examples/refinement/runs/002-sem/theory-002.lp"),
     prior: Annotated[Optional[str], typer.Option("--prior", metavar="N|IN/EX|rho", help=(
         "The offline examples' weight while the learner asks: N each, IN for their inclusions and EX for their "
         "exclusions, or rho (their own ρ·100); default the shipped choice, relearning.QUERY_PRIOR.")) ] = None,
-    temperature: Annotated[Optional[float], typer.Option("--temperature", min=0.01, max=100.0, help=(
-        "T of the alternatives' weight exp(-ΔΓ/T); default the shipped choice, questions.TEMPERATURE.")) ] = None,
-    policy_weight: Annotated[Optional[float], typer.Option("--policy-weight", min=0.0, max=1.0, help=(
-        "How much a recording's policy exclusion counts in an alternative's ΔΓ; default the shipped choice, "
-        "questions.POLICY_WEIGHT.")) ] = None,
+    temperature: Annotated[Optional[float], typer.Option(
+        "--temperature", parser=real(0.01, MAX_TEMPERATURE), metavar="T", help=(
+            f"T of the alternatives' weight exp(-ΔΓ/T), 0.01 to {MAX_TEMPERATURE:g}; default the shipped choice, "
+            "questions.TEMPERATURE."))] = None,
+    policy_weight: Annotated[Optional[float], typer.Option("--policy-weight", parser=real(0.0, 1.0), metavar="W", help=(
+        "How much a recording's policy exclusion counts in an alternative's ΔΓ, 0 to 1; default the shipped "
+        "choice, questions.POLICY_WEIGHT.")) ] = None,
     policy: Annotated[Optional[str], typer.Option("--policy", metavar="keep|prequential", help=(
         "How the recordings' policy exclusions take part in relearning: always (keep), or per label as long as "
         "they predict the answers at least as well as their absence (prequential); default the shipped choice, "
@@ -146,9 +150,9 @@ def bench_questions_command(
     swaps: Annotated[Optional[bool], typer.Option("--swaps/--no-swaps", help=(
         "Weigh swaps of a chosen rule among the alternatives, or only single additions and removals; default the "
         "shipped choice, questions.SWAPS."))] = None,
-    score: Annotated[int, typer.Option("--score", min=0, max=100_000, help=(
+    score: Annotated[int, typer.Option("--score", parser=count(0, MAX_CONTEXTS), metavar="N", help=(
         "Also score the final theory on this many states of the VALIDATION stream (where knobs are chosen; "
-        "0: do not score).")) ] = 0,
+        f"0: do not score; at most {MAX_CONTEXTS}).")) ] = 0,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
@@ -224,8 +228,10 @@ def _prior(text: str) -> object:
 @bench_app.command("attempts")
 @cli_errors
 def bench_attempts_command(
-    attempts: Annotated[int, typer.Option("--attempts", min=1, help="Random attempts, one per training-stream state.")] = 1000,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the states and of the actions chosen.")] = 0,
+    attempts: Annotated[int, typer.Option("--attempts", parser=count(1, MAX_CONTEXTS), metavar="N", help=(
+        f"Random attempts, one per training-stream state (at most {MAX_CONTEXTS}).")) ] = 1000,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
+                                      help=f"Seed of the states and of the actions chosen (0 to {MAX_SEED}).")] = 0,
     domain_name: DomainOption = None,
     records: Annotated[bool, typer.Option("--records", help="With --json: every attempt, its state and outcome.")] = False,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,

@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     from workbench.domain import Domain
 
 __all__ = ["cli_errors", "emit_json", "error_object", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
-           "domain_of", "domain_flag", "count", "seconds"]
+           "domain_of", "domain_flag", "count", "seconds", "real"]
 
 #: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
 DomainOption = Annotated[Optional[str], typer.Option(
@@ -69,19 +69,39 @@ def count(low: int, high: int) -> Callable[[Any], int]:
     return parse
 
 
-def seconds(high: float) -> Callable[[Any], float]:
-    """The ``parser=`` of a time-limit option: a finite number of seconds at most ``high``, exit 2 beyond
-    (``inf`` and ``1e309`` overflowed a deadline before)."""
+def seconds(high: float, *, low: float = 0.0) -> Callable[[Any], float]:
+    """The ``parser=`` of a time-limit option: a finite number of seconds from ``low`` to ``high``, exit 2
+    outside (``inf`` and ``1e309`` overflowed a deadline before)."""
     from workbench.errors import BadInputError
     from workbench.numbers import read_seconds
 
     def parse(value: Any) -> float:
         try:
-            return read_seconds(str(value), "value", high=high)
+            return read_seconds(str(value), "value", low=low, high=high)
         except BadInputError as error:
             raise typer.BadParameter(error.message) from None
 
     parse.__name__ = "seconds"
+    return parse
+
+
+def real(low: float, high: float) -> Callable[[Any], float]:
+    """The ``parser=`` of a real-valued option (a noise or a weight from 0 to 1, a temperature): a finite
+    number in ``[low, high]`` in ASCII digits, anything else (``٠.٥``, ``nan``, ``inf``) exit 2.
+
+    Click's own ``float`` reads Unicode digits and ``nan``; this reader is
+    :func:`workbench.numbers.read_real`.
+    """
+    from workbench.errors import BadInputError
+    from workbench.numbers import read_real
+
+    def parse(value: Any) -> float:
+        try:
+            return read_real(str(value), "value", low=low, high=high)
+        except BadInputError as error:
+            raise typer.BadParameter(error.message) from None
+
+    parse.__name__ = "number"
     return parse
 
 

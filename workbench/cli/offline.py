@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Annotated, Optional
 import typer
 
 from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stderr, stdout
-from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_RULE_LENGTH, MAX_SEED
+from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_RULE_LENGTH, MAX_SEED, MAX_WORKERS
 
 if TYPE_CHECKING:
     from workbench.domain import Domain
@@ -65,7 +65,8 @@ def offline_command(
     others: Annotated[Others, typer.Option("--others", help="Labels giving 'not this action' examples: the "
                                            "task's own group (motions/manipulations, as the reference tasks) or all.")]
     = Others.group,
-    workers: Annotated[int, typer.Option("--workers", min=1, help="Processes learning actions in parallel.")] = 2,
+    workers: Annotated[int, typer.Option("--workers", parser=count(1, MAX_WORKERS), metavar="N",
+                                         help=f"Processes learning actions in parallel (at most {MAX_WORKERS}).")] = 2,
     max_rule_length: Annotated[Optional[int], typer.Option(
         "--max-rule-length", parser=count(2, MAX_RULE_LENGTH), metavar="N", help="Longest precondition or constraint, head included "
         "(default: the bias's, workbench.pipeline.cdpi.RULE_LENGTH).")] = None,
@@ -295,7 +296,8 @@ def _grouped_json(rules: "list[TheoryRule]") -> dict[str, list[dict[str, object]
 
 def bench_offline_command(
     data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s).")] = None,
-    workers: Annotated[int, typer.Option("--workers", min=1, help="Processes learning actions in parallel.")] = 2,
+    workers: Annotated[int, typer.Option("--workers", parser=count(1, MAX_WORKERS), metavar="N",
+                                         help=f"Processes learning actions in parallel (at most {MAX_WORKERS}).")] = 2,
     contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
                                           help="Random contexts of the evaluation.")] = 1000,
     domain_name: DomainOption = None,

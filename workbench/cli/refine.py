@@ -8,7 +8,9 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_flag, domain_of, emit_json, spaced_list, stderr, stdout
+from workbench.cli.common import (DomainOption, cli_errors, count, domain_flag, domain_of, emit_json, spaced_list, stderr,
+                                  stdout)
+from workbench.limits import MAX_ACTIONS, MAX_CONTEXTS, MAX_QUESTIONS, MAX_SEED
 from workbench.refinement.choices import BACKENDS, EXPERTS
 
 __all__ = ["refine_command", "refine_report_command"]
@@ -30,17 +32,19 @@ def refine_command(
                                                     help="Session folder (default sessions/NNN).")] = None,
     resume: Annotated[Optional[Path], typer.Option("--resume", file_okay=False,
                                                    help="Continue an interrupted session folder.")] = None,
-    max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
+    max_actions: Annotated[int, typer.Option("--max-actions", parser=count(1, MAX_ACTIONS), metavar="N",
+                                             help=f"Actions per scenario at most (1 to {MAX_ACTIONS}).")] = 60,
     feedback: Annotated[str, typer.Option("--feedback", metavar="action|state|query", help=(
         "What the expert answers: approve or forbid each proposed action (action, the paper's protocol), also "
         "which actions are allowed in every visited state (state), or the learner's own yes/no questions "
         "(query: no scenario runs).")) ] = "action",
-    queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
+    queries: Annotated[int, typer.Option("--queries", parser=count(0, MAX_QUESTIONS), metavar="N", help=(
         "With --feedback state: per scenario, also ask which actions are allowed in this many random legal states "
-        "the robot has not visited. With --feedback query: the budget of the learner's questions.")) ] = 0,
-    seed: Annotated[int, typer.Option("--seed", min=0, max=2**31 - 1, help=(
+        "the robot has not visited. With --feedback query: the budget of the learner's questions "
+        f"(at most {MAX_QUESTIONS}).")) ] = 0,
+    seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N", help=(
         "With --feedback state: shifts the seed of the queried states; with --feedback query: the seed of the pool "
-        "of training states the questions are chosen among.")) ] = 0,
+        f"of training states the questions are chosen among (0 to {MAX_SEED}).")) ] = 0,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
 ) -> None:
@@ -133,13 +137,15 @@ def refine_report_command(
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
         "The Markdown report (figures go beside it); default docs/results/refine.md, for another domain "
         "docs/results/NAME-refine.md."))] = None,
-    contexts: Annotated[int, typer.Option("--contexts", min=1, help="Random legal contexts of the evaluation.")] = 1000,
+    contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
+                                          help=f"Random legal contexts of the evaluation (at most {MAX_CONTEXTS}).")] = 1000,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
     feedback: Annotated[str, typer.Option("--feedback", metavar="action|state", help=(
         "The expert's protocol, as wb refine --feedback.")) ] = "action",
-    queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
-        "With --feedback state: questions about unvisited states per scenario, as wb refine --queries.")) ] = 0,
+    queries: Annotated[int, typer.Option("--queries", parser=count(0, MAX_QUESTIONS), metavar="N", help=(
+        f"With --feedback state: questions about unvisited states per scenario, as wb refine --queries (at most "
+        f"{MAX_QUESTIONS}).")) ] = 0,
     heldout: Annotated[bool, typer.Option("--heldout/--no-heldout", help=(
         "Act on the starting and the final theory alone from the held-out scenarios (a few minutes).")) ] = True,
     domain_name: DomainOption = None,

@@ -16,7 +16,7 @@ import typer
 
 from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, seconds, stderr, stdout
 from workbench.fuzz import KINDS
-from workbench.limits import MAX_REPEAT, MAX_SEED
+from workbench.limits import MAX_REPEAT, MAX_SEED, MAX_TIME_LIMIT
 
 __all__ = ["bench_fuzz_command", "bench_kills_command", "bench_guards_command"]
 
@@ -27,7 +27,8 @@ def bench_fuzz_command(
     seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
                                       help="Seed of the mutations (another seed, other cases).")] = 1,
     kinds: Annotated[Optional[list[str]], typer.Option("--kind", help=f"Only these kinds ({', '.join(KINDS)}).")] = None,
-    budget: Annotated[float, typer.Option("--budget", min=0.1, help="Seconds a case may take.")] = 60.0,
+    budget: Annotated[float, typer.Option("--budget", parser=seconds(MAX_TIME_LIMIT, low=0.1), metavar="S",
+                                          help=f"Seconds a case may take (0.1 to {MAX_TIME_LIMIT:g}).")] = 60.0,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Mutated copies of the shipped examples through the commands; exit 1 if any case has a problem."""

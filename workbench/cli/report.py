@@ -9,8 +9,8 @@ from typing import TYPE_CHECKING, Annotated, Optional
 import typer
 
 from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_flag, domain_of,
-                                  emit_json, spaced_list)
-from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_SEED
+                                  emit_json, real, spaced_list)
+from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_QUESTIONS, MAX_SEED
 from workbench.cli.offline import NoiseFilter
 
 if TYPE_CHECKING:
@@ -41,8 +41,8 @@ def offline_report_command(
         "--sim-executions", parser=count(0, MAX_EXECUTIONS), metavar="N", help="Also record this many noisy executions of each recorded scenario (a domain "
         "without published recordings: each scenario not held out) in the simulator and report Table 2 on them "
         f"(0: no simulated section; default {SIM_EXECUTIONS} for a domain with published recordings, else 0).")] = None,
-    sim_noise: Annotated[float, typer.Option("--sim-noise", min=0.0, max=1.0,
-                                             help="Teleoperation-like noise of the simulated executions.")] = 0.5,
+    sim_noise: Annotated[float, typer.Option("--sim-noise", parser=real(0.0, 1.0), metavar="X",
+                                             help="Teleoperation-like noise of the simulated executions, 0 to 1.")] = 0.5,
     truth_contexts: Annotated[Optional[int], typer.Option(
         "--truth-contexts", parser=count(0, MAX_CONTEXTS), metavar="N", help="Also learn from this many random contexts labelled by the ground truth "
         "(0: skip; default: workbench.experiments.truth_labelled.TRUTH_CONTEXTS).")] = None,
@@ -120,7 +120,8 @@ def offline_report_command(
 def curve_report_command(
     ctx: typer.Context,
     sizes: Annotated[Optional[list[str]], typer.Option(
-        "--sizes", help="Numbers of simulated executions, increasing: --sizes 0 5 10 20 40 (the default).")] = None,
+        "--sizes", help="Numbers of simulated executions, increasing: --sizes 0 5 10 20 40 (the default; each at "
+        f"most {MAX_EXECUTIONS}).")] = None,
     seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
                                       help="Seed of the simulated executions (as wb offline --seed).")] = 0,
     contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
@@ -130,7 +131,7 @@ def curve_report_command(
     runs: Annotated[Path, typer.Option("--runs", help="Where the recordings and learning runs are kept.")]
     = Path("runs/curve"),
     target: Annotated[Optional[float], typer.Option(
-        "--target", min=0.0, max=1.0, help="The micro F1 drawn dashed as the target "
+        "--target", parser=real(0.0, 1.0), metavar="F1", help="The micro F1 drawn dashed as the target, 0 to 1 "
         "(default: issue 11's, workbench.experiments.learning_curve.TARGET).")] = None,
     explore: Annotated[bool, typer.Option("--oracle-explore", help="Oracle explorations (the ground truth's "
                                           "allowed actions) instead of executions (as wb offline --oracle-explore).")] = False,
@@ -153,15 +154,11 @@ def curve_report_command(
     from workbench.experiments.learning_curve import (MARKER, SECTIONS, SIZES, TARGET, check_sizes, curve_json,
                                                       learning_curve, render_curve, write_curve_figure)
     from workbench.io import write_text_atomic
+    from workbench.numbers import read_integer
     from workbench.reporting import check_sections, report_path
 
     given = spaced_list(sizes, ctx, "--sizes")
-    numbers: list[int] = []
-    for value in given:
-        try:
-            numbers.append(int(value))
-        except ValueError:
-            raise BadInputError(f"--sizes takes whole numbers, got {value!r}") from None
+    numbers = [read_integer(value, "--sizes", high=MAX_EXECUTIONS) for value in given]  # int("٣") is 3
     chosen = check_sizes(numbers) if given else SIZES
     explicit_target = target is not None and target != TARGET
     target = TARGET if target is None else target
@@ -211,13 +208,16 @@ def answers_report_command(
         "The starting theory of every session."))] = Path("examples/refinement/runs/002-sem/theory-002.lp"),
     seeds: Annotated[Optional[list[str]], typer.Option("--seeds", help=(
         "Seeds of the protocols with randomness: --seeds 0 1 2 3 4 (the default).")) ] = None,
-    budget: Annotated[int, typer.Option("--budget", min=1, max=10_000, help=(
-        "The learner's questions per session (as wb refine --feedback query --queries B).")) ] = 100,
-    queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
-        "State feedback's queried states per scenario (as wb refine --feedback state --queries K).")) ] = 10,
+    budget: Annotated[int, typer.Option("--budget", parser=count(1, MAX_QUESTIONS), metavar="N", help=(
+        f"The learner's questions per session (as wb refine --feedback query --queries B; at most {MAX_QUESTIONS}).")) ]
+    = 100,
+    queries: Annotated[int, typer.Option("--queries", parser=count(0, MAX_QUESTIONS), metavar="N", help=(
+        "State feedback's queried states per scenario (as wb refine --feedback state --queries K; at most "
+        f"{MAX_QUESTIONS}).")) ] = 10,
     backend: Annotated[str, typer.Option("--backend", metavar="sim|symbolic", help=(
         "Where actions run: sim (pybullet and its camera) or symbolic (the ground truth's successor).")) ] = "sim",
-    contexts: Annotated[int, typer.Option("--contexts", min=1, max=100_000, help="Test-stream states scored.")] = 1000,
+    contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
+                                          help=f"Test-stream states scored (at most {MAX_CONTEXTS}).")] = 1000,
     runs: Annotated[Path, typer.Option("--runs", file_okay=False, help="Where the sessions are kept.")]
     = Path("runs/answers"),
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
@@ -281,11 +281,13 @@ def attempts_report_command(
         "Seeds of the attempts and the questions: --seeds 0 1 2 3 4 (the default).")) ] = None,
     sizes: Annotated[Optional[list[str]], typer.Option("--sizes", help=(
         "Attempt episode counts learned from: --sizes 0 5 10 20 (the default; 0 is the recordings alone).")) ] = None,
-    budget: Annotated[int, typer.Option("--budget", min=1, max=10_000, help=(
-        "The learner's questions after the largest episode count (as wb refine --feedback query --queries B).")) ] = 42,
+    budget: Annotated[int, typer.Option("--budget", parser=count(1, MAX_QUESTIONS), metavar="N", help=(
+        "The learner's questions after the largest episode count (as wb refine --feedback query --queries B; at "
+        f"most {MAX_QUESTIONS}).")) ] = 42,
     backend: Annotated[str, typer.Option("--backend", metavar="sim|symbolic", help=(
         "Where the questions' allowed actions run: sim (pybullet and its camera) or symbolic.")) ] = "sim",
-    contexts: Annotated[int, typer.Option("--contexts", min=1, max=100_000, help="Test-stream states scored.")] = 1000,
+    contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
+                                          help=f"Test-stream states scored (at most {MAX_CONTEXTS}).")] = 1000,
     runs: Annotated[Path, typer.Option("--runs", file_okay=False, help="Where the runs and sessions are kept.")]
     = Path("runs/attempts"),
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(

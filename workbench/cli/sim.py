@@ -12,8 +12,8 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_of, emit_json, spaced_list, stderr,
-                                  stdout)
+from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_of, emit_json, real, spaced_list,
+                                  stderr, stdout)
 from workbench.errors import BadInputError, NoResultError, Position
 from workbench.limits import MAX_EXECUTIONS, MAX_REPEAT, MAX_SEED
 
@@ -29,7 +29,8 @@ sim_app = typer.Typer(help="The pybullet scene of the domain: render, execute pl
 ScenarioOption = Annotated[
     str, typer.Option("--scenario", "-s", help="Scenario name or number (`wb plan --list` lists them).")
 ]
-NoiseOption = Annotated[float, typer.Option(min=0.0, max=1.0, help="Teleoperation-like noise, 0 (none) to 1.")]
+NoiseOption = Annotated[float, typer.Option(parser=real(0.0, 1.0), metavar="X",
+                                            help="Teleoperation-like noise, 0 (none) to 1.")]
 SeedOption = Annotated[int, typer.Option(parser=count(0, MAX_SEED), metavar="N", help="Seed of the noise generator.")]
 JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of tables.")]
 

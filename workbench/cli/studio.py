@@ -12,7 +12,8 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_of, spaced_list
+from workbench.cli.common import DomainOption, cli_errors, count, domain_of, spaced_list
+from workbench.limits import MAX_ACTIONS, MAX_QUESTIONS
 from workbench.refinement.choices import BACKENDS
 
 __all__ = ["studio_command"]
@@ -34,12 +35,13 @@ def studio_command(
     = "sim",
     session: Annotated[Optional[Path], typer.Option("--session", file_okay=False, help=(
         "Folder of a new session (default: the first free sessions/NNN here)."))] = None,
-    max_actions: Annotated[int, typer.Option("--max-actions", min=1, help="Actions per scenario at most.")] = 60,
+    max_actions: Annotated[int, typer.Option("--max-actions", parser=count(1, MAX_ACTIONS), metavar="N",
+                                             help=f"Actions per scenario at most (1 to {MAX_ACTIONS}).")] = 60,
     feedback: Annotated[str, typer.Option("--feedback", metavar="action|state|query", help=(
         "What you answer in a new session, as wb refine --feedback.")) ] = "action",
-    queries: Annotated[int, typer.Option("--queries", min=0, max=10_000, help=(
+    queries: Annotated[int, typer.Option("--queries", parser=count(0, MAX_QUESTIONS), metavar="N", help=(
         "With --feedback state: questions about unvisited states per scenario; with --feedback query: the budget "
-        "of the learner's questions (as wb refine --queries).")) ] = 0,
+        f"of the learner's questions (as wb refine --queries; at most {MAX_QUESTIONS}).")) ] = 0,
     ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", dir_okay=False, help=(
         "An ILASP binary for the Learn screen (default: ILASP on PATH, if any)."))] = None,
     domain_name: DomainOption = None,
