@@ -222,7 +222,7 @@ def check_state(state: Iterable[str], origin: str | Path | None = None, domain: 
     if problems:
         where = None
         if origin is not None:
-            placed = [lines[fluent] for fluent, _ in problems if lines and fluent in lines]
+            placed = [lines[fluent] for fluent, _ in problems if lines and fluent is not None and fluent in lines]
             line = placed[0] if placed else min(lines.values(), default=1) if lines is not None else None
             where = Position(str(origin), line)
         texts = [text for _, text in problems]
