@@ -30,6 +30,8 @@ from workbench.textio import read_text
 __all__ = ["KINDS", "MUTATIONS", "FILE_MUTATIONS", "Outcome", "mutate", "fuzz", "examples_root"]
 
 KINDS = ("las", "theory", "state", "recording", "session", "domain")
+#: Files without lines (an error about one names the file alone).
+BINARY_SUFFIXES = (".npy",)
 
 
 def examples_root() -> Path:
@@ -178,10 +180,11 @@ def _unlocated(stderr: str, stdout: str | None, target: Path, file_level: bool) 
     """Why an exit-2 error is not located (None when it is): the first stderr line must read
     ``error: FILE:LINE: ...`` with FILE the mutated file (or one of the mutated folder's), and the
     ``--json`` object on stdout must name the same FILE and LINE.  Only when the file itself was
-    replaced (a device, a link) is FILE alone enough: such a file has no line to point at."""
+    replaced (a device, a link) or FILE is binary (:data:`BINARY_SUFFIXES`) is FILE alone enough:
+    such a file has no line to point at."""
     first = stderr.strip().splitlines()[0] if stderr.strip() else ""
     place = _location(first, target)
-    if place is None or (place[1] is None and not file_level):
+    if place is None or (place[1] is None and not (file_level or place[0].endswith(BINARY_SUFFIXES))):
         return f"exit 2 without FILE:LINE: {first!r}"
     if stdout is None:  # the command ran without --json
         return None
@@ -285,7 +288,7 @@ class _Case:
             ["offline", "--phi", "oracle", "--data", str(recording), "--others", "all", "--max-rule-length", "3",
              "--workers", "1", "--out", str(folder / "runs"), "--json"], recording,
             lambda out: Path(json.loads(out)["theory"]).is_file(),
-            file_level=name in FILE_MUTATIONS or part.suffix == ".npy")  # a binary file has no lines
+            file_level=name in FILE_MUTATIONS)
         return f"{name} {part.name}", part, code, message, problem
 
     def _session(self, folder: Path, rng: random.Random) -> tuple[str, Path, int, str, str | None]:

@@ -82,3 +82,17 @@ def test_the_fuzz_judge_refuses_an_error_without_a_line_or_a_json_object(tmp_pat
     assert "JSON error names" in str(_unlocated(f"error: {target}:3: x\n", json.dumps(
         {"error": "x", "exit_code": 2, "file": str(target), "line": 4}), target, False))
     assert "without FILE:LINE" in str(_unlocated("error: <block>:29: unsafe\n", good, target, False))
+
+
+def test_a_mode_declaration_naming_a_variable_is_refused_at_its_line(tmp_path: Path) -> None:
+    """Before: ``var(Wobot)`` (a flipped byte of ``var(robot)``) gave "space rule 8 is unsafe" at the
+    file alone (wb bench fuzz's seed 100112)."""
+    task = tmp_path / "task.las"
+    task.write_text("#modeh(action(var(robot))).\n#modeb(1, at(var(robot), ring, var(color))).\n"
+                    "#modeb(1, reachable(var(Wobot), ring, var(color))).\n"
+                    "#pos(e1, {action(psm1)}, {}, {at(psm1,ring,red).}).\n", encoding="utf-8")
+    result = CliRunner().invoke(app, ["learn", str(task), "--json"])
+    assert result.exit_code == 2
+    assert result.stderr.startswith(f"error: {task}:3:11: a mode declaration names types and constants, "
+                                    "not the variable Wobot")
+    assert (json.loads(result.stdout)["line"], json.loads(result.stdout)["column"]) == (3, 11)
