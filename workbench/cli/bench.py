@@ -63,7 +63,7 @@ def bench_relearn_command(
     offline_run: Annotated[Path, typer.Option("--offline-run", exists=True, file_okay=False,
                                               help="An offline run folder (`wb offline --out DIR`) with KIND.las.")],
     kind: Annotated[Optional[str], typer.Option("--kind", help="The label whose preconditions are relearned "
-                                                "(default: the domain's [bench] relearn_kind, else its first kind).")] = None,
+                                                "(default: the domain's \\[bench] relearn_kind, else its first kind).")] = None,
     rounds: Annotated[int, typer.Option("--rounds", parser=count(1, MAX_REPEAT), metavar="N",
                                         help="Relearning calls, two examples more each.")] = 10,
     domain_name: DomainOption = None,
@@ -135,21 +135,21 @@ def bench_questions_command(
     = Path("examples/refinement/runs/002-sem/theory-002.lp"),
     prior: Annotated[Optional[str], typer.Option("--prior", metavar="N|IN/EX|rho", help=(
         "The offline examples' weight while the learner asks: N each, IN for their inclusions and EX for their "
-        "exclusions, or rho (their own ρ·100); default the shipped choice, relearning.QUERY_PRIOR.")) ] = None,
+        "exclusions, or rho (their own ρ·100); default 100/1.")) ] = None,
     temperature: Annotated[Optional[float], typer.Option(
         "--temperature", parser=real(0.01, MAX_TEMPERATURE), metavar="T", help=(
             f"T of the alternatives' weight exp(-ΔΓ/T), 0.01 to {MAX_TEMPERATURE:g}; default the shipped choice, "
-            "questions.TEMPERATURE."))] = None,
+            "0.5."))] = None,
     policy_weight: Annotated[Optional[float], typer.Option("--policy-weight", parser=real(0.0, 1.0), metavar="W", help=(
         "How much a recording's policy exclusion counts in an alternative's ΔΓ, 0 to 1; default the shipped "
-        "choice, questions.POLICY_WEIGHT.")) ] = None,
+        "choice, 1.")) ] = None,
     policy: Annotated[Optional[str], typer.Option("--policy", metavar="keep|prequential", help=(
         "How the recordings' policy exclusions take part in relearning: always (keep), or per label as long as "
         "they predict the answers at least as well as their absence (prequential); default the shipped choice, "
-        "asking.POLICY_MODES[0].")) ] = None,
+        "keep.")) ] = None,
     swaps: Annotated[Optional[bool], typer.Option("--swaps/--no-swaps", help=(
         "Weigh swaps of a chosen rule among the alternatives, or only single additions and removals; default the "
-        "shipped choice, questions.SWAPS."))] = None,
+        "shipped choice, --no-swaps."))] = None,
     score: Annotated[int, typer.Option("--score", parser=count(0, MAX_CONTEXTS), metavar="N", help=(
         "Also score the final theory on this many states of the VALIDATION stream (where knobs are chosen; "
         f"0: do not score; at most {MAX_CONTEXTS}).")) ] = 0,

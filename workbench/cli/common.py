@@ -28,7 +28,7 @@ __all__ = ["cli_errors", "emit_json", "error_object", "stdout", "stderr", "fail"
 #: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
 DomainOption = Annotated[Optional[str], typer.Option(
     "--domain", metavar="NAME|DIR", help="The task domain: a shipped one by name (asp/domain/NAME) or a domain "
-    "folder; default: the shipped default domain (workbench.domain.DEFAULT_DOMAIN).")]
+    "folder; default: peg_transfer.")]
 
 
 def domain_of(value: str | None) -> "Domain":

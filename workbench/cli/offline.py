@@ -58,7 +58,7 @@ def offline_command(
     = Phi.sem,
     baseline: Annotated[bool, typer.Option("--baseline", help="Omit the exclusions of the CDPIs.")] = False,
     data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folder(s); default: the domain's "
-                                                       "shipped recordings ([recordings] shipped), else the cache of "
+                                                       "shipped recordings (\\[recordings] shipped), else the cache of "
                                                        "`wb data fetch`, else ../shared beside the checkout.")] = None,
     out: Annotated[Optional[Path], typer.Option("--out", file_okay=False,
                                                 help="Folder of runs (default runs/offline).")] = None,
@@ -69,7 +69,7 @@ def offline_command(
                                          help=f"Processes learning actions in parallel (at most {MAX_WORKERS}).")] = 2,
     max_rule_length: Annotated[Optional[int], typer.Option(
         "--max-rule-length", parser=count(2, MAX_RULE_LENGTH), metavar="N", help="Longest precondition or constraint, head included "
-        "(default: the bias's, workbench.pipeline.cdpi.RULE_LENGTH).")] = None,
+        "(default: 4).")] = None,
     truth_contexts: Annotated[Optional[int], typer.Option(
         "--truth-contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
         help="Instead of recordings: learn from N random legal contexts labelled by the ground truth "

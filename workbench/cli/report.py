@@ -45,7 +45,7 @@ def offline_report_command(
                                              help="Teleoperation-like noise of the simulated executions, 0 to 1.")] = 0.5,
     truth_contexts: Annotated[Optional[int], typer.Option(
         "--truth-contexts", parser=count(0, MAX_CONTEXTS), metavar="N", help="Also learn from this many random contexts labelled by the ground truth "
-        "(0: skip; default: workbench.experiments.truth_labelled.TRUTH_CONTEXTS).")] = None,
+        "(0: skip; default: 300).")] = None,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
     domain_name: DomainOption = None,
@@ -132,7 +132,7 @@ def curve_report_command(
     = Path("runs/curve"),
     target: Annotated[Optional[float], typer.Option(
         "--target", parser=real(0.0, 1.0), metavar="F1", help="The micro F1 drawn dashed as the target, 0 to 1 "
-        "(default: issue 11's, workbench.experiments.learning_curve.TARGET).")] = None,
+        "(default: 0.95).")] = None,
     explore: Annotated[bool, typer.Option("--oracle-explore", help="Oracle explorations (the ground truth's "
                                           "allowed actions) instead of executions (as wb offline --oracle-explore).")] = False,
     noise_filter: Annotated[NoiseFilter, typer.Option("--noise-filter", help="As wb offline --noise-filter: "
