@@ -27,7 +27,8 @@ from pathlib import Path
 from workbench.errors import WorkbenchError
 from workbench.textio import read_text
 
-__all__ = ["KINDS", "MUTATIONS", "FILE_MUTATIONS", "Outcome", "mutate", "fuzz", "examples_root"]
+__all__ = ["KINDS", "MUTATIONS", "FILE_MUTATIONS", "BINARY_SUFFIXES", "Outcome", "mutate", "fuzz", "examples_root",
+           "session_template"]
 
 KINDS = ("las", "theory", "state", "recording", "session", "domain")
 #: Files without lines (an error about one names the file alone).
@@ -343,7 +344,7 @@ class _Case:
         return name, part, code, message, f"problems without FILE:LINE: {unlocated[:2]}" if unlocated else None
 
 
-def _session_template(work: Path) -> Path:
+def session_template(work: Path) -> Path:
     """A finished two-action oracle session of scenario 1 from the ground truth (symbolic backend)."""
     from workbench.domain import DEFAULT_DOMAIN, load_domain
     from workbench.refinement.experts import OracleExpert
@@ -364,7 +365,7 @@ def fuzz(cases: int, work: Path, seed: int = 0, kinds: Sequence[str] = KINDS,
          budget: float = 60.0, on_case: Callable[[Outcome], None] | None = None) -> list[Outcome]:
     """``cases`` seeded cases per kind under ``work``; a case slower than ``budget`` seconds is a problem."""
     work.mkdir(parents=True, exist_ok=True)
-    builder = _Case(work, _session_template(work) if "session" in kinds else None)
+    builder = _Case(work, session_template(work) if "session" in kinds else None)
     outcomes: list[Outcome] = []
     for kind in kinds:
         for number in range(cases):

@@ -97,12 +97,12 @@ def test_a_session_of_questions_logs_each_answer_and_counts_every_label(tmp_path
 
 
 def test_a_resumed_session_asks_the_same_questions(tmp_path: Path) -> None:
-    whole = QuestionLoop(create_session(tmp_path / "whole", _config(3, seed=1)), OracleExpert(), RecordingBackend()).run()
+    whole = QuestionLoop(create_session(tmp_path / "whole", _config(2, seed=1)), OracleExpert(), RecordingBackend()).run()
     oracle = OracleExpert()
     first = [e for e in open_session(tmp_path / "whole").entries() if e.get("type") == "answer"]
     script = ScriptedExpert(["yes" if first[0]["answer"] else "no"])  # one answer, then the script runs out
     with pytest.raises(BadInputError, match="no answer left"):
-        QuestionLoop(create_session(tmp_path / "cut", _config(3, seed=1, expert="scripted")), script,
+        QuestionLoop(create_session(tmp_path / "cut", _config(2, seed=1, expert="scripted")), script,
                      RecordingBackend()).run()
     resumed = QuestionLoop(open_session(tmp_path / "cut"), oracle, RecordingBackend()).run()
     again = [e for e in open_session(tmp_path / "cut").entries() if e.get("type") == "answer"]

@@ -96,3 +96,58 @@ def test_a_mode_declaration_naming_a_variable_is_refused_at_its_line(tmp_path: P
     assert result.stderr.startswith(f"error: {task}:3:11: a mode declaration names types and constants, "
                                     "not the variable Wobot")
     assert (json.loads(result.stdout)["line"], json.loads(result.stdout)["column"]) == (3, 11)
+
+
+def _session(tmp_path: Path) -> Path:
+    from workbench.fuzz import session_template
+
+    return session_template(tmp_path)
+
+
+def _resume_error(folder: Path) -> "BadInputError":
+    import pytest
+
+    from workbench.errors import WorkbenchError
+    from workbench.refinement.experts import OracleExpert
+    from workbench.refinement.run import resume_session
+    from workbench.refinement.session import release_session
+
+    try:
+        with pytest.raises(WorkbenchError) as caught:
+            resume_session(folder, OracleExpert())
+    finally:
+        release_session(folder)
+    return caught.value  # type: ignore[return-value]
+
+
+def test_a_broken_session_config_names_its_line(tmp_path: Path) -> None:
+    """Before: "config.json: bad session config: Expecting ',' delimiter: line 9 column 16" and "unknown
+    field 'feeEback'" at the file alone (wb bench fuzz, 43 session cases)."""
+    folder = _session(tmp_path)
+    config = folder / "config.json"
+    text = config.read_text(encoding="utf-8")
+    lines = text.splitlines()
+    at = next(n for n, line in enumerate(lines) if '"feedback"' in line)
+    config.write_text(text.replace('"feedback"', '"feeEback"'), encoding="utf-8")
+    error = _resume_error(folder)
+    assert (error.position.path, error.position.line) == (str(config), at + 1)  # type: ignore[union-attr]
+    assert "unknown field 'feeEback'" in error.message
+    config.write_text("\n".join(lines[:at] + [lines[at].replace(":", "")] + lines[at + 1:]), encoding="utf-8")
+    error = _resume_error(folder)
+    assert (error.position.line, error.message) == (at + 1, "bad session config: Expecting ':' delimiter")  # type: ignore[union-attr]
+
+
+def test_a_replay_that_diverges_names_the_log_line_and_what_differs(tmp_path: Path) -> None:
+    """Before: "log.jsonl: the resumed session asked review of move(psm1,ring,red) where the log has
+    review of move(psm1,ring,red)": the state differed, the message named neither it nor the line."""
+    folder = _session(tmp_path)
+    log = folder / "log.jsonl"
+    lines = log.read_text(encoding="utf-8").splitlines()
+    at = next(n for n, line in enumerate(lines) if json.loads(line).get("type") == "answer")
+    entry = json.loads(lines[at])
+    entry["state"] = sorted([*entry["state"], "closed_gripper(psm2)"])
+    lines[at] = json.dumps(entry, sort_keys=True)
+    log.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    error = _resume_error(folder)
+    assert (error.position.path, error.position.line) == (str(log), at + 1)  # type: ignore[union-attr]
+    assert "in another state than the log's (1 fluents differ)" in error.message

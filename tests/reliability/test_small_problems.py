@@ -95,7 +95,7 @@ def _config(tmp_path: Path, truth_file: Path, **changes: object) -> Path:
 def test_a_mistyped_config_is_located(tmp_path: Path, truth_file: Path) -> None:
     folder = _config(tmp_path, truth_file, max_actions="x")
     code, output = _invoke(["refine", "--resume", str(folder), "--expert", "oracle"])
-    assert code == 2 and f"{folder / 'config.json'}: bad session config: max_actions" in output
+    assert code == 2 and f"{folder / 'config.json'}:1:" in output and "bad session config: max_actions" in output
 
 
 def test_a_missing_offline_run_stops_the_resume(tmp_path: Path, truth_file: Path) -> None:

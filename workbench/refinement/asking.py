@@ -24,10 +24,11 @@ from pathlib import Path
 from workbench.learner.feasibility import SearchState
 from workbench.refinement.experts import ExpertQuit
 from workbench.refinement.loop import RefinementLoop, ScenarioOutcome, SessionResult
-from workbench.errors import BadInputError, Position
+from workbench.errors import BadInputError
 from workbench.refinement.questions import (POLICY_WEIGHT, POOL_STATES, SWAPS, TEMPERATURE, LabelQuestions,
                                             Question, answer_example)
 from workbench.refinement.relearning import label_learner, relearn_label
+from workbench.refinement.session import config_position
 from workbench.streams import TRAIN, random_contexts
 
 __all__ = ["QuestionLoop", "QUESTIONS", "POLICY_MODES"]
@@ -68,7 +69,7 @@ class QuestionLoop(RefinementLoop):
         value = self.session.config.extra.get("policy", POLICY_MODES[0])
         if value not in POLICY_MODES:
             raise BadInputError(f"bad session config: extra.policy = {value!r} is not one of {', '.join(POLICY_MODES)}",
-                                Position(str(self.session.folder / "config.json")))
+                                config_position(self.session.folder / "config.json", "policy"))
         return str(value)
 
     def _knob(self, key: str, default: float, low: float, high: float) -> float:
@@ -76,7 +77,7 @@ class QuestionLoop(RefinementLoop):
         value = self.session.config.extra.get(key, default)
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
             raise BadInputError(f"bad session config: extra.{key} = {value!r} is not a number from {low:g} to {high:g}",
-                                Position(str(self.session.folder / "config.json")))
+                                config_position(self.session.folder / "config.json", key))
         return float(value)
 
     def _temperature(self) -> float:
@@ -94,7 +95,7 @@ class QuestionLoop(RefinementLoop):
         value = self.session.config.extra.get("swaps", SWAPS)
         if not isinstance(value, bool):
             raise BadInputError(f"bad session config: extra.swaps = {value!r} is not true or false",
-                                Position(str(self.session.folder / "config.json")))
+                                config_position(self.session.folder / "config.json", "swaps"))
         return value
 
     def _observe(self, question: Question) -> None:

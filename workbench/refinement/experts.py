@@ -168,12 +168,15 @@ class LoggedExpert:
     """The session log in front of an expert: replay logged answers, log live ones first."""
 
     def __init__(self, live: Expert, append: Callable[[dict[str, Any]], None],
-                 logged: Sequence[dict[str, Any]] = (), source: str | None = None) -> None:
+                 logged: Sequence[dict[str, Any]] = (), source: str | None = None,
+                 lines: Sequence[int] = ()) -> None:
         self.source = Position(source) if source is not None else None  # the log, named in errors
         self.live = live
         self.name = live.name
         self.append = append
         self.pending = [dict(e) for e in logged]
+        #: the log line of each pending entry (errors name it), when the caller knows them
+        self.lines = list(lines) if len(lines) == len(logged) else [None] * len(logged)
         self.replayed = 0
         self.context: dict[str, Any] = {}
 
@@ -181,16 +184,22 @@ class LoggedExpert:
         if not self.pending:
             return None
         entry = self.pending.pop(0)
-        if entry.get("question") != question or entry.get("state") != sorted(state) or \
-                (action is not None and entry.get("action") != action):
+        line = self.lines.pop(0)
+        where = Position(self.source.path, line) if self.source is not None and line is not None else self.source
+        if entry.get("question") != question or (action is not None and entry.get("action") != action):
             raise ReplayDivergedError(f"the resumed session asked {question} of {action or 'an action'} "
-                                      f"where the log has {entry.get('question')} of {entry.get('action')}",
-                                      self.source)
+                                      f"where the log has {entry.get('question')} of {entry.get('action')}", where)
+        if entry.get("state") != sorted(state):
+            logged = entry.get("state")
+            differ = len(set(logged) ^ set(state)) if isinstance(logged, list) and all(
+                isinstance(f, str) for f in logged) else None
+            raise ReplayDivergedError(f"the resumed session asked {question} of {action or 'an action'} in another "
+                                      f"state than the log's" + (f" ({differ} fluents differ)" if differ else ""), where)
         expected: type = {"review": bool, "allowed": list, "judge": bool}.get(question, str)
         answer: Any = entry.get("answer")
         if not isinstance(answer, expected) or (isinstance(answer, list) and not all(isinstance(a, str) for a in answer)):
             raise ReplayDivergedError(f"a logged {question} answer is not a {expected.__name__}: "
-                                      f"{json.dumps(entry.get('answer'))[:40]}", self.source)
+                                      f"{json.dumps(entry.get('answer'))[:40]}", where)
         self.replayed += 1
         return entry
 

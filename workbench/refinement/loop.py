@@ -117,9 +117,11 @@ class RefinementLoop:
         self.progress = progress or (lambda message: None)
         self.observe: Observer = observer or (lambda event: None)
         self.domain = session_domain(session.config)
-        entries = session.entries()
-        self.expert = LoggedExpert(expert, session.append,
-                                   [e for e in entries if e.get("type") == "answer"], str(session.log_path))
+        numbered = session.numbered_entries()
+        entries = [entry for _, entry in numbered]
+        answers = [(line, entry) for line, entry in numbered if entry.get("type") == "answer"]
+        self.expert = LoggedExpert(expert, session.append, [entry for _, entry in answers], str(session.log_path),
+                                   [line for line, _ in answers])
         self.logged_relearns = [e for e in entries if e.get("type") == "relearn"]
         config = session.config
         self.offline_run = Path(config.offline_run) if config.offline_run else None

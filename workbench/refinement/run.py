@@ -7,7 +7,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from workbench.domain import DEFAULT_DOMAIN, Domain, load_domain
-from workbench.errors import BadInputError, Position
+from workbench.errors import BadInputError
 from workbench.planning import check_theory
 from workbench.refinement.asking import QUESTIONS, QuestionLoop
 from workbench.refinement.backends import BACKENDS, make_backend
@@ -15,8 +15,8 @@ from workbench.refinement.choices import EXPERTS
 from workbench.refinement.examples import ONLINE_PENALTY
 from workbench.refinement.experts import Expert, OracleExpert
 from workbench.refinement.loop import Observer, RefinementLoop, SessionResult
-from workbench.refinement.session import (SessionConfig, check_feedback, create_session, default_session_dir, open_session,
-                                          session_domain)
+from workbench.refinement.session import (SessionConfig, check_feedback, config_position, create_session,
+                                          default_session_dir, open_session, session_domain)
 from workbench.refinement.starting import newest_offline_theory
 from workbench.refinement.summary import offline_run_of
 from workbench.scenarios import load_scenario
@@ -79,10 +79,10 @@ def resume_session(folder: Path, expert: str | Expert | None = None,
     handle = open_session(folder)
     if handle.config.backend not in BACKENDS:
         raise BadInputError(f"bad session config: unknown backend {handle.config.backend!r} "
-                            f"(choose one of {', '.join(BACKENDS)})", Position(str(folder / "config.json")))
+                            f"(choose one of {', '.join(BACKENDS)})", config_position(folder / "config.json", "backend"))
     if expert is None and handle.config.expert not in EXPERTS:
         raise BadInputError(f"bad session config: unknown expert {handle.config.expert!r} "
-                            f"(choose one of {', '.join(EXPERTS)})", Position(str(folder / "config.json")))
+                            f"(choose one of {', '.join(EXPERTS)})", config_position(folder / "config.json", "expert"))
     domain = session_domain(handle.config)
     if expert is None or isinstance(expert, str):
         live = make_expert(expert or handle.config.expert, domain)

@@ -22,6 +22,7 @@ import fcntl
 import json
 import os
 import stat
+import re
 from dataclasses import MISSING, asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
@@ -32,7 +33,7 @@ from workbench.io import write_text_atomic
 from workbench.learner import Example
 from workbench.textio import read_text
 
-__all__ = ["FEEDBACK", "check_feedback", "SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
+__all__ = ["FEEDBACK", "check_feedback", "config_position", "SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
            "lock_session", "release_session", "session_domain", "read_session", "read_examples",
            "check_log", "LOG_TYPES"]
 
@@ -211,9 +212,14 @@ def _check_example_ids(path: Path) -> None:
 
 def _read_log(path: Path) -> list[dict[str, Any]]:
     """The log's entries, checked by :func:`check_log` (a corrupted log is refused at its line)."""
+    return [entry for _, entry in _read_numbered_log(path)]
+
+
+def _read_numbered_log(path: Path) -> list[tuple[int, dict[str, Any]]]:
+    """:func:`_read_log` with each entry's line number."""
     numbered = _numbered_lines(path)
     check_log(numbered, path)
-    return [entry for _, entry in numbered]
+    return numbered
 
 
 #: The log's entry types and, per type, its required fields and what each must be.
@@ -349,6 +355,10 @@ class Session:
         """The log's entries, checked (:func:`check_log`)."""
         return _read_log(self.log_path)
 
+    def numbered_entries(self) -> list[tuple[int, dict[str, Any]]]:
+        """:meth:`entries`, each with its line in the log (a replay that diverges names it)."""
+        return _read_numbered_log(self.log_path)
+
     # -- examples -------------------------------------------------------------------------------
     def record_example(self, scenario: str, label: str, example: Example) -> None:
         """Store the loop's next example, unless a previous run of the session already stored it.
@@ -477,18 +487,20 @@ def _config(path: Path) -> SessionConfig:
     """``config.json`` as a :class:`SessionConfig`; a missing or mistyped field names the file."""
     try:
         payload = json.loads(read_text(path, "session config"))
-    except (json.JSONDecodeError, RecursionError) as error:
-        raise BadInputError(f"bad session config: {error}", Position(str(path))) from None
+    except json.JSONDecodeError as error:
+        raise BadInputError(f"bad session config: {error.msg}", Position(str(path), error.lineno, error.colno)) from None
+    except RecursionError:
+        raise BadInputError("bad session config: nested too deeply", Position(str(path), 1)) from None
     if not isinstance(payload, dict):
-        raise BadInputError("bad session config: not a JSON object", Position(str(path)))
+        raise BadInputError("bad session config: not a JSON object", Position(str(path), 1))
     known = {f.name: f for f in fields(SessionConfig)}
     for name in payload:
         if name not in known:
-            raise BadInputError(f"bad session config: unknown field {name!r}", Position(str(path)))
+            raise BadInputError(f"bad session config: unknown field {name!r}", config_position(path, name))
     for name, expected in _FIELD_TYPES.items():
         if name not in payload:
             if known[name].default is MISSING and known[name].default_factory is MISSING:
-                raise BadInputError(f"bad session config: missing field {name!r}", Position(str(path)))
+                raise BadInputError(f"bad session config: missing field {name!r}", config_position(path, None))
             continue
         value = payload[name]
         ok = isinstance(value, expected) and not (isinstance(value, bool) and expected is int)
@@ -502,9 +514,25 @@ def _config(path: Path) -> SessionConfig:
             ok = value in FEEDBACK
         if not ok:
             raise BadInputError(f"bad session config: {name} = {json.dumps(value)[:40]} is not {_DESCRIBED[name]}",
-                                Position(str(path)))
+                                config_position(path, name))
     payload["scenarios"] = tuple(payload["scenarios"])
     return SessionConfig(**payload)
+
+
+def config_position(path: Path, key: str | None) -> Position:
+    """Where ``"key":`` first stands in the config file ``path`` (line 1 when it is not there, e.g. a
+    missing field, or for ``key`` None): a config error names its line like every other error."""
+    try:
+        lines = read_text(path, "session config").splitlines()
+    except BadInputError:
+        return Position(str(path), 1)
+    if key is not None:
+        pattern = re.compile(r'"' + re.escape(key) + r'"\s*:')
+        for number, line in enumerate(lines, start=1):
+            found = pattern.search(line)
+            if found:
+                return Position(str(path), number, found.start() + 1)
+    return Position(str(path), 1)
 
 
 _FIELD_TYPES: dict[str, Any] = {"scenarios": list, "expert": str, "backend": str, "theory": str,
