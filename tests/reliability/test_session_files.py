@@ -20,7 +20,7 @@ import pytest
 
 from tests.reliability.conftest import run_wb
 from workbench.errors import BadInputError
-from workbench.fuzz import _session_template
+from workbench.fuzz import session_template
 from workbench.refinement.experts import OracleExpert
 from workbench.refinement.run import resume_session
 from workbench.refinement.session import (LOCK_FILE, SessionConfig, create_session, read_session,
@@ -30,7 +30,7 @@ from workbench.refinement.session import (LOCK_FILE, SessionConfig, create_sessi
 @pytest.fixture(scope="module")
 def template(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A finished two-action oracle session (scenario 1, the ground truth, the symbolic backend)."""
-    return _session_template(tmp_path_factory.mktemp("template"))
+    return session_template(tmp_path_factory.mktemp("template"))
 
 
 @pytest.fixture()
