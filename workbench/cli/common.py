@@ -23,12 +23,21 @@ if TYPE_CHECKING:
     from workbench.domain import Domain
 
 __all__ = ["cli_errors", "emit_json", "error_object", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
-           "domain_of", "domain_flag", "count", "seconds", "real"]
+           "domain_of", "domain_flag", "count", "seconds", "real", "PlainOption", "WideOption"]
 
 #: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
 DomainOption = Annotated[Optional[str], typer.Option(
     "--domain", metavar="NAME|DIR", help="The task domain: a shipped one by name (asp/domain/NAME) or a domain "
     "folder; default: peg_transfer.")]
+
+#: ``--plain`` of every command that prints a table of rules, atoms, actions or paths (workbench.cli.tables).
+PlainOption = Annotated[bool, typer.Option(
+    "--plain", help="Print each table as a header line and one tab-separated line per row: no box, no wrapping, "
+    "nothing else on stdout (the other lines go to stderr); for scripts and grep.")]
+
+#: ``--wide`` of the same commands: every table row on one line.
+WideOption = Annotated[bool, typer.Option(
+    "--wide", help="Print every table row on one line, however wide the terminal (no wrapping).")]
 
 
 def domain_of(value: str | None) -> "Domain":

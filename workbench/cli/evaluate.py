@@ -9,12 +9,11 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stdout
+from workbench.cli.common import DomainOption, PlainOption, WideOption, cli_errors, count, domain_of, emit_json
 from workbench.limits import MAX_CONTEXTS, MAX_SEED
 
 if TYPE_CHECKING:
-    from rich.table import Table
-
+    from workbench.cli.tables import Grid, TableOutput
     from workbench.theory import Theory
     from workbench.theory_diff import TheoryDiff
 
@@ -23,11 +22,11 @@ __all__ = ["eval_command", "diff_command"]
 TheoryFile = Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, help="Theory .lp file.")]
 
 
-def _table(title: str, rows: dict[str, dict[str, Any]], first: str) -> "Table":
-    from rich.table import Table
+def _table(title: str, rows: dict[str, dict[str, Any]], first: str) -> "Grid":
+    from workbench.cli.tables import Grid
 
-    table = Table(title=title)
-    table.add_column(first)
+    table = Grid(title)
+    table.add_column(first, keep=True)
     for column in ("precision", "recall", "F1"):
         table.add_column(f"{column} median (IQR)", justify="right")
     table.add_column("n", justify="right")
@@ -43,11 +42,11 @@ def _table(title: str, rows: dict[str, dict[str, Any]], first: str) -> "Table":
     return table
 
 
-def _micro_table(title: str, rows: dict[str, dict[str, Any]], first: str) -> "Table":
-    from rich.table import Table
+def _micro_table(title: str, rows: dict[str, dict[str, Any]], first: str) -> "Grid":
+    from workbench.cli.tables import Grid
 
-    table = Table(title=title)
-    table.add_column(first)
+    table = Grid(title)
+    table.add_column(first, keep=True)
     for column in ("F1", "precision", "recall", "TP", "FP", "FN"):
         table.add_column(column, justify="right")
 
@@ -68,6 +67,8 @@ def eval_command(
     seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
                                       help=f"Seed of the random contexts (0 to {MAX_SEED}).")] = 0,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    plain: PlainOption = False,
+    wide: WideOption = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", dir_okay=False, help="Also write the table as CSV.")] = None,
     both_empty: Annotated[str, typer.Option("--both-empty", help="A context where neither side has an action of a head: "
                                             "'skip' it, or count it as 'agree' (F1 = 1).")] = "skip",
@@ -85,6 +86,9 @@ def eval_command(
     from workbench.planning import ground_truth
     from workbench.theory import load_theory
 
+    from workbench.cli.tables import table_output
+
+    output = table_output(plain, wide)
     if csv_path is not None and csv_path.exists():
         raise BadInputError("refusing to overwrite an existing file", None, str(csv_path))
     from workbench.streams import TEST, VALIDATION
@@ -110,24 +114,24 @@ def eval_command(
     if json_:
         emit_json({"theory": str(theory), **result.as_dict(), "supervision": theory_ledger(theory)})
         return
-    console = stdout()
+    console = output.console
     micro, paper = result.micro, result.paper
-    console.print(_micro_table(f"Micro-averaged scores of {theory.name} vs ground truth ({contexts} distinct states "
+    output.table(_micro_table(f"Micro-averaged scores of {theory.name} vs ground truth ({contexts} distinct states "
                                f"of the {stream} stream, seed {seed}; {result.avoided} trained-on states skipped): "
                                "actions feasible one step ahead", micro["per_head"], "action"))
-    console.print(_micro_table("Effects (initiated and terminated merged), micro-averaged", micro["effects"], "fluent"))
+    output.table(_micro_table("Effects (initiated and terminated merged), micro-averaged", micro["effects"], "fluent"))
     console.print(f"micro F1, mean over the action heads: {micro['mean_f1']}; over the effect fluents: "
                   f"{micro['effects_mean_f1']}")
     if micro["not_scored"]:
         console.print("– : no true and no predicted atom in any context, left out of the means: "
                       + ", ".join(micro["not_scored"]))
-    console.print(_table("The paper's protocol as we read it (both sides empty = agreement)",
+    output.table(_table("The paper's protocol as we read it (both sides empty = agreement)",
                          {**paper["per_head"], **paper["effects"]}, "row"))
     count = in_words(len(paper["per_head"]) + len(paper["effects"]))  # peg transfer: the paper's eleven rows
     console.print(f"paper protocol: mean F1 of the {count} medians: {paper['mean_f1']}")
-    console.print(_table(f"Per-context scores, convention {both_empty}", result.per_head, "action"))
+    output.table(_table(f"Per-context scores, convention {both_empty}", result.per_head, "action"))
     console.print(f"mean F1 (of the per-head medians): {result.mean_f1}")
-    console.print(_table("Effects (initiated and terminated merged)", result.effects, "fluent"))
+    output.table(_table("Effects (initiated and terminated merged)", result.effects, "fluent"))
     console.print(f"mean F1 of effects: {result.effects_mean_f1}")
 
 
@@ -143,28 +147,33 @@ def diff_command(
         "Exit 1 when the theories differ (a rule added or removed), as git diff --exit-code."))] = False,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    plain: PlainOption = False,
+    wide: WideOption = False,
 ) -> None:
     """Rules added, removed and kept (up to renaming and body order), and how often behaviour differs.
 
     Behaviour: the fraction of random legal contexts in which the two theories' feasible actions differ.
     """
+    from workbench.cli.tables import table_output
     from workbench.theory_diff import diff_theories
 
+    output = table_output(plain, wide)
     diff = diff_theories(first, second, contexts, seed, domain_of(domain_name))
     if json_:
         emit_json(diff.to_json())
     else:
-        _print_diff(diff)
+        _print_diff(diff, output)
     if exit_code and diff.differs:
         raise typer.Exit(code=1)
 
 
-def _print_diff(diff: TheoryDiff) -> None:
+def _print_diff(diff: TheoryDiff, output: "TableOutput") -> None:
     """The removed and added rules (the kept ones counted, not listed); one line for the same rules."""
     from rich.markup import escape
-    from rich.table import Table
 
-    console = stdout()
+    from workbench.cli.tables import Grid, Styled
+
+    console = output.console
     fraction = diff.differing_contexts / diff.contexts
     behaviour = (f"feasible actions differ in {diff.differing_contexts} of {diff.contexts} random contexts "
                  f"({fraction:.1%})")
@@ -172,12 +181,12 @@ def _print_diff(diff: TheoryDiff) -> None:
         console.print(f"identical: {escape(diff.first.name)} and {escape(diff.second.name)} have the same {diff.kept} "
                       f"rules (up to renaming and body order); {behaviour}", soft_wrap=True)
         return
-    table = Table(title=f"{escape(diff.first.name)} → {escape(diff.second.name)}")
+    table = Grid(f"{diff.first.name} → {diff.second.name}")
     table.add_column("head")
     table.add_column("change")
-    table.add_column("rule")
+    table.add_column("rule", keep=True)
     for change in diff.changes:
-        marker = "[red]-[/red]" if change["change"] == "removed" else "[green]+[/green]"
-        table.add_row(escape(change["head"]), marker, escape(change["rule"]))
-    console.print(table)
+        marker = Styled("-", "red") if change["change"] == "removed" else Styled("+", "green")
+        table.add_row(change["head"], marker, change["rule"])
+    output.table(table)
     console.print(f"{diff.kept} rules kept (up to renaming and body order); {behaviour}")

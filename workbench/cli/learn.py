@@ -15,13 +15,14 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, count, emit_json, seconds, stderr, stdout
+from workbench.cli.common import PlainOption, WideOption, cli_errors, count, emit_json, seconds, stderr, stdout
 from workbench.errors import BadInputError
 from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH
 from workbench.limits import MAX_REPEAT, MAX_RULE_LENGTH, MAX_TIME_LIMIT
 
 if TYPE_CHECKING:
     from workbench.learner.task import LearningResult
+    from workbench.cli.tables import TableOutput
 
 __all__ = ["register", "Engine", "default_reference_dir"]
 
@@ -35,30 +36,30 @@ TaskPath = Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=
                                           help="An ILASP task file.")]
 
 
-def _print_result(result: "LearningResult") -> None:
-    from rich.table import Table
+def _print_result(result: "LearningResult", output: "TableOutput") -> None:
+    from workbench.cli.tables import Grid
 
-    console = stdout()
+    console = output.console
     if result.status == "unsatisfiable":
         console.print(f"[bold red]UNSATISFIABLE[/]: no hypothesis in the space of {result.space_size} rules "
                       f"covers every mandatory example ({result.seconds:.3f} s, {result.engine}).")
         return
-    table = Table(title="Hypothesis", show_lines=False)
-    table.add_column("rule", overflow="fold")
+    table = Grid("Hypothesis", options={"show_lines": False})
+    table.add_column("rule", keep=True)
     table.add_column("length", justify="right")
     for index, rule in enumerate(result.hypothesis):
         length = result.rule_lengths[index] if index < len(result.rule_lengths) else ""
         table.add_row(rule, str(length))
     if not result.hypothesis:
         table.add_row("(empty hypothesis)", "0")
-    console.print(table)
+    output.table(table)
     if result.uncovered:
-        missed = Table(title="Uncovered examples")
+        missed = Grid("Uncovered examples")
         missed.add_column("example")
         missed.add_column("penalty", justify="right")
         for ident in result.uncovered:
             missed.add_row(ident, str(result.penalties.get(ident, "")))
-        console.print(missed)
+        output.table(missed)
     console.print(f"[bold green]optimal[/]: cost {result.cost} = length {result.length} + penalty "
                   f"{result.penalty}; space {result.space_size} rules; {result.seconds:.3f} s ({result.engine})")
 
@@ -79,6 +80,8 @@ def learn_command(
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object instead of tables.")] = False,
     explain: Annotated[bool, typer.Option("--explain", help="Say which exact path solved the task, and why "
                                                            "(JSON: keys path and why).")] = False,
+    plain: PlainOption = False,
+    wide: WideOption = False,
 ) -> None:
     """Learn an optimal hypothesis for TASK.las (exit 0 optimal, 1 unsatisfiable, 2 bad input)."""
     from workbench.grounding import check_task
@@ -86,6 +89,9 @@ def learn_command(
     from workbench.limits import run_with_deadline
     from workbench.solving import check_text_limits
     from workbench.textio import read_text
+    from workbench.cli.tables import table_output
+
+    output = table_output(plain, wide)
 
     def work(progress: Any = None) -> "LearningResult":
         text = read_text(task, "task file")  # decoded once: BOM stripped, bad bytes located
@@ -112,9 +118,9 @@ def learn_command(
             labels = {"space": "preparing the hypothesis space…", "coverage": "computing coverage…",
                       "search": "searching for an optimal hypothesis…"}
             result = run(lambda stage: status.update(labels.get(stage, stage)))
-        _print_result(result)
+        _print_result(result, output)
         if explain:
-            stdout().print(f"path: {result.path or result.engine} — {result.path_reason or 'an external binary'}",
+            output.console.print(f"path: {result.path or result.engine} — {result.path_reason or 'an external binary'}",
                            markup=False)
     if result.status == "unsatisfiable":
         raise typer.Exit(code=1)

@@ -15,7 +15,9 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stderr, stdout
+from workbench.cli.common import (DomainOption, PlainOption, WideOption, cli_errors, count, domain_of, emit_json, stderr,
+                                   stdout)
+from workbench.cli.tables import table_output
 from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_RULE_LENGTH, MAX_SEED, MAX_WORKERS
 
 if TYPE_CHECKING:
@@ -98,6 +100,8 @@ def offline_command(
     = Naming.description,
     domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    plain: PlainOption = False,
+    wide: WideOption = False,
 ) -> None:
     """Learn preconditions, constraints and effects from recordings (Algorithm 1) into a new versioned theory."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -106,6 +110,7 @@ def offline_command(
     from workbench.pipeline.offline import DEFAULT_OUT, run_offline
     from workbench.experiments.truth_labelled import run_truth_labelled
 
+    output = table_output(plain, wide)
     if explore and not sim_executions:
         raise BadInputError("--oracle-explore describes the simulated executions: give --sim-executions N too")
     if truth_contexts is not None and (data or baseline or phi != Phi.sem or others != Others.group
@@ -165,18 +170,19 @@ def offline_command(
     if json_output:
         emit_json(result.to_json())
         return
-    from rich.table import Table
+    from workbench.cli.tables import Grid
 
     title = f"wb offline --phi {phi.value}{' --baseline' if baseline else ''}" if truth_contexts is None \
         else f"wb offline --truth-contexts {truth_contexts}"
-    table = Table(title=title)
+    table = Grid(title)
     for column in ("action", "status", "cost", "examples", "seconds", "hypothesis"):
-        table.add_column(column, overflow="fold", justify="right" if column in ("cost", "examples", "seconds") else "left")
+        table.add_column(column, justify="right" if column in ("cost", "examples", "seconds") else "left",
+                         keep=column == "hypothesis")
     for r in result.reports:
         table.add_row(r.kind, r.status, str(r.cost), str(r.examples), f"{r.seconds:.2f}",
                       "\n".join(r.hypothesis) or "(none)")
-    console_out = stdout()
-    console_out.print(table)
+    output.table(table)
+    console_out = output.console
     naming_note = f"clusters named by {result.naming} (agreement with the labels {result.naming_agreement:.2f}); " \
         if result.naming is not None and result.naming_agreement is not None else ""
     taught = "" if result.transitions in (None, result.kept) else f" ({result.transitions} teach effects)"
@@ -192,10 +198,13 @@ def examples_command(
     = None,
     ident: Annotated[Optional[str], typer.Option("--id", help="Show this example's context in full.")] = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    plain: PlainOption = False,
+    wide: WideOption = False,
 ) -> None:
     """Table of a task's examples (id, penalty, inclusions, exclusions, context size)."""
     from workbench.pipeline.inspection import example_rows, task_files
 
+    output = table_output(plain, wide)
     rows = example_rows(task_files(task, action), ident)
     if json_output:
         emit_json({"examples": [{"task": r.task, "id": r.id, "kind": r.kind, "penalty": r.penalty,
@@ -203,16 +212,17 @@ def examples_command(
                                  "context_size": r.context_size, **({"context": r.context} if ident else {})}
                                 for r in rows]})
         return
-    from rich.table import Table
+    from workbench.cli.tables import Grid
 
-    console = stdout()
-    table = Table(title=f"examples of {task}")
+    console = output.console
+    table = Grid(f"examples of {task}")
     for column in ("task", "id", "penalty", "inclusions", "exclusions", "context size"):
-        table.add_column(column, overflow="fold")
+        table.add_column(column, keep=column in ("inclusions", "exclusions"))
     for r in rows:
         table.add_row(r.task, f"{r.kind} {r.id}", "mandatory" if r.penalty is None else str(r.penalty),
-                      ", ".join(r.inclusions), _abridged(r.exclusions), str(r.context_size))
-    console.print(table)
+                      ", ".join(r.inclusions), ", ".join(r.exclusions) if output.plain else _abridged(r.exclusions),
+                      str(r.context_size))
+    output.table(table)
     if ident:
         for r in rows:
             console.print(f"{r.id} ({r.task}) inclusions: {{{', '.join(r.inclusions)}}}", markup=False,
@@ -238,6 +248,8 @@ def rules_command(
     = None,
     domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    plain: PlainOption = False,
+    wide: WideOption = False,
 ) -> None:
     """Rules of a theory grouped by head, with length, provenance and (with --tasks) coverage."""
     from dataclasses import replace
@@ -245,6 +257,7 @@ def rules_command(
     from workbench.learner import read_task
     from workbench.pipeline.inspection import coverage, read_theory
 
+    output = table_output(plain, wide)
     header, rules = read_theory(theory, domain_of(domain_name))
     if tasks is not None:
         from workbench.pipeline.inspection import check_complete_run
@@ -269,18 +282,18 @@ def rules_command(
         emit_json({"theory": str(theory), "header": header,
                    "groups": _grouped_json(rules)})
         return
-    from rich.table import Table
+    from workbench.cli.tables import Grid
 
-    table = Table(title=str(theory))
+    table = Grid(str(theory))
     for column in ("group", "rule", "length", "provenance") + (("derives", "violates") if tasks else ()):
-        table.add_column(column, overflow="fold")
+        table.add_column(column, keep=column == "rule")
     for rule in rules:
         row = [rule.group, rule.text, str(rule.length), rule.provenance]
         if tasks:
             row += [f"{rule.covers}/{rule.examples}" if rule.covers is not None else "",
                     str(rule.violates) if rule.violates is not None else ""]
         table.add_row(*row)
-    stdout().print(table)
+    output.table(table)
 
 
 def _grouped_json(rules: "list[TheoryRule]") -> dict[str, list[dict[str, object]]]:

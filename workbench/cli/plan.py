@@ -7,7 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stdout
+from workbench.cli.common import DomainOption, PlainOption, WideOption, cli_errors, count, domain_of, emit_json
 from workbench.numbers import MAX_INTEGER
 
 __all__ = ["plan_command"]
@@ -23,13 +23,17 @@ def plan_command(
     list_: Annotated[bool, typer.Option("--list", help="List the scenarios and exit.")] = False,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    plain: PlainOption = False,
+    wide: WideOption = False,
 ) -> None:
     """Plan from an initial state to the goal and print a shortest plan."""
     from workbench.errors import BadInputError
     from workbench.planning import plan
     from workbench.scenarios import heldout_scenarios, list_scenarios, load_scenario
     from workbench.states import read_state
+    from workbench.cli.tables import Grid, table_output
 
+    output = table_output(plain, wide)
     domain = domain_of(domain_name)
     if list_:
         # Every scenario --scenario accepts, the held-out ones marked (never learned from, docs/refinement.md).
@@ -38,14 +42,12 @@ def plan_command(
             emit_json([{"name": s.name, "number": s.number, "title": s.title, "file": str(s.path), "held_out": held}
                        for s, held in scenarios])
             return
-        from rich.table import Table
-
-        table = Table(title="Scenarios")
+        table = Grid("Scenarios")
         for column in ("number", "name", "description"):
             table.add_column(column)
         for s, held in scenarios:
             table.add_row("" if s.number is None else str(s.number), s.name + (" (held out)" if held else ""), s.title)
-        stdout().print(table)
+        output.table(table)
         return
     if state is None and scenario is None:
         raise BadInputError("give --scenario NAME_OR_NUMBER or --state FILE.lp (wb plan --list names the scenarios)")
@@ -61,16 +63,13 @@ def plan_command(
             "seconds": round(result.seconds, 4),
         })
         return
-    from rich.table import Table
-
-    console = stdout()
     title = f"Plan for {chosen.name if chosen else state}: {result.length} actions in {result.seconds:.2f} s"
-    table = Table(title=title)
+    table = Grid(title)
     table.add_column("step", justify="right")
-    table.add_column("action")
-    table.add_column("changes")
+    table.add_column("action", keep=True)
+    table.add_column("changes", keep=True)
     for step, action in enumerate(result.actions, start=1):
         before, after = set(result.states[step - 1]), set(result.states[step])
         changes = [f"+{f}" for f in sorted(after - before)] + [f"-{f}" for f in sorted(before - after)]
         table.add_row(str(step), action, " ".join(changes))
-    console.print(table)
+    output.table(table)
