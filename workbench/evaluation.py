@@ -35,6 +35,7 @@ from typing import Any
 import clingo
 import numpy as np
 
+from workbench.choices import BOTH_EMPTY
 from workbench.domain import Domain, load_domain
 from workbench.errors import BadInputError, Position
 from workbench.resources import asp_path
@@ -263,8 +264,8 @@ def evaluate(learned: Theory, truth: Theory | TruthOn, contexts: int = 1000, see
 
     ``truth`` may be a :class:`TruthOn` (the ground truth's answers, computed once): then its
     contexts are used and ``contexts``, ``seed``, ``stream`` and ``avoid`` are ignored."""
-    if both_empty not in ("skip", "agree"):
-        raise BadInputError(f"unknown convention for empty sets {both_empty!r} (skip or agree)")
+    if both_empty not in BOTH_EMPTY:
+        raise BadInputError(f"unknown convention for empty sets {both_empty!r} ({' or '.join(BOTH_EMPTY)})")
     reference = truth if isinstance(truth, TruthOn) else truth_on_random(truth, contexts, seed, stream, avoid)
     return _compare(learned, reference, both_empty)
 

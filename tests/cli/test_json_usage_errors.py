@@ -30,7 +30,7 @@ def test_unknown_option_is_a_json_error(monkeypatch: pytest.MonkeyPatch, capsys:
 def test_missing_argument_is_a_json_error(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
     code, out, _ = run(["eval", "--json"], monkeypatch, capsys)
     assert code == 2
-    assert json.loads(out)["error"] == "Missing argument 'theory'."
+    assert json.loads(out)["error"] == "Missing argument 'THEORY.lp'."
 
 
 def test_no_result_keeps_exit_code_one(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:

@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+from typing import Any, get_args
+
 import typer
 import typer.core
 
 from workbench import __version__
+from workbench.cli.common import HELP_SETTINGS, choice_form
 
 __all__ = ["app", "main"]
 
@@ -15,18 +19,55 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    context_settings=HELP_SETTINGS,
 )
 
 
-_display_type = typer.core.TyperOption.display_type_rich
+#: The placeholder of a value by its Python type (a path by what it may be: ``dir_okay=False`` FILE,
+#: ``file_okay=False`` DIR, else PATH); an option says better with its own ``metavar=`` (SECONDS, NAME).
+_FORMS: dict[Any, str] = {int: "N", float: "X", str: "TEXT"}
+_PATHS = {"file": "FILE", "dir": "DIR"}
+#: What a value of these options is, the same in every command (a list option: ``NAME...``).
+_NAMED = {"--scenario": "NAME", "--scenarios": "NAME", "--theory": "FILE", "--data": "DIR", "--runs": "DIR",
+          "--seeds": "N", "--sizes": "N"}
 
 
-def _flag_type(self: typer.core.TyperOption, ctx: typer.core._click.Context) -> str | None:
-    """Flags are shown as flags (``--json``), not as options taking a ``<bool>``."""
-    return None if self.is_flag else _display_type(self, ctx)
+def _value_form(param: Any) -> str:
+    """The value's form in ``--help`` from the parameter itself, in one vocabulary: a fixed set of values
+    as :func:`~workbench.cli.common.choice_form` shows it, otherwise a placeholder in capitals; a list
+    is its element's form followed by ``...`` (Typer's own ``<list[Path]>``, ``<str>``, ``<path>``
+    named Python types)."""
+    from typer.core import normalize_choice_value
+
+    desc = param.type_descriptor
+    element = get_args(desc.annotation)[0] if desc.is_list else desc.annotation
+    named = next((_NAMED[o] for o in getattr(param, "opts", ()) if o in _NAMED), None)
+    if named is not None:
+        form = named
+    elif desc.is_choice:
+        form = choice_form(str(normalize_choice_value(c, desc.case_sensitive, None)) for c in desc.choices or ())
+    elif isinstance(element, type) and issubclass(element, Path):
+        form = _PATHS.get(desc.path_type, "PATH")
+    else:
+        form = _FORMS.get(element, "TEXT")
+    return form + "..." if desc.is_list or param.nargs != 1 else form
 
 
-typer.core.TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign]
+def _option_form(self: typer.core.TyperOption, ctx: typer.core._click.Context) -> str | None:
+    """Flags are shown as flags (``--json``), not as options taking a ``<bool>``; an option's own
+    ``metavar=`` wins, else :func:`_value_form`."""
+    if self.is_flag:
+        return None
+    return self.metavar if self.metavar is not None else _value_form(self)
+
+
+def _argument_form(self: typer.core.TyperArgument, ctx: typer.core._click.Context) -> str | None:
+    """An argument with a ``metavar=`` is named by it (THEORY.lp, DIR): nothing more; else its form."""
+    return None if self.metavar is not None else _value_form(self)
+
+
+typer.core.TyperOption.display_type_rich = _option_form  # type: ignore[method-assign]
+typer.core.TyperArgument.display_type_rich = _argument_form  # type: ignore[method-assign, assignment]
 
 
 def _version(value: bool) -> None:

@@ -9,8 +9,9 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, real, stdout
+from workbench.cli.common import HELP_SETTINGS, DomainOption, choice_form, cli_errors, count, domain_of, emit_json, real, stdout
 from workbench.limits import MAX_CONTEXTS, MAX_QUESTIONS, MAX_REPEAT, MAX_SEED, MAX_TEMPERATURE
+from workbench.refinement.choices import POLICY_MODES
 from workbench.errors import BadInputError
 
 if TYPE_CHECKING:
@@ -19,7 +20,8 @@ if TYPE_CHECKING:
 
 __all__ = ["bench_app"]
 
-bench_app = typer.Typer(help="Benchmarks: print seconds (and memory) per workload.", no_args_is_help=True)
+bench_app = typer.Typer(help="Benchmarks: print seconds (and memory) per workload.", no_args_is_help=True,
+                        context_settings=HELP_SETTINGS)
 
 
 def _online_rounds(kind: str, rounds: int, domain: "Domain") -> "list[tuple[Example, ...]]":
@@ -62,16 +64,16 @@ def _online_rounds(kind: str, rounds: int, domain: "Domain") -> "list[tuple[Exam
 def bench_relearn_command(
     offline_run: Annotated[Path, typer.Option("--offline-run", exists=True, file_okay=False,
                                               help="An offline run folder (`wb offline --out DIR`) with KIND.las.")],
-    kind: Annotated[Optional[str], typer.Option("--kind", help="The label whose preconditions are relearned "
+    kind: Annotated[Optional[str], typer.Option("--kind", metavar="NAME", help="The label whose preconditions are relearned "
                                                 "(default: the domain's \\[bench] relearn_kind, else its first kind).")] = None,
     rounds: Annotated[int, typer.Option("--rounds", parser=count(1, MAX_REPEAT), metavar="N",
                                         help="Relearning calls, two examples more each.")] = 10,
     domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Seconds per online relearning call: learn_feasibility() on the whole task (from scratch: the
-    task file read each call, the space generated once) against relearn_label's incremental learner
-    (the same semantics, the planner's)."""
+    """Seconds per online relearning call: learn_feasibility() on the whole task against relearn_label's incremental learner.
+
+    From scratch, the task file is read each call and the space generated once; both learn with the same semantics, the planner's."""
     from dataclasses import replace
 
     from workbench.learner.feasibility import learn_feasibility
@@ -133,9 +135,9 @@ def bench_questions_command(
                                       help=f"Seed of the questions' pool (0 to {MAX_SEED}).")] = 0,
     theory: Annotated[Path, typer.Option("--theory", dir_okay=False, exists=True, help="The starting theory.")]
     = Path("examples/refinement/runs/002-sem/theory-002.lp"),
-    prior: Annotated[Optional[str], typer.Option("--prior", metavar="N|IN/EX|rho", help=(
+    prior: Annotated[Optional[str], typer.Option("--prior", metavar="N|IN/EX|RHO", help=(
         "The offline examples' weight while the learner asks: N each, IN for their inclusions and EX for their "
-        "exclusions, or rho (their own ρ·100); default 100/1.")) ] = None,
+        "exclusions, or RHO (their own ρ·100); default 100/1.")) ] = None,
     temperature: Annotated[Optional[float], typer.Option(
         "--temperature", parser=real(0.01, MAX_TEMPERATURE), metavar="T", help=(
             f"T of the alternatives' weight exp(-ΔΓ/T), 0.01 to {MAX_TEMPERATURE:g}; default the shipped choice, "
@@ -143,7 +145,7 @@ def bench_questions_command(
     policy_weight: Annotated[Optional[float], typer.Option("--policy-weight", parser=real(0.0, 1.0), metavar="W", help=(
         "How much a recording's policy exclusion counts in an alternative's ΔΓ, 0 to 1; default the shipped "
         "choice, 1.")) ] = None,
-    policy: Annotated[Optional[str], typer.Option("--policy", metavar="keep|prequential", help=(
+    policy: Annotated[Optional[str], typer.Option("--policy", metavar=choice_form(POLICY_MODES), help=(
         "How the recordings' policy exclusions take part in relearning: always (keep), or per label as long as "
         "they predict the answers at least as well as their absence (prequential); default the shipped choice, "
         "keep.")) ] = None,
@@ -156,9 +158,9 @@ def bench_questions_command(
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """The learner's questions (wb refine --feedback query): seconds per question, the relearning of its
-    label plus the choice of the next question, over a session with the oracle on the symbolic backend;
-    with --score, the final theory's micro F1 on the validation stream (how the knobs were chosen)."""
+    """The learner's questions (wb refine --feedback query): seconds per question, with the oracle on the symbolic backend.
+
+    A question's seconds are the relearning of its label plus the choice of the next question; with --score, also the final theory's micro F1 on the validation stream (how the knobs were chosen)."""
     import tempfile
 
     from workbench.refinement.run import start_session
@@ -174,8 +176,6 @@ def bench_questions_command(
     if swaps is not None:
         extra["swaps"] = swaps
     if policy is not None:
-        from workbench.refinement.asking import POLICY_MODES
-
         if policy not in POLICY_MODES:
             raise BadInputError(f"--policy takes one of {', '.join(POLICY_MODES)}, got {policy!r}")
         extra["policy"] = policy
@@ -236,8 +236,9 @@ def bench_attempts_command(
     records: Annotated[bool, typer.Option("--records", help="With --json: every attempt, its state and outcome.")] = False,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Random attempts in the simulator, judged by perception, beside the ground truth's verdict, per
-    kind (workbench/attempt_table.py; docs/sim.md: attempts)."""
+    """Random attempts in the simulator, judged by perception, beside the ground truth's verdict, per kind.
+
+    The table is workbench/attempt_table.py's; docs/sim.md (attempts) explains it."""
     from workbench.attempt_table import CLASSES, attempt_table
 
     domain = domain_of(domain_name)

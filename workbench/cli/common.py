@@ -10,7 +10,7 @@ from __future__ import annotations
 import functools
 import json
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING, Annotated, Any, Optional, TypeVar
 
 import typer
@@ -22,7 +22,8 @@ if TYPE_CHECKING:
 
     from workbench.domain import Domain
 
-__all__ = ["cli_errors", "emit_json", "error_object", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
+__all__ = ["cli_errors", "emit_json", "error_object", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "HELP_SETTINGS",
+           "choice_form", "DomainOption",
            "domain_of", "domain_flag", "count", "seconds", "real"]
 
 #: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
@@ -105,8 +106,19 @@ def real(low: float, high: float) -> Callable[[Any], float]:
     return parse
 
 
+#: ``context_settings`` of the app and every group: ``-h`` is ``--help`` (no command uses ``-h`` otherwise).
+HELP_SETTINGS: dict[str, Any] = {"help_option_names": ["-h", "--help"]}
+
 #: ``context_settings`` of a command with a space-separated list option (see :func:`spaced_list`).
-LIST_SETTINGS = {"allow_extra_args": True}
+LIST_SETTINGS: dict[str, Any] = {"allow_extra_args": True, **HELP_SETTINGS}
+
+
+def choice_form(values: Iterable[str]) -> str:
+    """The one form ``--help`` shows an option with a fixed set of values in: ``<sem|kin|oracle>``
+    (a placeholder is in capitals, FILE, N, NAME|DIR; literal values are lower case in angle brackets).
+    Give it the tuple the command validates against, so the help and the check cannot disagree; the
+    Enum options get the same form from app.py's display patch."""
+    return "<" + "|".join(values) + ">"
 
 F = TypeVar("F", bound=Callable[..., Any])
 

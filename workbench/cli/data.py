@@ -11,13 +11,14 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, domain_of, emit_json, stderr
+from workbench.choices import IMPORT_FORMATS
+from workbench.cli.common import HELP_SETTINGS, DomainOption, choice_form, cli_errors, domain_of, emit_json, stderr
 
 __all__ = ["register", "fetch_command", "import_command"]
 
 
 def fetch_command(
-    base_url: Annotated[Optional[str], typer.Option("--base-url", help="Where the files are (default: the "
+    base_url: Annotated[Optional[str], typer.Option("--base-url", metavar="URL", help="Where the files are (default: the "
                                                     "paper's public repository on GitHub; file:// works).")] = None,
     dest: Annotated[Optional[Path], typer.Option("--dest", file_okay=False,
                                                  help="Cache folder (default: $XDG_CACHE_HOME/asp-workbench).")] = None,
@@ -63,7 +64,7 @@ def import_command(
     out: Annotated[Path, typer.Option("--out", file_okay=False,
                                       help="The recording folder to write (fluents.txt, coeffs.npy); never over "
                                            "existing files.")],
-    source_format: Annotated[str, typer.Option("--format", metavar="auto|rosbag|csv",
+    source_format: Annotated[str, typer.Option("--format", metavar=choice_form(IMPORT_FORMATS),
                                                help="The source's kind (auto: by its name).")] = "auto",
     domain_name: DomainOption = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
@@ -88,6 +89,7 @@ def import_command(
 def register(app: typer.Typer) -> typer.Typer:
     """Attach ``data fetch`` and ``data import`` to ``app`` as the ``data`` group; returns the group."""
     data_app = typer.Typer(help="Recordings: fetch the public dVRK data into the cache; import a bag or CSV file.",
+                           context_settings=HELP_SETTINGS,
                            no_args_is_help=True)
     data_app.command("fetch")(cli_errors(fetch_command))
     data_app.command("import")(cli_errors(import_command))

@@ -8,11 +8,12 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, emit_json, stderr, stdout
+from workbench.cli.common import HELP_SETTINGS, cli_errors, emit_json, stderr, stdout
 
 __all__ = ["domain_app", "check_command", "new_command"]
 
-domain_app = typer.Typer(help="Domains as folders: check one, or start a new one.", no_args_is_help=True)
+domain_app = typer.Typer(help="Domains as folders: check one, or start a new one.", no_args_is_help=True,
+                         context_settings=HELP_SETTINGS)
 
 
 @domain_app.command("check")
@@ -50,7 +51,7 @@ def check_command(
 @cli_errors
 def new_command(
     name: Annotated[str, typer.Argument(metavar="NAME", help="The new domain's name (lower case, digits, _).")],
-    out: Annotated[Optional[Path], typer.Option("--out", help="Folder to write NAME/ in (default: here).")] = None,
+    out: Annotated[Optional[Path], typer.Option("--out", metavar="DIR", help="Folder to write NAME/ in (default: here).")] = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Write a small domain folder NAME/ that passes wb domain check (never over an existing one)."""

@@ -9,7 +9,8 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, stdout
+from workbench.choices import BOTH_EMPTY, SCORED_STREAMS
+from workbench.cli.common import DomainOption, choice_form, cli_errors, count, domain_of, emit_json, stdout
 from workbench.limits import MAX_CONTEXTS, MAX_SEED
 
 if TYPE_CHECKING:
@@ -20,7 +21,8 @@ if TYPE_CHECKING:
 
 __all__ = ["eval_command", "diff_command"]
 
-TheoryFile = Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, help="Theory .lp file.")]
+TheoryFile = Annotated[Path, typer.Argument(exists=True, dir_okay=False, readable=True, metavar="THEORY.lp",
+                                                     help="Theory .lp file.")]
 
 
 def _table(title: str, rows: dict[str, dict[str, Any]], first: str) -> "Table":
@@ -69,15 +71,15 @@ def eval_command(
                                       help=f"Seed of the random contexts (0 to {MAX_SEED}).")] = 0,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", dir_okay=False, help="Also write the table as CSV.")] = None,
-    both_empty: Annotated[str, typer.Option("--both-empty", help="A context where neither side has an action of a head: "
-                                            "'skip' it, or count it as 'agree' (F1 = 1).")] = "skip",
-    stream: Annotated[str, typer.Option("--stream", metavar="test|validation", help=(
+    both_empty: Annotated[str, typer.Option("--both-empty", metavar=choice_form(BOTH_EMPTY), help=(
+        "A context where neither side has an action of a head: 'skip' it, or count it as 'agree' (F1 = 1)."))] = "skip",
+    stream: Annotated[str, typer.Option("--stream", metavar=choice_form(SCORED_STREAMS), help=(
         "The stream of states scored: test (what reports score), or validation (where knobs are chosen).")) ] = "test",
     domain_name: DomainOption = None,
 ) -> None:
-    """Compare a theory's feasible actions and effects with the ground truth: micro-averaged F1 (the
-    headline), the paper's Table 2 protocol, and per-context medians (docs/evaluation.md). The states
-    are distinct states of the test stream, none that the theory was trained on."""
+    """Compare a theory's feasible actions and effects with the ground truth: micro F1, Table 2's protocol, per-context medians.
+
+    Micro-averaged F1 is the headline (docs/evaluation.md). The states are distinct states of the test stream, none that the theory was trained on."""
     from workbench.errors import BadInputError
     from workbench.evaluation import evaluate
     from workbench.io import write_text_atomic
@@ -87,10 +89,9 @@ def eval_command(
 
     if csv_path is not None and csv_path.exists():
         raise BadInputError("refusing to overwrite an existing file", None, str(csv_path))
-    from workbench.streams import TEST, VALIDATION
     from workbench.trained_on import theory_ledger, training_states
 
-    if stream not in (TEST, VALIDATION):
+    if stream not in SCORED_STREAMS:
         raise BadInputError(f"unknown --stream {stream!r} (choose test or validation; the train stream is never scored)")
     domain = domain_of(domain_name)
     result = evaluate(load_theory([theory], domain), ground_truth(domain), contexts, seed, both_empty, stream,

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import cli_errors, count, emit_json, seconds, stderr, stdout
+from workbench.cli.common import choice_form, cli_errors, count, emit_json, seconds, stderr, stdout
 from workbench.errors import BadInputError
 from workbench.learner.task import DEFAULT_MAX_RULE_LENGTH
 from workbench.limits import MAX_REPEAT, MAX_RULE_LENGTH, MAX_TIME_LIMIT
@@ -67,12 +67,12 @@ def learn_command(
     task: TaskPath,
     engine: Annotated[Engine, typer.Option("--engine", help="builtin (clingo) or ilasp (an ILASP 4 binary).")]
     = Engine.builtin,
-    ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", help="The ILASP binary (default: ILASP on PATH).")]
+    ilasp_bin: Annotated[Optional[Path], typer.Option("--ilasp-bin", metavar="FILE", help="The ILASP binary (default: ILASP on PATH).")]
     = None,
     max_rule_length: Annotated[int, typer.Option("--max-rule-length", parser=count(1, MAX_RULE_LENGTH), metavar="N",
                                                  help=f"Longest rule of a mode-declared space (head included; at most "
                                                       f"{MAX_RULE_LENGTH}).")] = DEFAULT_MAX_RULE_LENGTH,
-    time_limit: Annotated[Optional[float], typer.Option("--time-limit", parser=seconds(MAX_TIME_LIMIT), metavar="S",
+    time_limit: Annotated[Optional[float], typer.Option("--time-limit", parser=seconds(MAX_TIME_LIMIT), metavar="SECONDS",
                                             help=f"Seconds before giving up (every stage; exit 1; at most "
                                                  f"{MAX_TIME_LIMIT:g}).")]
     = None,
@@ -190,9 +190,9 @@ def bench_learner_command(
                                                    help="Any folder of .las tasks (searched recursively): status, "
                                                         "cost, seconds and path per task, with ILASP/FastLAS "
                                                         "beside ours when on PATH.")] = None,
-    time_limit: Annotated[float, typer.Option("--time-limit", parser=seconds(MAX_TIME_LIMIT), metavar="S",
+    time_limit: Annotated[float, typer.Option("--time-limit", parser=seconds(MAX_TIME_LIMIT), metavar="SECONDS",
                                               help="Seconds per task and engine in --corpus mode.")] = 300.0,
-    semantics: Annotated[str, typer.Option("--semantics", metavar="ilasp|planner",
+    semantics: Annotated[str, typer.Option("--semantics", metavar=choice_form(SEMANTICS),
                                            help="ILASP's semantics (learn) or the planner's: preconditions and "
                                                 "constraints together, as wb offline learns.")] = "ilasp",
     max_rule_length: Annotated[Optional[int], typer.Option("--max-rule-length", parser=count(2, MAX_RULE_LENGTH),
@@ -200,8 +200,7 @@ def bench_learner_command(
                                                            help="Literals per rule (default: the learner's).")]
     = None,
 ) -> None:
-    """Seconds (parse / coverage / search / total, best of N; CPU time too), the hypothesis space's
-    size and peak memory per task."""
+    """Seconds (parse / coverage / search / total, best of N; CPU time too), the hypothesis space's size and peak memory per task."""
     import tracemalloc
 
     if semantics not in SEMANTICS:

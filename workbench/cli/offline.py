@@ -188,9 +188,9 @@ def offline_command(
 
 def examples_command(
     task: Annotated[Path, typer.Argument(exists=True, metavar="TASK.las|DIR", help="A task file or a run folder.")],
-    action: Annotated[Optional[str], typer.Option("--action", help="Only this action's task (in a folder).")]
+    action: Annotated[Optional[str], typer.Option("--action", metavar="NAME", help="Only this action's task (in a folder).")]
     = None,
-    ident: Annotated[Optional[str], typer.Option("--id", help="Show this example's context in full.")] = None,
+    ident: Annotated[Optional[str], typer.Option("--id", metavar="ID", help="Show this example's context in full.")] = None,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Table of a task's examples (id, penalty, inclusions, exclusions, context size)."""

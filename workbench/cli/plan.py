@@ -17,7 +17,7 @@ __all__ = ["plan_command"]
 def plan_command(
     scenario: Annotated[Optional[str], typer.Option("--scenario", "-s", help="Scenario name or number (see --list).")] = None,
     theory: Annotated[Optional[list[Path]], typer.Option("--theory", help="Theory .lp file(s); default: the ground truth.")] = None,
-    state: Annotated[Optional[Path], typer.Option("--state", help="Initial state as fluent facts (.lp); overrides the scenario's.")] = None,
+    state: Annotated[Optional[Path], typer.Option("--state", metavar="FILE", help="Initial state as fluent facts (.lp); overrides the scenario's.")] = None,
     max_steps: Annotated[int, typer.Option("--max-steps", parser=count(0, MAX_INTEGER), metavar="N",
                                            help="Longest plan searched (at most 200).")] = 60,
     list_: Annotated[bool, typer.Option("--list", help="List the scenarios and exit.")] = False,

@@ -8,10 +8,10 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import (DomainOption, cli_errors, count, domain_flag, domain_of, emit_json, spaced_list, stderr,
+from workbench.cli.common import (DomainOption, choice_form, cli_errors, count, domain_flag, domain_of, emit_json, spaced_list, stderr,
                                   stdout)
 from workbench.limits import MAX_ACTIONS, MAX_CONTEXTS, MAX_QUESTIONS, MAX_SEED
-from workbench.refinement.choices import BACKENDS, EXPERTS
+from workbench.refinement.choices import BACKENDS, EXPERTS, FEEDBACK, SCENARIO_FEEDBACK
 
 __all__ = ["refine_command", "refine_report_command"]
 
@@ -23,10 +23,10 @@ def refine_command(
     scenarios: Annotated[Optional[list[str]], typer.Option(
         "--scenarios", help="Several scenarios in order: --scenarios 1 2 3.")] = None,
     expert: Annotated[Optional[str], typer.Option(
-        "--expert", help="Who answers: " + " or ".join(EXPERTS) + " (default human: you, at the terminal).")] = None,
+        "--expert", metavar=choice_form(EXPERTS), help="Who answers: " + " or ".join(EXPERTS) + " (default human: you, at the terminal).")] = None,
     theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False, help=(
         "Starting theory (default: the newest complete runs/offline/NNN-sem of the domain)."))] = None,
-    backend: Annotated[str, typer.Option("--backend", help="Where actions run: " + " or ".join(BACKENDS) + (
+    backend: Annotated[str, typer.Option("--backend", metavar=choice_form(BACKENDS), help="Where actions run: " + " or ".join(BACKENDS) + (
         " (pybullet + camera, or ground-truth transitions).")) ] = "sim",
     session: Annotated[Optional[Path], typer.Option("--session", file_okay=False,
                                                     help="Session folder (default sessions/NNN).")] = None,
@@ -34,7 +34,7 @@ def refine_command(
                                                    help="Continue an interrupted session folder.")] = None,
     max_actions: Annotated[int, typer.Option("--max-actions", parser=count(1, MAX_ACTIONS), metavar="N",
                                              help=f"Actions per scenario at most (1 to {MAX_ACTIONS}).")] = 60,
-    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state|query", help=(
+    feedback: Annotated[str, typer.Option("--feedback", metavar=choice_form(FEEDBACK), help=(
         "What the expert answers: approve or forbid each proposed action (action, the paper's protocol), also "
         "which actions are allowed in every visited state (state), or the learner's own yes/no questions "
         "(query: no scenario runs).")) ] = "action",
@@ -131,7 +131,8 @@ def _print(payload: dict[str, Any]) -> None:
 
 @cli_errors
 def refine_report_command(
-    backend: Annotated[str, typer.Option("--backend", help="sim (pybullet + camera) or symbolic.")] = "sim",
+    backend: Annotated[str, typer.Option("--backend", metavar=choice_form(BACKENDS), help=(
+        "Where actions run: sim (pybullet + camera) or symbolic (ground-truth transitions)."))] = "sim",
     theory: Annotated[Optional[Path], typer.Option("--theory", dir_okay=False, help=(
         "Starting theory (default: the newest complete runs/offline/NNN-sem of the domain)."))] = None,
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
@@ -141,8 +142,8 @@ def refine_report_command(
                                           help=f"Random legal contexts of the evaluation (at most {MAX_CONTEXTS}).")] = 1000,
     drop_sections: Annotated[bool, typer.Option("--drop-sections", help="Allow the new report to lack a section "
                                                 "the existing one has.")] = False,
-    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state", help=(
-        "The expert's protocol, as wb refine --feedback.")) ] = "action",
+    feedback: Annotated[str, typer.Option("--feedback", metavar=choice_form(SCENARIO_FEEDBACK), help=(
+        "The expert's protocol, as wb refine --feedback (not query: Table 3 runs scenarios).")) ] = "action",
     queries: Annotated[int, typer.Option("--queries", parser=count(0, MAX_QUESTIONS), metavar="N", help=(
         f"With --feedback state: questions about unvisited states per scenario, as wb refine --queries (at most "
         f"{MAX_QUESTIONS}).")) ] = 0,
@@ -151,8 +152,9 @@ def refine_report_command(
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Table 3: the oracle over scenarios 1, 2, 3 from the offline A_sem theory, scored beside the
-    paper's published theories with both metrics; writes Markdown, a learning curve and a per-head PNG."""
+    """Table 3: the oracle over scenarios 1, 2, 3 from the offline A_sem theory, beside the paper's published theories.
+
+    Both metrics score every theory; the command writes Markdown, a learning curve and a per-head PNG."""
     from workbench.errors import BadInputError, Position
     from workbench.evaluation import evaluate, truth_on_random
     from workbench.io import write_text_atomic
@@ -166,6 +168,10 @@ def refine_report_command(
     from workbench.reporting import check_sections, paper_rows, report_path
     from workbench.theory import load_theory
 
+    if backend not in BACKENDS:
+        raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
+    if feedback not in SCENARIO_FEEDBACK:
+        raise BadInputError(f"unknown --feedback {feedback!r} (choose one of {', '.join(SCENARIO_FEEDBACK)})")
     domain = domain_of(domain_name)
     out = out or report_path("refine", domain)
     names = ["1", "2", "3"]  # the paper's Table 3 (every domain numbers its refinement scenarios 1..3)

@@ -14,7 +14,7 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, emit_json, seconds, stderr, stdout
+from workbench.cli.common import DomainOption, choice_form, cli_errors, count, domain_of, emit_json, seconds, stderr, stdout
 from workbench.fuzz import KINDS
 from workbench.limits import MAX_REPEAT, MAX_SEED, MAX_TIME_LIMIT
 
@@ -26,8 +26,9 @@ def bench_fuzz_command(
     cases: Annotated[int, typer.Argument(parser=count(1, MAX_REPEAT), metavar="CASES", help="Cases per file kind.")] = 50,
     seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N",
                                       help="Seed of the mutations (another seed, other cases).")] = 1,
-    kinds: Annotated[Optional[list[str]], typer.Option("--kind", help=f"Only these kinds ({', '.join(KINDS)}).")] = None,
-    budget: Annotated[float, typer.Option("--budget", parser=seconds(MAX_TIME_LIMIT, low=0.1), metavar="S",
+    kinds: Annotated[Optional[list[str]], typer.Option("--kind", metavar=choice_form(KINDS) + "...",
+                                                               help="Only these kinds of file (default: all).")] = None,
+    budget: Annotated[float, typer.Option("--budget", parser=seconds(MAX_TIME_LIMIT, low=0.1), metavar="SECONDS",
                                           help=f"Seconds a case may take (0.1 to {MAX_TIME_LIMIT:g}).")] = 60.0,
     json_output: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:

@@ -8,9 +8,10 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
-from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_flag, domain_of,
+from workbench.cli.common import (HELP_SETTINGS, LIST_SETTINGS, DomainOption, choice_form, cli_errors, count, domain_flag, domain_of,
                                   emit_json, real, spaced_list)
 from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_QUESTIONS, MAX_SEED
+from workbench.refinement.choices import BACKENDS
 from workbench.cli.offline import NoiseFilter
 
 if TYPE_CHECKING:
@@ -22,7 +23,7 @@ __all__ = ["report_app", "SIM_EXECUTIONS", "curve_report_command"]
 SIM_EXECUTIONS = 7
 
 report_app = typer.Typer(help="Generate the result reports (docs/results/) by running the pipeline.",
-                         no_args_is_help=True)
+                         no_args_is_help=True, context_settings=HELP_SETTINGS)
 
 
 @report_app.command("offline")
@@ -51,9 +52,9 @@ def offline_report_command(
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Table 2: learn with A_sem, A_kin, the baseline and the oracle (and A_sem with its clusters named
-    by the labels), evaluate them and the paper's published theories with both metrics, write Markdown
-    and PNG figures."""
+    """Table 2: learn with A_sem, A_kin, the baseline and the oracle, evaluate them beside the paper's published theories.
+
+    A_sem is also learned with its clusters named by the labels; both metrics score every theory; the command writes Markdown and PNG figures."""
     from rich.console import Console
 
     from workbench.data.locate import default_data_dirs
@@ -145,8 +146,9 @@ def curve_report_command(
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the table as one JSON object.")] = False,
 ) -> None:
-    """The learning curve: micro F1 of `wb offline --phi sem --sim-executions N [--oracle-explore] --seed S` against N,
-    as a Markdown table and a PNG."""
+    """The learning curve: micro F1 against the number N of simulated executions, as a Markdown table and a PNG.
+
+    Each point is `wb offline --phi sem --sim-executions N [--oracle-explore] --seed S`."""
     from rich.console import Console
 
     from workbench.data.locate import default_data_dirs
@@ -214,7 +216,7 @@ def answers_report_command(
     queries: Annotated[int, typer.Option("--queries", parser=count(0, MAX_QUESTIONS), metavar="N", help=(
         "State feedback's queried states per scenario (as wb refine --feedback state --queries K; at most "
         f"{MAX_QUESTIONS}).")) ] = 10,
-    backend: Annotated[str, typer.Option("--backend", metavar="sim|symbolic", help=(
+    backend: Annotated[str, typer.Option("--backend", metavar=choice_form(BACKENDS), help=(
         "Where actions run: sim (pybullet and its camera) or symbolic (the ground truth's successor).")) ] = "sim",
     contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
                                           help=f"Test-stream states scored (at most {MAX_CONTEXTS}).")] = 1000,
@@ -225,8 +227,9 @@ def answers_report_command(
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Micro F1 on the test stream against expert answers for the paper's protocol, state feedback and
-    the learner's questions, from one starting theory (docs/results/answers.md and its PNG)."""
+    """Micro F1 on the test stream against expert answers: the paper's protocol, state feedback and the learner's questions.
+
+    All start from one theory; the report is docs/results/answers.md and its PNG."""
     import datetime as _dt
 
     from rich.console import Console
@@ -235,7 +238,6 @@ def answers_report_command(
     from workbench.experiments.answers import MARKER, answers_study, render_answers, write_answers_figure
     from workbench.io import write_text_atomic
     from workbench.pipeline.theory import portable_path
-    from workbench.refinement.choices import BACKENDS
     from workbench.reporting import report_path
 
     if backend not in BACKENDS:
@@ -284,7 +286,7 @@ def attempts_report_command(
     budget: Annotated[int, typer.Option("--budget", parser=count(1, MAX_QUESTIONS), metavar="N", help=(
         "The learner's questions after the largest episode count (as wb refine --feedback query --queries B; at "
         f"most {MAX_QUESTIONS}).")) ] = 42,
-    backend: Annotated[str, typer.Option("--backend", metavar="sim|symbolic", help=(
+    backend: Annotated[str, typer.Option("--backend", metavar=choice_form(BACKENDS), help=(
         "Where the questions' allowed actions run: sim (pybullet and its camera) or symbolic.")) ] = "sim",
     contexts: Annotated[int, typer.Option("--contexts", parser=count(1, MAX_CONTEXTS), metavar="N",
                                           help=f"Test-stream states scored (at most {MAX_CONTEXTS}).")] = 1000,
@@ -296,8 +298,9 @@ def attempts_report_command(
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
-    """Micro F1 on the test stream against the robot's attempt episodes, then against the expert's
-    answers to the learner's questions (docs/results/attempts.md and its PNG)."""
+    """Micro F1 on the test stream against the robot's attempt episodes, then against the expert's answers to questions.
+
+    The questions are the learner's; the report is docs/results/attempts.md and its PNG."""
     import datetime as _dt
 
     from rich.console import Console
@@ -307,7 +310,6 @@ def attempts_report_command(
     from workbench.experiments.attempts import MARKER, SIZES, attempts_study, render_attempts, write_attempts_figure
     from workbench.io import write_text_atomic
     from workbench.pipeline.theory import portable_path
-    from workbench.refinement.choices import BACKENDS
     from workbench.reporting import report_path
 
     if backend not in BACKENDS:

@@ -7,12 +7,13 @@ from typing import Annotated, Any
 
 import typer
 
-from workbench.cli.common import cli_errors, count, emit_json, stderr, stdout
+from workbench.cli.common import HELP_SETTINGS, cli_errors, count, emit_json, stderr, stdout
 from workbench.limits import MAX_CONTEXTS, MAX_SEED
 
 __all__ = ["session_app", "show_command"]
 
-session_app = typer.Typer(help="Refinement sessions: look at what happened in one.", no_args_is_help=True)
+session_app = typer.Typer(help="Refinement sessions: look at what happened in one.", no_args_is_help=True,
+                          context_settings=HELP_SETTINGS)
 
 
 @session_app.command("show")

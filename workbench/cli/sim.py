@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_of, emit_json, real, spaced_list,
+from workbench.cli.common import (HELP_SETTINGS, LIST_SETTINGS, DomainOption, cli_errors, count, domain_of, emit_json, real, spaced_list,
                                   stderr, stdout)
 from workbench.errors import BadInputError, NoResultError, Position
 from workbench.limits import MAX_EXECUTIONS, MAX_REPEAT, MAX_SEED
@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 __all__ = ["sim_app"]
 
 sim_app = typer.Typer(help="The pybullet scene of the domain: render, execute plans, record datasets.",
-                      no_args_is_help=True)
+                      no_args_is_help=True, context_settings=HELP_SETTINGS)
 
 ScenarioOption = Annotated[
     str, typer.Option("--scenario", "-s", help="Scenario name or number (`wb plan --list` lists them).")
@@ -59,7 +59,7 @@ def _new_file(path: Path) -> Path:
 @cli_errors
 def show(
     scenario: ScenarioOption,
-    out: Annotated[Path, typer.Option("--out", "-o", help="PNG file to write (must not exist).")],
+    out: Annotated[Path, typer.Option("--out", "-o", metavar="FILE", help="PNG file to write (must not exist).")],
     width: Annotated[int, typer.Option(parser=count(64, 1920), metavar="N", help="Image width in pixels (64 to 1920).")] = 960,
     height: Annotated[int, typer.Option(parser=count(48, 1440), metavar="N",
                                         help="Image height in pixels (48 to 1440).")] = 720,
@@ -126,7 +126,7 @@ def run(
     scenario: ScenarioOption,
     noise: NoiseOption = 0.0,
     seed: SeedOption = 0,
-    record: Annotated[Path | None, typer.Option(help="Record the execution into this new folder.")] = None,
+    record: Annotated[Path | None, typer.Option(metavar="DIR", help="Record the execution into this new folder.")] = None,
     domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
@@ -192,7 +192,7 @@ def record(
     ctx: typer.Context,
     scenarios: Annotated[list[str], typer.Option("--scenarios", "-s", help=(
         "Scenario names or numbers, space-separated: --scenarios full blue_red 1."))],
-    out: Annotated[Path, typer.Option("--out", "-o", help="New folder for the dataset.")],
+    out: Annotated[Path, typer.Option("--out", "-o", metavar="DIR", help="New folder for the dataset.")],
     executions: Annotated[int, typer.Option(parser=count(1, MAX_EXECUTIONS), metavar="N",
                                             help=f"Executions per scenario (at most {MAX_EXECUTIONS}).")] = 1,
     noise: NoiseOption = 0.5,
@@ -239,9 +239,9 @@ def bench_sim(
     domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
-    """Seconds per scenario (plan execution with perception at every step, planning excluded) and
-    milliseconds per camera frame (render + segmentation + back-projection + grounding at the scene's
-    camera size), wall clock and CPU (the CPU figure does not grow when other processes share the cores)."""
+    """Seconds per scenario (plan execution with perception at every step, planning excluded) and milliseconds per camera frame.
+
+    A frame is render + segmentation + back-projection + grounding at the scene's camera size; both in wall clock and CPU time (the CPU figure does not grow when other processes share the cores)."""
     import statistics
 
     from sim.domain_scene import scene_of

@@ -12,9 +12,9 @@ from typing import Annotated, Optional
 
 import typer
 
-from workbench.cli.common import DomainOption, cli_errors, count, domain_of, spaced_list
+from workbench.cli.common import DomainOption, choice_form, cli_errors, count, domain_of, spaced_list
 from workbench.limits import MAX_ACTIONS, MAX_QUESTIONS
-from workbench.refinement.choices import BACKENDS
+from workbench.refinement.choices import BACKENDS, FEEDBACK
 
 __all__ = ["studio_command"]
 
@@ -24,20 +24,20 @@ SCREEN_NAMES = ("tasks", "theory", "diff", "learn", "refine")
 @cli_errors
 def studio_command(
     ctx: typer.Context,
-    folder: Annotated[Path, typer.Argument(metavar="[RUN_OR_SESSION_DIR]", help=(
+    folder: Annotated[Path, typer.Argument(metavar="RUN_OR_SESSION_DIR", help=(
         "A learning run (its .las tasks and theory-*.lp, e.g. runs/offline/001-sem) or a refinement "
         "session folder (sessions/NNN) to inspect and resume."))] = Path("."),
-    screen: Annotated[Optional[str], typer.Option("--screen", help=(
-        "Screen to open first: " + ", ".join(SCREEN_NAMES) + " (default: refine for a session, else tasks)."))] = None,
+    screen: Annotated[Optional[str], typer.Option("--screen", metavar=choice_form(SCREEN_NAMES), help=(
+        "Screen to open first (default: refine for a session, else tasks)."))] = None,
     scenarios: Annotated[Optional[list[str]], typer.Option("--scenarios", help=(
         "Scenarios of a new session started from a run, in order: --scenarios 1 2 (default 1)."))] = None,
-    backend: Annotated[str, typer.Option("--backend", help="World of a new session: " + ", ".join(BACKENDS) + ".")]
+    backend: Annotated[str, typer.Option("--backend", metavar=choice_form(BACKENDS), help="World of a new session.")]
     = "sim",
     session: Annotated[Optional[Path], typer.Option("--session", file_okay=False, help=(
         "Folder of a new session (default: the first free sessions/NNN here)."))] = None,
     max_actions: Annotated[int, typer.Option("--max-actions", parser=count(1, MAX_ACTIONS), metavar="N",
                                              help=f"Actions per scenario at most (1 to {MAX_ACTIONS}).")] = 60,
-    feedback: Annotated[str, typer.Option("--feedback", metavar="action|state|query", help=(
+    feedback: Annotated[str, typer.Option("--feedback", metavar=choice_form(FEEDBACK), help=(
         "What you answer in a new session, as wb refine --feedback.")) ] = "action",
     queries: Annotated[int, typer.Option("--queries", parser=count(0, MAX_QUESTIONS), metavar="N", help=(
         "With --feedback state: questions about unvisited states per scenario; with --feedback query: the budget "
@@ -48,10 +48,9 @@ def studio_command(
 ) -> None:
     """Open the studio: Tasks, Theory, Diff, Learn and Refine screens (F1..F5 switch, ? lists the keys, ctrl+q quits).
 
-    Open a run to inspect its examples and rules, learn, and start a session (Refine, key s):
-    `wb studio examples/refinement/runs/001-sem --scenarios 1 --backend symbolic`.
-    Open a session to look at it and resume it: `wb studio sessions/001` (the same log as
-    `wb refine --resume sessions/001`).
+    Open a run to inspect its examples and rules, learn, and start a session (Refine, key s): `wb studio examples/refinement/runs/001-sem --scenarios 1 --backend symbolic`.
+
+    Open a session to look at it and resume it: `wb studio sessions/001` (the same log as `wb refine --resume sessions/001`).
     """
     import sys
 

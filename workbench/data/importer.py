@@ -25,6 +25,7 @@ from typing import Any
 import clingo
 import numpy as np
 
+from workbench.choices import IMPORT_FORMATS
 from workbench.data.loaders import COEFFS_FILE, COEFFS_PER_SEGMENT, FLUENTS_FILE, load_execution
 from workbench.data.model import Execution, normalise_action
 from workbench.domain import Domain, _read_toml, _toml_line, load_domain
@@ -37,7 +38,7 @@ __all__ = ["ImportMapping", "AgentStreams", "Event", "build_recording", "Streams
 
 #: The ``action`` annotation that ends the last segment (otherwise the last kinematic sample does).
 END_LABEL = "end"
-FORMATS = ("auto", "rosbag", "csv")
+FORMATS = IMPORT_FORMATS
 SIGNALS = 8  # position x, y, z; orientation (4 values); jaw
 DEGREE = 5
 BLOCKS = COEFFS_PER_SEGMENT // (SIGNALS * (DEGREE + 1))

@@ -22,6 +22,7 @@ import time
 from pathlib import Path
 
 from workbench.learner.feasibility import SearchState
+from workbench.refinement import choices
 from workbench.refinement.experts import ExpertQuit
 from workbench.refinement.loop import RefinementLoop, ScenarioOutcome, SessionResult
 from workbench.errors import BadInputError, Position
@@ -35,8 +36,8 @@ __all__ = ["QuestionLoop", "QUESTIONS", "POLICY_MODES"]
 #: The name the session's questions are logged under (in place of a scenario's).
 QUESTIONS = "questions"
 #: How the recordings' policy exclusions take part in relearning (``extra["policy"]``, the first is the
-#: default; chosen on the validation stream, docs/refinement.md).
-POLICY_MODES = ("keep", "prequential")
+#: default; chosen on the validation stream, docs/refinement.md): :data:`choices.POLICY_MODES`.
+POLICY_MODES = choices.POLICY_MODES
 
 
 class QuestionLoop(RefinementLoop):

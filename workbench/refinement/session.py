@@ -30,6 +30,7 @@ from workbench.domain import DEFAULT_DOMAIN, Domain, load_domain
 from workbench.errors import BadInputError, Position
 from workbench.io import write_text_atomic
 from workbench.learner import Example
+from workbench.refinement import choices
 from workbench.textio import read_text
 
 __all__ = ["FEEDBACK", "check_feedback", "SessionConfig", "Session", "create_session", "open_session", "default_session_dir", "LOCK_FILE",
@@ -128,7 +129,7 @@ class SessionConfig:
 
 
 #: The feedback modes (:attr:`SessionConfig.feedback`).
-FEEDBACK = ("action", "state", "query")
+FEEDBACK = choices.FEEDBACK
 
 
 def check_feedback(feedback: str, queries: int) -> None:
