@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from workbench.cli.common import PlainOption, WideOption, cli_errors, count, emit_json, stderr
+from workbench.cli.common import HELP_SETTINGS, PlainOption, WideOption, cli_errors, count, emit_json, stderr
 from workbench.limits import MAX_CONTEXTS, MAX_SEED
 
 if TYPE_CHECKING:
@@ -15,7 +15,8 @@ if TYPE_CHECKING:
 
 __all__ = ["session_app", "show_command"]
 
-session_app = typer.Typer(help="Refinement sessions: look at what happened in one.", no_args_is_help=True)
+session_app = typer.Typer(help="Refinement sessions: look at what happened in one.", no_args_is_help=True,
+                          context_settings=HELP_SETTINGS)
 
 
 @session_app.command("show")
