@@ -7,6 +7,7 @@ import json
 import re
 from pathlib import Path
 
+import pytest
 from typer.testing import CliRunner
 
 from workbench.cli.app import app
@@ -41,3 +42,32 @@ def test_plan_list_names_every_scenario_the_unknown_scenario_error_names() -> No
     named = set(re.findall(r"([a-z_]+\d*) \(\d+\)|([a-z_]+\d*)(?:,|$)", error.split("known:", 1)[1]))
     names = {a or b for a, b in named}
     assert names == {s["name"] for s in listed}
+
+
+def test_studio_refuses_an_unknown_scenario_before_it_starts() -> None:
+    """Issue 25, item 14: ``wb studio RUN --scenarios 9`` failed only once ``s`` started the session; now
+    the command line says so (the check start_session makes), exit 2, before the terminal is needed."""
+    run = Path(__file__).resolve().parents[2] / "examples" / "refinement" / "runs" / "001-sem"
+    result = CliRunner().invoke(app, ["studio", str(run), "--scenarios", "1", "9", "--backend", "symbolic"])
+    assert result.exit_code == 2
+    assert "unknown scenario '9'; known: scenario1 (1)" in result.output and "needs a terminal" not in result.output
+    known = CliRunner().invoke(app, ["studio", str(run), "-s", "1", "2", "--backend", "symbolic"])
+    assert known.exit_code == 2 and "needs a terminal" in known.output  # known names pass to the terminal check
+
+
+def test_session_show_of_a_missing_folder_says_so(monkeypatch: pytest.MonkeyPatch,
+                                                  capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 25, item 14: not "no config.json"."""
+    from workbench.cli.app import main
+
+    monkeypatch.setattr("sys.argv", ["wb", "session", "show", "/no/such"])
+    with pytest.raises(SystemExit) as exit_info:
+        main()
+    captured = capsys.readouterr()
+    assert exit_info.value.code == 2
+    assert captured.out == "" and captured.err == "error: /no/such: no such session folder\n"
+    monkeypatch.setattr("sys.argv", ["wb", "session", "show", "/no/such", "--json"])
+    with pytest.raises(SystemExit) as exit_info:
+        main()
+    assert exit_info.value.code == 2
+    assert json.loads(capsys.readouterr().out)["error"] == "/no/such: no such session folder"

@@ -52,9 +52,11 @@ def test_the_refine_command_reproduces_the_readme(readme: str, tmp_path: Path) -
     result = runner.invoke(app, [*args, "--json"])
     assert result.exit_code == 0, result.output
     summary = json.loads(result.stdout)
-    row = re.search(r"│ tower +│ (\d+) +│ yes +│ (\d+) +│ (\d+) +│", readme)
+    row = re.search(r"│ tower +│ (\d+) +│ yes +│ (\d+) +│ (\d+) +│ (\d+) +│", readme)
     assert row and summary["goal_reached"] == [True]
-    assert (summary["actions"], summary["forbidden"], summary["expert_choices"]) == tuple(map(int, row.groups()))
+    assert (summary["actions"], summary["forbidden"], summary["alternatives"], summary["no_plan_choices"]) \
+        == tuple(map(int, row.groups()))
+    assert "┃ alternatives chosen ┃ at no plan ┃" in readme and "expert choices" not in readme
     assert f"learner calls: {summary['relearn_calls']}," in readme
     assert f"micro F1 (test stream) actions {summary['micro_before']} -> {summary['micro_after']}" \
         in " ".join(readme.split())

@@ -22,7 +22,8 @@ def test_readme_command_reproduces_the_readme(repo_root: Path, tmp_path: Path, m
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 0, result.output
     summary = json.loads(result.stdout)
-    for key in ("actions", "relearn_calls", "forbidden", "expert_choices", "expert_answers"):
+    for key in ("actions", "relearn_calls", "forbidden", "expert_choices", "alternatives", "no_plan_choices",
+                "expert_answers"):
         documented = re.search(rf'^"{key}": (\d+),$', readme, re.MULTILINE)
         assert documented, key
         assert summary[key] == int(documented.group(1)), key

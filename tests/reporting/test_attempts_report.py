@@ -39,7 +39,9 @@ def test_the_study_learns_per_episode_count_asks_and_renders_its_own_numbers(tmp
 def test_bad_lists_and_backends_are_one_line_exit_2(tmp_path: Path) -> None:
     runner = CliRunner()
     for args, message in ((["--seeds", "x"], "--seeds takes whole numbers"), (["--backend", "real"], "unknown backend"),
-                          (["--seeds", "0", "1", "--sizes", "0", "5"], "write one of them with commas")):
+                          # Both lists space-separated: each gets its own words (issue 25, item 9).
+                          (["--seeds", "0", "1", "--sizes", "0", "x"], "--sizes takes whole numbers from 0 to 1000, "
+                           "got 'x'")):
         result = runner.invoke(app, ["report", "attempts", *args, "--out", str(tmp_path / "a.md"), "--json"])
         assert result.exit_code == 2, result.output
         assert message in json.loads(result.stdout)["error"]

@@ -38,6 +38,7 @@ def test_the_oracle_command_gives_the_readme_numbers(readme: str, tmp_path: Path
                        r"alternatives, (\d+) of them at \"no plan\" — and reaches the goal in (\d+) actions", readme)
     assert quoted, "the README's sentence with the numbers"
     alternatives = row["forbidden"] + row["expert_choices"]  # one after each forbid, one at each "no plan"
+    assert (row["alternatives"], row["no_plan_choices"]) == (alternatives, row["expert_choices"])
     assert tuple(map(int, quoted.groups())) == (row["answers"], row["answers"] - alternatives, row["forbidden"],
                                                 alternatives, row["expert_choices"], row["actions"])
     assert row["goal_reached"]

@@ -48,21 +48,20 @@ def _register() -> None:
     One module per group (``workbench/cli/<group>.py``) defines its commands (and its sub-app,
     e.g. ``sim_app``); this function mounts them, so there is no import cycle and one style.
     """
-    from workbench.cli import (bench, common, data, domain, evaluate, export, learn, offline, plan, refine,
+    from workbench.cli import (bench, data, domain, evaluate, export, learn, offline, plan, refine,
                                reliability, report, session, sim, studio)
 
-    lists = common.LIST_SETTINGS  # commands with a space-separated list option
     offline.register(app, bench.bench_app)
     app.command("eval")(evaluate.eval_command)
     app.command("diff")(evaluate.diff_command)
     learn.register(app, bench.bench_app)
     app.command("plan")(plan.plan_command)
-    app.command("refine", context_settings=lists)(refine.refine_command)
-    app.command("studio", context_settings=lists)(studio.studio_command)
+    app.command("refine")(refine.refine_command)
+    app.command("studio")(studio.studio_command)
     data.register(app)
     export.register(app)
     report.report_app.command("refine")(refine.refine_report_command)
-    bench.bench_app.command("sim", context_settings=lists)(sim.bench_sim)
+    bench.bench_app.command("sim")(sim.bench_sim)
     bench.bench_app.command("fuzz")(reliability.bench_fuzz_command)
     bench.bench_app.command("kills")(reliability.bench_kills_command)
     bench.bench_app.command("guards")(reliability.bench_guards_command)

@@ -22,7 +22,7 @@ if TYPE_CHECKING:
 
     from workbench.domain import Domain
 
-__all__ = ["cli_errors", "emit_json", "error_object", "stdout", "stderr", "fail", "spaced_list", "LIST_SETTINGS", "DomainOption",
+__all__ = ["cli_errors", "emit_json", "error_object", "stdout", "stderr", "fail", "spaced_list", "one_of", "DomainOption",
            "domain_of", "domain_flag", "count", "seconds", "real"]
 
 #: ``--domain NAME|DIR`` of every command that touches a domain (resolved by :func:`domain_of`).
@@ -105,9 +105,6 @@ def real(low: float, high: float) -> Callable[[Any], float]:
     return parse
 
 
-#: ``context_settings`` of a command with a space-separated list option (see :func:`spaced_list`).
-LIST_SETTINGS = {"allow_extra_args": True}
-
 F = TypeVar("F", bound=Callable[..., Any])
 
 
@@ -173,16 +170,104 @@ def emit_json(payload: Any) -> None:
     sys.stdout.flush()
 
 
-def spaced_list(values: list[str] | None, ctx: typer.Context, option: str) -> list[str]:
-    """A list option given space-separated (``--scenarios 1 2 3``), the same way in every command.
+def spaced_list(values: list[str] | None) -> list[str]:
+    """The words of a list option of words (``--scenarios 1 2 3``, ``--seeds``, ``--sizes``): the
+    command line already gave them space-separated (:func:`_spaced_parser`, every command); commas also
+    separate, so the older ``--scenarios 1,2`` still works."""
+    return [part.strip() for value in values or [] for part in value.split(",") if part.strip()]
 
-    Click reads one value per option; the command allows extra arguments (:data:`LIST_SETTINGS`)
-    and the values after the first arrive in ``ctx.args``. Commas also separate, so the older
-    ``--scenarios 1,2`` still works.
-    """
+
+def one_of(single: str | None, several: list[str] | None, option: str = "--scenario") -> list[str]:
+    """The values of a command's ``--scenario X`` or ``--scenarios X Y``: one of the two, never both
+    (they merged silently, ``--scenarios 1 2 --scenario 3`` ran 3, 1, 2)."""
     from workbench.errors import BadInputError
 
-    extra = list(ctx.args)
-    if extra and not values:
-        raise BadInputError(f"unexpected arguments {' '.join(extra)} (a list: {option} 1 2 3)")
-    return [part.strip() for value in [*(values or []), *extra] for part in value.split(",") if part.strip()]
+    if single is not None and several:
+        raise BadInputError(f"give {option} or {option}s, not both ({option}s takes several: {option}s 1 2 3)")
+    return [single] if single is not None else spaced_list(several)
+
+
+# -- every list option space-separated ---------------------------------------------------------------
+# Click reads one value per occurrence of an option (``--theory a.lp --theory b.lp``). Every command's
+# parser (installed below, for every Typer command) reads the words after a list option's value as
+# further values, up to the next option or ``--``: ``--theory a.lp b.lp``, ``--data A B``,
+# ``--scenarios 1 2 3``. A word after a single-valued option's value that no argument takes is an error
+# naming that option (``--theory takes one file, not a list``), not Click's bare "extra argument".
+
+_FOLLOWERS = "workbench.single_value_followers"
+
+
+def _is_word(arg: str, prefixes: set[str]) -> bool:
+    """Whether ``arg`` is a value, not an option or ``--``."""
+    return arg != "--" and not (arg[:1] in prefixes and len(arg) > 1)
+
+
+def _spaced_parser(self: Any, ctx: Any) -> Any:
+    """``Command.make_parser`` of every command: list options read every word after them."""
+    parser = _make_parser(self, ctx)
+    get_value = parser._get_value_from_state
+    followers: list[tuple[str, Any, list[str]]] = []
+    ctx.meta[_FOLLOWERS] = followers
+
+    def value_of(name: str, option: Any, state: Any) -> Any:
+        value = get_value(name, option, state)
+        words = []
+        for arg in state.rargs:
+            if not _is_word(arg, parser._opt_prefixes):
+                break
+            words.append(arg)
+        if words and option.action == "append" and option.nargs == 1:
+            # The parser's loop reads ``--theory b.lp`` as if written so (and in the right order).
+            state.rargs[:len(words)] = [item for word in words for item in (name, word)]
+        elif words:
+            followers.append((name, option.obj, words))
+        return value
+
+    setattr(parser, "_get_value_from_state", value_of)  # the one place Click takes an option's value
+    return parser
+
+
+def _one_what(param: Any) -> str:
+    """What a single-valued option takes, for the error: one file, one folder, one path or one value."""
+    from pathlib import Path
+
+    descriptor = getattr(param, "type_descriptor", None)  # Typer's; Click's own type says the same
+    info = getattr(descriptor, "parameter_info", None)
+    kind = getattr(param, "type", None)
+    annotation = getattr(descriptor, "annotation", None)
+    if info is not None and isinstance(annotation, type) and issubclass(annotation, Path):
+        file_okay, dir_okay = info.file_okay, info.dir_okay
+    elif kind is not None and hasattr(kind, "file_okay") and hasattr(kind, "dir_okay"):
+        file_okay, dir_okay = kind.file_okay, kind.dir_okay
+    else:
+        return "value"
+    return "file" if not dir_okay else "folder" if not file_okay else "path"
+
+
+def _checked_parse_args(self: Any, ctx: Any, args: list[str]) -> list[str]:
+    """``Command.parse_args`` of every command: a word no option or argument takes names the
+    single-valued option it follows (the words a list option takes never get here)."""
+    allowed = ctx.allow_extra_args
+    ctx.allow_extra_args = True
+    try:
+        rest: list[str] = _parse_args(self, ctx, args)
+    finally:
+        ctx.allow_extra_args = allowed
+    if not rest or allowed or ctx.resilient_parsing:
+        return rest
+    extra = " ".join(rest)
+    for name, param, words in reversed(ctx.meta.get(_FOLLOWERS, [])):
+        if rest[0] in words:
+            several = [opt for other in self.get_params(ctx) if getattr(other, "multiple", False)
+                       for opt in other.opts if opt.startswith("--") and any(opt == f"{mine}s" for mine in param.opts)]
+            hint = f"; {several[0]} takes several" if several else ""
+            ctx.fail(f"{name} takes one {_one_what(param)}, not a list: unexpected extra "
+                     f"argument{'s' if len(rest) > 1 else ''} {extra}{hint}")
+    ctx.fail(f"Got unexpected extra argument(s) ({extra})")
+    return rest  # not reached: ctx.fail raises
+
+
+_make_parser = typer.core.TyperCommand.make_parser
+_parse_args = typer.core.TyperCommand.parse_args
+typer.core.TyperCommand.make_parser = _spaced_parser  # type: ignore[method-assign]
+typer.core.TyperCommand.parse_args = _checked_parse_args  # type: ignore[method-assign]

@@ -8,7 +8,7 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import (DomainOption, cli_errors, count, domain_flag, domain_of, emit_json, spaced_list, stderr,
+from workbench.cli.common import (DomainOption, cli_errors, count, domain_flag, domain_of, emit_json, one_of, stderr,
                                   stdout)
 from workbench.limits import MAX_ACTIONS, MAX_CONTEXTS, MAX_QUESTIONS, MAX_SEED
 from workbench.refinement.choices import BACKENDS, EXPERTS
@@ -18,7 +18,6 @@ __all__ = ["refine_command", "refine_report_command"]
 
 @cli_errors
 def refine_command(
-    ctx: typer.Context,
     scenario: Annotated[Optional[str], typer.Option("--scenario", "-s", help="One scenario (name or number).")] = None,
     scenarios: Annotated[Optional[list[str]], typer.Option(
         "--scenarios", help="Several scenarios in order: --scenarios 1 2 3.")] = None,
@@ -60,7 +59,7 @@ def refine_command(
     if expert is not None and expert not in EXPERTS:
         raise BadInputError(f"unknown expert {expert!r} (choose one of {', '.join(EXPERTS)})")
     domain = domain_of(domain_name)  # an unknown domain is bad input before anything else
-    names = ([scenario] if scenario else []) + spaced_list(scenarios, ctx, "--scenarios")
+    names = one_of(scenario, scenarios)
     console = stderr()
     human = expert == "human" or (expert is None and (resume is None or open_session(resume).config.expert == "human"))
     if human and not sys.stdin.isatty():
@@ -111,11 +110,11 @@ def _print(payload: dict[str, Any]) -> None:
     from rich.table import Table
 
     table = Table(title=f"wb refine — session {payload['session']}")
-    for column in ("scenario", "actions", "goal", "forbidden", "expert choices"):
+    for column in ("scenario", "actions", "goal", "forbidden", "alternatives chosen", "at no plan"):
         table.add_column(column)
     for row in payload["scenarios"]:
         table.add_row(row["scenario"], str(row["actions"]), "yes" if row["goal_reached"] else "NO",
-                      str(row["forbidden"]), str(row["expert_choices"]))
+                      str(row["forbidden"]), str(row["alternatives"]), str(row["no_plan_choices"]))
     out = stdout()
     out.print(table)
     spread = payload["relearn_spread"]

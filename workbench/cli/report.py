@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
-from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_flag, domain_of,
+from workbench.cli.common import (DomainOption, cli_errors, count, domain_flag, domain_of,
                                   emit_json, real, spaced_list)
 from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_QUESTIONS, MAX_SEED
 from workbench.cli.offline import NoiseFilter
@@ -115,10 +115,9 @@ def offline_report_command(
         console.print(json.dumps(summary, indent=2))
 
 
-@report_app.command("curve", context_settings=LIST_SETTINGS)
+@report_app.command("curve")
 @cli_errors
 def curve_report_command(
-    ctx: typer.Context,
     sizes: Annotated[Optional[list[str]], typer.Option(
         "--sizes", help="Numbers of simulated executions, increasing: --sizes 0 5 10 20 40 (the default; each at "
         f"most {MAX_EXECUTIONS}).")] = None,
@@ -157,7 +156,7 @@ def curve_report_command(
     from workbench.numbers import read_integer
     from workbench.reporting import check_sections, report_path
 
-    given = spaced_list(sizes, ctx, "--sizes")
+    given = spaced_list(sizes)
     numbers = [read_integer(value, "--sizes", high=MAX_EXECUTIONS) for value in given]  # int("٣") is 3
     chosen = check_sizes(numbers) if given else SIZES
     explicit_target = target is not None and target != TARGET
@@ -200,10 +199,9 @@ def _row(name: str, evaluation: "Evaluation", **extra: object) -> dict[str, obje
             "mean_f1": evaluation.mean_f1, "effects_mean_f1": evaluation.effects_mean_f1}
 
 
-@report_app.command("answers", context_settings=LIST_SETTINGS)
+@report_app.command("answers")
 @cli_errors
 def answers_report_command(
-    ctx: typer.Context,
     theory: Annotated[Path, typer.Option("--theory", dir_okay=False, exists=True, help=(
         "The starting theory of every session."))] = Path("examples/refinement/runs/002-sem/theory-002.lp"),
     seeds: Annotated[Optional[list[str]], typer.Option("--seeds", help=(
@@ -240,7 +238,7 @@ def answers_report_command(
 
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
-    given = spaced_list(seeds, ctx, "--seeds")
+    given = spaced_list(seeds)
     numbers: list[int] = []
     for value in given or ["0", "1", "2", "3", "4"]:
         if not value.isascii() or not value.isdigit() or int(value) > 2**31 - 1:
@@ -272,10 +270,9 @@ def answers_report_command(
         console.print(f"wrote {out}")
 
 
-@report_app.command("attempts", context_settings=LIST_SETTINGS)
+@report_app.command("attempts")
 @cli_errors
 def attempts_report_command(
-    ctx: typer.Context,
     data: Annotated[Optional[list[Path]], typer.Option("--data", help="Recording folders (default: as wb offline).")] = None,
     seeds: Annotated[Optional[list[str]], typer.Option("--seeds", help=(
         "Seeds of the attempts and the questions: --seeds 0 1 2 3 4 (the default).")) ] = None,
@@ -315,15 +312,12 @@ def attempts_report_command(
 
     def numbers_of(values: Optional[list[str]], option: str, default: list[int], most: int) -> list[int]:
         found: list[int] = []
-        for value in spaced_list(values, ctx, option) or [str(n) for n in default]:
+        for value in spaced_list(values) or [str(n) for n in default]:
             if not value.isascii() or not value.isdigit() or int(value) > most:
                 raise BadInputError(f"{option} takes whole numbers from 0 to {most}, got {value!r}")
             found.append(int(value))
         return found
 
-    if seeds and sizes and ctx.args:
-        raise BadInputError("--seeds and --sizes both given: write one of them with commas (--sizes 0,5,10,20), "
-                            "the extra values cannot be told apart")
     seed_numbers = numbers_of(seeds, "--seeds", [0, 1, 2, 3, 4], MAX_SEED)
     size_numbers = numbers_of(sizes, "--sizes", list(SIZES), MAX_EXECUTIONS)
     domain = domain_of(domain_name)

@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from workbench.cli.common import (LIST_SETTINGS, DomainOption, cli_errors, count, domain_of, emit_json, real, spaced_list,
+from workbench.cli.common import (DomainOption, cli_errors, count, domain_of, emit_json, real, spaced_list,
                                   stderr, stdout)
 from workbench.errors import BadInputError, NoResultError, Position
 from workbench.limits import MAX_EXECUTIONS, MAX_REPEAT, MAX_SEED
@@ -186,10 +186,9 @@ def run(
         raise typer.Exit(code=NoResultError.exit_code)
 
 
-@sim_app.command("record", context_settings=LIST_SETTINGS)
+@sim_app.command("record")
 @cli_errors
 def record(
-    ctx: typer.Context,
     scenarios: Annotated[list[str], typer.Option("--scenarios", "-s", help=(
         "Scenario names or numbers, space-separated: --scenarios full blue_red 1."))],
     out: Annotated[Path, typer.Option("--out", "-o", help="New folder for the dataset.")],
@@ -208,7 +207,7 @@ def record(
 
     check_new_folder(out)
     domain = domain_of(domain_name)
-    names = spaced_list(scenarios, ctx, "--scenarios")
+    names = spaced_list(scenarios)
     if not names:
         raise BadInputError("--scenarios names no scenario")
     jobs: list[Job] = []
@@ -231,7 +230,6 @@ def record(
 
 @cli_errors
 def bench_sim(
-    ctx: typer.Context,
     scenarios: Annotated[Optional[list[str]], typer.Option("--scenarios", "-s", help=(
         "Scenarios, space-separated (default: all)."))] = None,
     frames: Annotated[int, typer.Option(parser=count(1, MAX_REPEAT), metavar="N",
@@ -249,7 +247,7 @@ def bench_sim(
     from workbench.scenarios import list_scenarios
 
     domain = domain_of(domain_name)
-    names = spaced_list(scenarios, ctx, "--scenarios") or [s.name for s in list_scenarios(domain)]
+    names = spaced_list(scenarios) or [s.name for s in list_scenarios(domain)]
     rows = []
     for name in names:
         job = _job(name, domain)

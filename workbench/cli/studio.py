@@ -2,7 +2,6 @@
 
 Defined here and registered by ``workbench/cli/app.py``; Textual is imported inside the command so
 that ``wb --help`` stays fast.
-The command is registered with ``context_settings=LIST_SETTINGS`` (space-separated lists).
 """
 
 from __future__ import annotations
@@ -23,13 +22,12 @@ SCREEN_NAMES = ("tasks", "theory", "diff", "learn", "refine")
 
 @cli_errors
 def studio_command(
-    ctx: typer.Context,
     folder: Annotated[Path, typer.Argument(metavar="[RUN_OR_SESSION_DIR]", help=(
         "A learning run (its .las tasks and theory-*.lp, e.g. runs/offline/001-sem) or a refinement "
         "session folder (sessions/NNN) to inspect and resume."))] = Path("."),
     screen: Annotated[Optional[str], typer.Option("--screen", help=(
         "Screen to open first: " + ", ".join(SCREEN_NAMES) + " (default: refine for a session, else tasks)."))] = None,
-    scenarios: Annotated[Optional[list[str]], typer.Option("--scenarios", help=(
+    scenarios: Annotated[Optional[list[str]], typer.Option("--scenarios", "-s", help=(
         "Scenarios of a new session started from a run, in order: --scenarios 1 2 (default 1)."))] = None,
     backend: Annotated[str, typer.Option("--backend", help="World of a new session: " + ", ".join(BACKENDS) + ".")]
     = "sim",
@@ -66,8 +64,12 @@ def studio_command(
     from workbench.refinement.session import check_feedback
 
     check_feedback(feedback, queries)  # before the terminal is needed
+    names = tuple(spaced_list(scenarios) or ["1"])
+    workspace = open_workspace(folder, NewSession(names, backend, session, max_actions, feedback, queries), domain)
+    if workspace.session is None:  # a new session would start from this run: its scenarios exist (as start_session)
+        from workbench.refinement.run import session_scenarios
+
+        session_scenarios(names, workspace.domain, feedback)
     if not (sys.stdin.isatty() and sys.stdout.isatty()):
         raise BadInputError("wb studio needs a terminal (stdin and stdout); for scripts use wb refine --expert oracle")
-    names = tuple(spaced_list(scenarios, ctx, "--scenarios") or ["1"])
-    workspace = open_workspace(folder, NewSession(names, backend, session, max_actions, feedback, queries), domain)
     StudioApp(workspace, screen, ilasp_bin).run()

@@ -8,7 +8,8 @@ perceived context C_{t+1} give one effect example per changed fluent. After a fo
 labels of a_1 and a_u are relearned (one learner call each), the effects of the changed fluents
 updated, the theory written as a new version, and the loop replans; it also replans when the
 perceived C_{t+1} differs from the plan's prediction. With no plan under the current theory the
-expert names the action (a ``#pos``, counted as ``expert_choices``).
+expert names the action (a ``#pos``, counted as ``expert_choices``; ``alternatives`` counts every action the
+expert named, after a forbidden one or at no plan).
 
 With state feedback (``feedback = "state"``) the expert also says, in every state the loop acts in,
 which actions are allowed there (shown the ones the theory allows). That answer labels every ground
@@ -80,7 +81,8 @@ class ScenarioOutcome:
     actions: list[str] = field(default_factory=list)
     goal_reached: bool = False
     forbidden: int = 0
-    expert_choices: int = 0
+    expert_choices: int = 0  # actions the expert named at "no plan"
+    alternatives: int = 0  # every action the expert named: after each forbidden one and at each "no plan"
     replans: int = 0
     answers: int = 0  # the expert's answers: reviews of proposed actions and actions it named
     relearns: int = 0  # learner calls made during the scenario (one per relearned label)
@@ -370,6 +372,7 @@ class RefinementLoop:
                               "state": list(state)})
                 action = self._alternative(state, "no_plan")
                 outcome.expert_choices += 1
+                outcome.alternatives += 1
                 outcome.answers += 1
                 self._review_example(scenario.name, alternative_example(self._next_id("on"), state, action,
                                                                         self.domain), action)
@@ -406,6 +409,7 @@ class RefinementLoop:
                     self._forbid(state, proposed)
                     outcome.forbidden += 1
                     executed = self._alternative(state, "forbidden")
+                    outcome.alternatives += 1
                     outcome.answers += 1
                     self._review_example(scenario.name, alternative_example(self._next_id("on"), state, executed,
                                                                             self.domain), executed)

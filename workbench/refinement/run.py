@@ -22,7 +22,7 @@ from workbench.refinement.summary import offline_run_of
 from workbench.scenarios import load_scenario
 from workbench.theory import load_theory
 
-__all__ = ["EXPERTS", "make_expert", "start_session", "resume_session", "loop_of"]
+__all__ = ["EXPERTS", "make_expert", "session_scenarios", "start_session", "resume_session", "loop_of"]
 
 
 
@@ -34,6 +34,12 @@ def make_expert(name: str, domain: Domain | None = None) -> Expert:
 
         return HumanExpert(domain=domain)
     raise BadInputError(f"unknown expert {name!r} (choose one of {', '.join(EXPERTS)})")
+
+
+def session_scenarios(scenarios: Sequence[str], domain: Domain, feedback: str = "action") -> tuple[str, ...]:
+    """The scenario names a new session runs, in order (an unknown one is bad input, exit 2); with
+    ``feedback == "query"`` no scenario runs, the learner's questions do (:data:`QUESTIONS`)."""
+    return (QUESTIONS,) if feedback == "query" else tuple(load_scenario(s, domain).name for s in scenarios)
 
 
 def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, theory: Path | None,
@@ -50,7 +56,7 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
     domain = domain or load_domain()
-    names = (QUESTIONS,) if feedback == "query" else tuple(load_scenario(s, domain).name for s in scenarios)
+    names = session_scenarios(scenarios, domain, feedback)
     start = theory.resolve() if theory is not None else newest_offline_theory(root, domain)
     if not start.is_file():
         raise BadInputError.missing_file(start, "theory file")

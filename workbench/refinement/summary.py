@@ -80,10 +80,13 @@ def summarize(result: SessionResult, contexts: int = 1000, seed: int = 0,
                             "paper_after": after.paper["per_head"][head]["f1"][0]}
                      for head in before.per_head},
         "scenarios": [{"scenario": o.scenario, "actions": len(o.actions), "goal_reached": o.goal_reached,
-                       "forbidden": o.forbidden, "expert_choices": o.expert_choices, "replans": o.replans,
+                       "forbidden": o.forbidden, "expert_choices": o.expert_choices, "alternatives": o.alternatives,
+                       "no_plan_choices": o.expert_choices, "replans": o.replans,
                        "answers": o.answers, "relearn_calls": o.relearns, "executed": o.actions} for o in result.outcomes],
         "forbidden": sum(o.forbidden for o in result.outcomes),
-        "expert_choices": sum(o.expert_choices for o in result.outcomes),
+        "expert_choices": sum(o.expert_choices for o in result.outcomes),  # at "no plan" only (kept for scripts)
+        "alternatives": sum(o.alternatives for o in result.outcomes),  # every action the expert named
+        "no_plan_choices": sum(o.expert_choices for o in result.outcomes),
         "effect_rules_added": result.effect_rules_added,
         "replayed_answers": result.replayed_answers,
         "origin_theory": str(result.origin_theory),

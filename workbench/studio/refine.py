@@ -220,7 +220,8 @@ class RefinePane(Vertical):
             self._show_plan()
             self._sync_theories()
             lines = [f"{o.scenario}: {'goal reached' if o.goal_reached else 'goal NOT reached'} in "
-                     f"{len(o.actions)} actions, {o.forbidden} forbidden, {o.expert_choices} chosen by you"
+                     f"{len(o.actions)} actions, {o.forbidden} forbidden, {o.alternatives} chosen by you "
+                     f"({o.expert_choices} at no plan)"
                      for o in result.outcomes]
             self.query_one("#proposal", Static).update(Text("session complete\n" + "\n".join(lines), style="bold"))
             self._status(f"final theory {result.final_theory.name}; {result.relearn_calls} learner calls")
