@@ -30,8 +30,9 @@ def check_command(
         payload = report.as_dict()
         if not report.ok:  # the JSON error object every command gives, its first located problem
             more = len(report.problems) - 1
-            payload["error"] = str(report.problems[0]) + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
-            payload["exit_code"] = 2
+            first = report.problems[0]
+            payload["error"] = str(first) + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
+            payload.update(exit_code=2, file=first.path, line=first.line, column=None)
         emit_json(payload)
     else:
         out = stdout()

@@ -126,7 +126,8 @@ def offline_command(
     source = phi.value if truth_contexts is None else f"{truth_contexts} truth-labelled contexts"
     console = stderr()
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                  TimeElapsedColumn(), console=console, disable=json_output, transient=True) as progress:
+                  TimeElapsedColumn(), console=console, disable=json_output or not console.is_terminal,
+                  transient=True) as progress:
         bar = progress.add_task(f"learning ({source})", total=None)
 
         def on_start(kinds: list[str]) -> None:

@@ -28,15 +28,19 @@ ActionKind = str
 
 def normalise_action(text: str, actions: frozenset[clingo.Symbol]) -> str:
     """The domain's spelling of a recorded action: trailing ``none`` padding dropped until the atom is
-    one of ``actions`` (the recordings pad every action to three arguments)."""
+    one of ``actions`` (the recordings pad every action to three arguments).  Only a label as wide as
+    the domain's widest action is padded: ``grasp(psm1,ring,red,none)`` or ``release(psm1,none)`` has
+    the wrong arity and is returned as written (issue 27)."""
     text = text.strip().replace(" ", "")
     try:
         symbol = clingo.parse_term(text)
     except RuntimeError:
         return text
-    arguments = list(symbol.arguments)
-    while symbol not in actions and symbol.type == clingo.SymbolType.Function and arguments \
-            and str(arguments[-1]) == "none":
+    if symbol.type != clingo.SymbolType.Function:
+        return text
+    width = max((len(a.arguments) for a in actions if a.type == clingo.SymbolType.Function), default=0)
+    arguments = list(symbol.arguments) if len(symbol.arguments) == width else []
+    while symbol not in actions and arguments and str(arguments[-1]) == "none":
         arguments.pop()
         symbol = clingo.Function(symbol.name, arguments)
     return str(symbol) if symbol in actions else text
