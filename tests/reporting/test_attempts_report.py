@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 from workbench.cli.app import app
 from workbench.data.locate import default_data_dirs
 from workbench.domain import load_domain
-from workbench.experiments.attempts import attempts_study, render_attempts, write_attempts_figure
+from workbench.experiments.attempts import attempts_plot, attempts_study, render_attempts, write_attempts_figure
 
 
 def test_the_study_learns_per_episode_count_asks_and_renders_its_own_numbers(tmp_path: Path) -> None:
@@ -27,6 +27,14 @@ def test_the_study_learns_per_episode_count_asks_and_renders_its_own_numbers(tmp
     row = payload["summary"]["episodes"]["1"]
     assert row["actions"] == {"mean": round(by_size[1]["actions"], 4), "sd": 0.0}
     assert sorted(payload["summary"]["questions"]) == ["2"]  # no row beyond the budget
+    plot = attempts_plot(payload)  # one legend for the figure, not one per panel (issue 25, item 15)
+    assert len(plot.legends) == 1 and all(ax.get_legend() is None for ax in plot.axes)
+    labels = [text.get_text() for text in plot.legends[0].get_texts()]
+    assert labels[:2] == ["actions", "effects"] and len(labels) == len(set(labels))
+    assert plot.get_suptitle() and all(ax.get_title() and ax.get_xlabel() for ax in plot.axes)
+    import matplotlib.pyplot as plt
+
+    plt.close(plot)
     figure = write_attempts_figure(payload, tmp_path / "attempts.md")
     assert (tmp_path / figure).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     text = render_attempts(payload, "wb report attempts", figure, "now")

@@ -92,7 +92,7 @@ def test_curve_refuses_to_overwrite_a_hand_written_file(tmp_path: Path) -> None:
 
 def test_the_exploration_curve_learns_what_wb_offline_explore_learns(repo_root: Path, tmp_path: Path) -> None:
     """`--oracle-explore`: N = 1 is one exploration (one trace per visited state and allowed action, one source
-    beside the recording), the report says so, and `wb offline --sim-executions 1 --explore` learns the same."""
+    beside the recording), the report says so, and `wb offline --sim-executions 1 --oracle-explore` learns the same."""
     data = repo_root / "examples" / "offline" / "recording"
     out = tmp_path / "curve.md"
     result = runner.invoke(app, ["report", "curve", "--oracle-explore", "--sizes", "0", "1", "--contexts", "50", "--data",

@@ -13,14 +13,17 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from workbench.domain import Domain
 from workbench.evaluation import TruthOn, evaluate
 from workbench.experiments.answers import Curve, curve_of, mean_sd, run_protocol, spread, step_at
 from workbench.theory import load_theory
 
-__all__ = ["SIZES", "ANSWERS", "MARKER", "attempts_study", "write_attempts_figure", "render_attempts"]
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = ["SIZES", "ANSWERS", "MARKER", "attempts_study", "attempts_plot", "write_attempts_figure", "render_attempts"]
 
 #: Episode counts learned from (0: the recordings alone).
 SIZES = (0, 5, 10, 20)
@@ -108,18 +111,16 @@ def _curve(payload: dict[str, Any]) -> Curve:
                  list(payload["actions"]), list(payload["effects"]), dict(payload["supervision"]))
 
 
-def write_attempts_figure(payload: dict[str, Any], out: Path) -> str:
-    """The PNG beside the report: micro F1 against attempt episodes, and against expert answers
-    after the largest number of episodes (mean over the seeds, ±sd band, targets dashed)."""
+def attempts_plot(payload: dict[str, Any]) -> "Figure":
+    """Micro F1 against attempt episodes, and against expert answers after the largest number of
+    episodes (mean over the seeds, ±sd band, targets dashed), with one legend for the whole figure."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from workbench.figures import save_figure
-
-    figure, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    figure, (left, right) = plt.subplots(1, 2, figsize=(11, 4.6), sharey=True, layout="constrained")
     sizes = payload["sizes"]
     for metric, colour in (("actions", "tab:green"), ("effects", "tab:blue")):
         values = np.array([[_point(payload, seed, n)[metric] for n in sizes] for seed in payload["seeds"]])
@@ -143,17 +144,27 @@ def write_attempts_figure(payload: dict[str, Any], out: Path) -> str:
     right.axhline(QUESTIONS_TARGET, color="grey", linestyle="--", linewidth=1, label=f"target {QUESTIONS_TARGET}")
     right.set_xlabel(f"expert answers after {max(sizes)} episodes (the learner's questions)")
     right.set_title("micro F1 against expert answers (test stream)")
+    entries: dict[str, Any] = {}  # one legend for the figure: each label once (both panels draw the metrics)
     for panel in (left, right):
         panel.set_ylim(0.0, 1.02)
         panel.grid(alpha=0.3)
-        panel.legend(fontsize=8, loc="lower right")
+        for handle, label in zip(*panel.get_legend_handles_labels()):
+            entries.setdefault(label, handle)
     left.set_ylabel("micro F1")
     seeds = len(payload["seeds"])
     figure.suptitle(f"What the robot learns by trying, then by asking ({payload['domain']}, {seeds} seed"
                     f"{'s' if seeds != 1 else ''}, oracle expert)")
-    figure.tight_layout(rect=(0, 0, 1, 0.94))
+    figure.legend(list(entries.values()), list(entries), loc="outside lower center", ncol=min(len(entries), 3),
+                  fontsize=8, frameon=False)
+    return figure
+
+
+def write_attempts_figure(payload: dict[str, Any], out: Path) -> str:
+    """:func:`attempts_plot` as the PNG beside the report ``out``; returns the PNG's file name."""
+    from workbench.figures import save_figure
+
     name = out.with_suffix(".png").name
-    save_figure(figure, out.with_name(name))
+    save_figure(attempts_plot(payload), out.with_name(name))
     return name
 
 
