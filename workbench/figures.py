@@ -1,6 +1,7 @@
-"""The reports' pictures (matplotlib, PNG): per-head micro F1 side by side, and a learning curve.
+"""The reports' pictures (matplotlib, PNG): per-head micro F1 side by side, a learning curve, and
+camera frames of a scene along a plan (``wb sim show --steps``).
 
-Every figure has a title, labelled axes and one legend for the whole figure (not one per panel);
+Every figure has a title; every plot labelled axes and one legend for the whole figure (not one per panel);
 each dashed reference line is a legend entry saying what it is; a head with no score ("not scored":
 no true and no predicted atom anywhere) is a grey hatched marker with its own legend entry, and an F1
 of 0 a thin line in its series' colour, so the two never look alike (nor like a missing bar).
@@ -23,6 +24,7 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 __all__ = ["save_figure", "per_head_figure", "per_head_plot", "learning_curve_figure", "learning_curve_plot", "head_labels",
+           "scene_frames_plot", "scene_frames_figure",
            "NOT_SCORED", "ZERO_HEIGHT", "PER_HEAD_TITLE", "CURVE_TITLE"]
 
 #: The legend entry of a head without a score.
@@ -161,3 +163,32 @@ def learning_curve_figure(curves: Mapping[str, Sequence[tuple[int, float | None]
                           steps: bool = True, title: str = CURVE_TITLE) -> Path:
     """:func:`learning_curve_plot`, written as a PNG to ``path``."""
     return save_figure(learning_curve_plot(curves, references, xlabel, ylabel, steps, title), Path(path))
+
+
+def scene_frames_plot(panels: Sequence[tuple[str, Any]], title: str) -> Figure:
+    """Camera frames side by side (at most three to a row; four as two by two), each panel titled, the
+    figure titled; the images at about their own pixel size (a frame has no axes and needs no legend).
+
+    ``panels``: (panel title, (H, W, 3) uint8 image), all the same size."""
+    import math
+
+    plt = _pyplot()
+    count = len(panels)
+    columns = 2 if count == 4 else min(count, 3)
+    rows = math.ceil(count / columns)
+    height, width = panels[0][1].shape[:2]
+    dpi = 110  # save_figure's
+    figure, axes = plt.subplots(rows, columns, figsize=(columns * width / dpi, rows * (height / dpi + 0.3) + 0.4),
+                                squeeze=False, layout="constrained")
+    for ax, (name, image) in zip(axes.flat, panels):
+        ax.imshow(image, interpolation="nearest")
+        ax.set_title(name, fontsize=9, loc="left")
+    for ax in axes.flat:
+        ax.set_axis_off()
+    figure.suptitle(title)
+    return figure
+
+
+def scene_frames_figure(panels: Sequence[tuple[str, Any]], title: str, path: str | Path) -> Path:
+    """:func:`scene_frames_plot`, written as a PNG to ``path``."""
+    return save_figure(scene_frames_plot(panels, title), Path(path))

@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 from workbench.cli.app import app
 
 RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
-COMMAND = re.compile(r"Regenerate with `(wb [^`]+)`")
+COMMAND = re.compile(r"(?:Regenerate with|Generated on [^`\n]* by) `(wb [^`]+)`")
 
 
 def _commands() -> list[tuple[str, str]]:

@@ -23,6 +23,9 @@ if TYPE_CHECKING:
 
 __all__ = ["sim_app"]
 
+#: The most panels ``wb sim show --steps`` draws in one figure.
+MAX_PANELS = 12
+
 sim_app = typer.Typer(help="The pybullet scene of the domain: render, execute plans, record datasets.",
                       no_args_is_help=True)
 
@@ -55,9 +58,10 @@ def _new_file(path: Path) -> Path:
     return path
 
 
-@sim_app.command("show")
+@sim_app.command("show", context_settings=LIST_SETTINGS)
 @cli_errors
 def show(
+    ctx: typer.Context,
     scenario: ScenarioOption,
     out: Annotated[Path, typer.Option("--out", "-o", help="PNG file to write (must not exist).")],
     width: Annotated[int, typer.Option(parser=count(64, 1920), metavar="N", help="Image width in pixels (64 to 1920).")] = 960,
@@ -65,52 +69,109 @@ def show(
                                         help="Image height in pixels (48 to 1440).")] = 720,
     labels: Annotated[bool, typer.Option("--labels/--no-labels", help=(
         "Mark the arms and name the objects on the image."))] = True,
+    steps: Annotated[Optional[list[str]], typer.Option("--steps", help=(
+        "Play the scenario's ground-truth plan and show the camera after these steps, space-separated: "
+        f"--steps 0 3 10 18 (0 the start; at most {MAX_PANELS}; one titled panel each, the image size per panel)."))] = None,
     domain_name: DomainOption = None,
     as_json: JsonOption = False,
 ) -> None:
     """Lay out a scenario, render the camera image and print the fluents perceived in it.
 
-    Perception runs on the unlabelled image; the labels are drawn on the saved copy only.
+    Perception runs on the unlabelled image; the labels are drawn on the saved copy only. With
+    `--steps` the plan is executed (no noise) and the PNG is one figure of the frames after those steps.
     """
     import dataclasses
 
     from sim.domain_scene import scene_of
     from sim.images import save_png
-    from sim.run import observe
+    from sim.run import Observation, observe
 
     _new_file(out)
     domain = domain_of(domain_name)
-    job = _job(scenario, domain, with_plan=False)
+    chosen = _steps(spaced_list(steps, ctx, "--steps")) if steps is not None else None
+    job = _job(scenario, domain, with_plan=chosen is not None)
+    if chosen is not None and chosen[-1] > len(job.actions):
+        raise BadInputError(f"--steps {chosen[-1]}: the plan of scenario {job.name} has {len(job.actions)} "
+                            f"actions (steps 0 to {len(job.actions)})")
+    camera_size: dict[str, int] = {"width": width, "height": height}
+    shots: list[tuple[int, Observation, Any]] = []  # (step, what the camera saw, the image to show)
+
+    def shoot(scene: Any, step: int) -> None:
+        seen = observe(scene, dataclasses.replace(scene.camera, **camera_size))
+        if labels:
+            from sim.labels import label_frame
+
+            shots.append((step, seen, label_frame(seen.frame, scene.labels())))
+        else:
+            shots.append((step, seen, seen.frame.rgb))
+
     with scene_of(domain).open_scene() as scene:
         scene.set_state(job.state)
-        seen = observe(scene, dataclasses.replace(scene.camera, width=width, height=height))
-        points = scene.labels()
-    if labels:
-        from sim.labels import label_frame
+        if chosen is None:
+            shoot(scene, 0)
+        else:
+            import numpy as np
 
-        save_png(out, label_frame(seen.frame, points))
+            executor = scene.executor(0.0, np.random.default_rng(0))
+            if 0 in chosen:
+                shoot(scene, 0)
+            for index, action in enumerate(job.actions[:chosen[-1]], start=1):
+                executor.execute(action)
+                if index in chosen:
+                    shoot(scene, index)
+    if chosen is None:
+        save_png(out, shots[0][2])
     else:
-        save_png(out, seen.frame.rgb)
-    payload: dict[str, Any] = {
-        "scenario": job.name,
-        "image": str(out),
-        "fluents": sorted(seen.camera),
-        "state_fluents": sorted(seen.state),
-        "unseen": sorted(seen.unseen),
-        "agree": seen.camera == seen.state,
-    }
+        from workbench.figures import scene_frames_figure
+
+        panels = [(f"step {k}: " + (f"after {job.actions[k - 1]}" if k else "start"), image) for k, _, image in shots]
+        scene_frames_figure(panels, f"The {domain.name} scene, scenario {job.name}:\nthe camera along its "
+                            f"ground-truth plan ({len(job.actions)} actions)", out)
+
+    def fluents(seen: Observation) -> dict[str, Any]:
+        return {"fluents": sorted(seen.camera), "state_fluents": sorted(seen.state), "unseen": sorted(seen.unseen),
+                "agree": seen.camera == seen.state}
+
+    payload: dict[str, Any] = {"scenario": job.name, "image": str(out)}
+    if chosen is None:
+        payload.update(fluents(shots[0][1]))
+    else:
+        payload["steps"] = [{"step": k, "action": job.actions[k - 1] if k else None, **fluents(seen)}
+                            for k, seen, _ in shots]
     if as_json:
         emit_json(payload)
         return
     console = stdout()
-    console.print(f"wrote {out} ({width}x{height}); perceived fluents of scenario {job.name}:", markup=False)
-    for atom in payload["fluents"]:
-        console.print(f"  {atom}", markup=False)
-    if payload["unseen"]:
-        console.print("not seen: " + ", ".join(payload["unseen"]), markup=False)
-    if not payload["agree"]:
-        console.print("camera and state grounding differ on: "
-                      + ", ".join(sorted(seen.camera ^ seen.state)), markup=False)
+    if chosen is not None:
+        console.print(f"wrote {out} ({len(shots)} panels of {width}x{height}); scenario {job.name}, perceived "
+                      "fluents after each step:", markup=False)
+    else:
+        console.print(f"wrote {out} ({width}x{height}); perceived fluents of scenario {job.name}:", markup=False)
+    for k, seen, _ in shots:
+        shown = fluents(seen)
+        if chosen is not None:
+            console.print(f"step {k}" + (f" ({job.actions[k - 1]})" if k else " (start)"), markup=False)
+        for atom in shown["fluents"]:
+            console.print(f"  {atom}", markup=False)
+        if shown["unseen"]:
+            console.print("not seen: " + ", ".join(shown["unseen"]), markup=False)
+        if not shown["agree"]:
+            console.print("camera and state grounding differ on: "
+                          + ", ".join(sorted(seen.camera ^ seen.state)), markup=False)
+
+
+def _steps(values: list[str]) -> list[int]:
+    """``--steps``: whole numbers from 0, in increasing order (each once)."""
+    from workbench.numbers import read_integer
+
+    if not values:
+        raise BadInputError("--steps names no step (e.g. --steps 0 3 10 18)")
+    if len(values) > MAX_PANELS:
+        raise BadInputError(f"--steps takes at most {MAX_PANELS} steps, found {len(values)}")
+    numbers = [read_integer(value, "--steps", low=0) for value in values]
+    if any(b <= a for a, b in zip(numbers, numbers[1:])):
+        raise BadInputError(f"--steps must increase, each step once: {' '.join(values)}")
+    return numbers
 
 
 def _progress(total: int, label: str, enabled: bool) -> Any:
