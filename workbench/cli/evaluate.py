@@ -15,7 +15,6 @@ from workbench.limits import MAX_CONTEXTS, MAX_SEED
 
 if TYPE_CHECKING:
     from workbench.cli.tables import Grid, TableOutput
-    from workbench.theory import Theory
     from workbench.theory_diff import TheoryDiff
 
 __all__ = ["eval_command", "diff_command"]

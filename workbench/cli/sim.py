@@ -58,10 +58,9 @@ def _new_file(path: Path) -> Path:
     return path
 
 
-@sim_app.command("show", context_settings=LIST_SETTINGS)
+@sim_app.command("show")
 @cli_errors
 def show(
-    ctx: typer.Context,
     scenario: ScenarioOption,
     out: Annotated[Path, typer.Option("--out", "-o", metavar="FILE", help="PNG file to write (must not exist).")],
     width: Annotated[int, typer.Option(parser=count(64, 1920), metavar="N", help="Image width in pixels (64 to 1920).")] = 960,
@@ -88,7 +87,7 @@ def show(
 
     _new_file(out)
     domain = domain_of(domain_name)
-    chosen = _steps(spaced_list(steps, ctx, "--steps")) if steps is not None else None
+    chosen = _steps(spaced_list(steps)) if steps is not None else None
     job = _job(scenario, domain, with_plan=chosen is not None)
     if chosen is not None and chosen[-1] > len(job.actions):
         raise BadInputError(f"--steps {chosen[-1]}: the plan of scenario {job.name} has {len(job.actions)} "
