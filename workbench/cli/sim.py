@@ -76,8 +76,7 @@ def show(
 ) -> None:
     """Lay out a scenario, render the camera image and print the fluents perceived in it.
 
-    Perception runs on the unlabelled image; the labels are drawn on the saved copy only. With
-    `--steps` the plan is executed (no noise) and the PNG is one figure of the frames after those steps.
+    Perception runs on the unlabelled image; the labels are drawn on the saved copy only. With `--steps` the plan is executed (no noise) and the PNG is one figure of the frames after those steps.
     """
     import dataclasses
 
