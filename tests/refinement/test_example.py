@@ -37,3 +37,11 @@ def test_readme_command_reproduces_the_readme(repo_root: Path, tmp_path: Path, m
     # Per scenario: every relearning call and every forbidden action is counted where it happened.
     assert sum(s["relearn_calls"] for s in summary["scenarios"]) == summary["relearn_calls"]
     assert all(s["answers"] >= s["actions"] for s in summary["scenarios"])
+    # The README's inspection commands, on the session just made (they quote no number: they must run).
+    inspect = [line for line in readme.splitlines() if line.startswith(("wb diff runs/wb-refine-example",
+                                                                         "wb examples runs/wb-refine-example"))]
+    assert len(inspect) == 2
+    for line in inspect:
+        words = [w.replace("runs/wb-refine-example", str(tmp_path / "session")) for w in shlex.split(line)[1:]]
+        shown = CliRunner().invoke(app, words)
+        assert shown.exit_code == 0, (line, shown.output)
