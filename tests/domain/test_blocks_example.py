@@ -44,6 +44,23 @@ def test_the_offline_command_reproduces_the_committed_run(readme: str, repo_root
     assert _rules(Path(payload["theory"])) == _rules(committed)
 
 
+@pytest.mark.parametrize("phi", ["kin", "oracle"])
+def test_the_other_phi_commands_print_the_readme_lines(readme: str, tmp_path: Path, phi: str) -> None:
+    """The README quotes the last lines of ``wb offline --domain blocks --phi kin|oracle``: Φ accuracy,
+    the naming agreement, the tuples kept, the effect rules and the run folder's name."""
+    args = _command(readme, f"wb offline --domain blocks --phi {phi}")
+    args[args.index("--out") + 1] = str(tmp_path)
+    result = runner.invoke(app, [*args, "--json"])
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    quoted = " ".join(readme.split())
+    line = (f"Φ accuracy {payload['phi_accuracy']:.3f}; clusters named by {payload['naming']} (agreement with the "
+            f"labels {payload['naming_agreement']:.2f}); {payload['kept_tuples']}/{payload['segments']} tuples kept; "
+            f"{len(payload['effects'])} effect rules;")
+    assert line in quoted
+    assert re.search(rf"theory: runs/blocks/\d{{3}}-{phi}/theory-\d{{3}}\.lp", readme)
+
+
 def test_the_refine_command_reproduces_the_readme(readme: str, tmp_path: Path) -> None:
     """The session runs in the blocks scene (the default backend, sim) and keeps its camera images."""
     args = _command(readme, "wb refine --domain blocks")
