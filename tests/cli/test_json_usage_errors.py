@@ -52,3 +52,11 @@ def test_without_json_a_usage_error_is_one_line(monkeypatch: pytest.MonkeyPatch,
 def test_a_group_alone_still_shows_its_help(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run(["session"], monkeypatch, capsys)
     assert code == 2 and "show" in out and "Usage: wb session" in out and err == ""
+
+
+def test_a_bad_choice_reads_as_every_other_error(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 25, item 14: ``Value error, 'semm' is not one of ...``: a validation library's wording."""
+    code, out, err = run(["offline", "--phi", "semm", "--json"], monkeypatch, capsys)
+    assert code == 2
+    assert json.loads(out)["error"] == "Invalid value for '--phi': 'semm' is not one of 'sem', 'kin', 'oracle'."
+    assert "Value error" not in err

@@ -131,7 +131,9 @@ def main() -> None:
     except NoArgsIsHelpError:  # typer printed the group's help while raising it
         sys.exit(2)
     except ClickException as error:  # a usage error (exit 2), or another of Click's own
-        message = error.format_message()
+        # Typer words an Enum's refusal as a validation library would ("Value error, 'semm' is not
+        # one of ..."): one error style, the plain sentence.
+        message = error.format_message().replace("Value error, ", "")
         if "--json" in sys.argv[1:]:
             emit_json({"error": message, "exit_code": error.exit_code})
             sys.stderr.write(f"error: {message}\n")
