@@ -321,10 +321,14 @@ class _Case:
     def _domain(self, folder: Path, rng: random.Random) -> tuple[str, Path, int, str, str | None]:
         from workbench.domain import load_domain
 
-        domain = folder / "peg_transfer"
-        shutil.copytree(load_domain().folder, domain)
-        part = domain / rng.choice(["domain.toml", "domain.toml", "domain.toml", "signature.lp", "inertia.lp",
-                                    "valid_state.lp", "bias/move_ring.las", "scenarios/scenario1.lp"])
+        source = load_domain()  # the corpus is the default domain's (as the session template)
+        domain = folder / source.folder.name
+        shutil.copytree(source.folder, domain)
+        # domain.toml most often; else a program, a bias or a scenario of the folder (read from it)
+        others = ["signature.lp", "inertia.lp", "valid_state.lp",
+                  *(str(p.relative_to(domain)) for p in sorted((domain / "bias").glob("*.las"))[:1]),
+                  *(str(p.relative_to(domain)) for p in sorted((domain / "scenarios").glob("*.lp"))[:1])]
+        part = domain / rng.choice(["domain.toml"] * 3 + others)
         name = self._file(part, part, rng, files=True)
         code, stdout, stderr, error = _invoke(["domain", "check", str(domain), "--json"])
         if error is not None:
