@@ -19,20 +19,20 @@ CASES = {"las": 6, "theory": 4, "state": 5, "recording": 5, "session": 4, "domai
 
 
 @pytest.fixture(scope="module")
-def outcomes(tmp_path_factory: pytest.TempPathFactory) -> dict[str, list[object]]:
-    faulthandler.dump_traceback_later(300, exit=True)
-    try:
-        work = tmp_path_factory.mktemp("fuzz")
-        return {kind: list(fuzz(CASES[kind], work / kind, seed=0, kinds=[kind], budget=30.0)) for kind in KINDS}
-    finally:
-        faulthandler.cancel_dump_traceback_later()
+def work(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("fuzz")
 
 
 @pytest.mark.parametrize("kind", KINDS)
-def test_no_traceback_no_hang_and_every_error_located(outcomes: dict[str, list[object]], kind: str) -> None:
-    found = outcomes[kind]
+def test_no_traceback_no_hang_and_every_error_located(work: Path, kind: str) -> None:
+    """One kind per test, so the two test processes split the kinds instead of each fuzzing all."""
+    faulthandler.dump_traceback_later(300, exit=True)
+    try:
+        found = list(fuzz(CASES[kind], work / kind, seed=0, kinds=[kind], budget=30.0))
+    finally:
+        faulthandler.cancel_dump_traceback_later()
     assert len(found) == CASES[kind]
-    problems = [o for o in found if o.problem]  # type: ignore[attr-defined]
+    problems = [o for o in found if o.problem]
     assert not problems, problems
 
 
