@@ -565,10 +565,29 @@ def _result(language: _Language, task: LearningTask, outcome: FeasibilityOutcome
 def pool_hits(language: "_Language", examples: Sequence[Example]) -> tuple[list[Instance], _Pairs, dict[int, int]]:
     """The instances, pairs and every space rule's hits of ``examples`` that are never learned from
     (a pool of unlabelled states whose groundings are all listed as exclusions, to see where the
-    candidates would derive or block an action)."""
+    candidates would derive or block an action).
+
+    The result depends on the task's background and space and on the examples only, and is read,
+    never changed, by its users; it is kept for the last few (language, pool) pairs, so sessions of one
+    process over the same pool (a resumed session, a report's protocols over the same seeds) solve
+    the pool's contexts once."""
+    key = (language.task.background, tuple(rule.text for rule in language.task.space),
+           tuple((c.rule, c.kind, c.length) for c in language.listed), tuple(examples))
+    kept = _POOL_HITS.get(key)
+    if kept is not None:
+        return kept
     instances = _instances(language, examples, 0, None)
     pairs = _Pairs(instances)
-    return instances, pairs, hits_of(language.space, instances, pairs)
+    result = (instances, pairs, hits_of(language.space, instances, pairs))
+    if len(_POOL_HITS) >= _POOL_HITS_KEPT:
+        del _POOL_HITS[next(iter(_POOL_HITS))]  # the oldest
+    _POOL_HITS[key] = result
+    return result
+
+
+#: How many (language, pool) results :func:`pool_hits` keeps (six labels of two pools).
+_POOL_HITS_KEPT = 12
+_POOL_HITS: dict[tuple[object, ...], tuple[list[Instance], _Pairs, dict[int, int]]] = {}
 
 
 def _deadline_check(time_limit: float | None, started: float) -> Callable[[], None]:
