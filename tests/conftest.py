@@ -33,3 +33,17 @@ def shared_data() -> Path:
 @pytest.fixture(scope="session")
 def repo_root() -> Path:
     return REPO
+
+
+def run_main(argv: list[str], monkeypatch: pytest.MonkeyPatch,
+             capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
+    """``wb ARGV`` through the entry point (``workbench.cli.app.main``, which CliRunner skips): the
+    exit code, stdout and stderr, with the one-line usage error and the JSON error object."""
+    from workbench.cli.app import main
+
+    monkeypatch.setattr("sys.argv", ["wb", *argv])
+    with pytest.raises(SystemExit) as exit_info:
+        main()
+    captured = capsys.readouterr()
+    code = exit_info.value.code
+    return (code if isinstance(code, int) else 0), captured.out, captured.err

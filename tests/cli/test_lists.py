@@ -13,21 +13,14 @@ import typer
 import typer.core
 from typer.testing import CliRunner
 
-from workbench.cli.app import app, main
+from tests.conftest import run_main as run
+from workbench.cli.app import app
 from workbench.domain import load_domain
 
 runner = CliRunner()
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "refinement" / "runs" / "001-sem"
 
 
-def run(argv: list[str], monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
-    """``wb ARGV`` through the entry point: the one-line usage error and its exit code."""
-    monkeypatch.setattr("sys.argv", ["wb", *argv])
-    with pytest.raises(SystemExit) as exit_info:
-        main()
-    captured = capsys.readouterr()
-    code = exit_info.value.code
-    return (code if isinstance(code, int) else 0), captured.out, captured.err
 
 
 def _commands() -> list[tuple[str, typer.core.TyperCommand]]:

@@ -17,10 +17,12 @@ from pathlib import Path
 from typing import Any, get_args
 
 import pytest
+
 import typer
 
+from tests.conftest import run_main as _run
 from tests.reliability.conftest import run_wb
-from workbench.cli.app import app, main
+from workbench.cli.app import app
 from workbench.errors import BadInputError
 from workbench.limits import MAX_ACTIONS, MAX_CONTEXTS, MAX_EXECUTIONS, MAX_QUESTIONS, MAX_RULE_LENGTH, MAX_WORKERS
 from workbench.numbers import read_integer, read_real, read_seconds
@@ -195,13 +197,6 @@ def test_every_numeric_option_and_argument_goes_through_our_readers() -> None:
     assert [option for option, by_click in numeric.items() if by_click] == []
 
 
-def _run(argv: list[str], monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
-    monkeypatch.setattr("sys.argv", ["wb", *argv])
-    with pytest.raises(SystemExit) as exit_info:
-        main()
-    captured = capsys.readouterr()
-    code = exit_info.value.code
-    return (code if isinstance(code, int) else 0), captured.out, captured.err
 
 
 @pytest.mark.parametrize(("argv", "option", "words"), [
