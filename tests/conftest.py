@@ -7,6 +7,7 @@ from ``../shared`` beside the checkout (CI lays a copy there), or from ``$WB_SHA
 from __future__ import annotations
 
 import os
+from typing import Any
 from pathlib import Path
 
 import pytest
@@ -47,3 +48,23 @@ def run_main(argv: list[str], monkeypatch: pytest.MonkeyPatch,
     captured = capsys.readouterr()
     code = exit_info.value.code
     return (code if isinstance(code, int) else 0), captured.out, captured.err
+
+
+def leaf_commands() -> list[tuple[str, Any]]:
+    """Every command of ``wb`` that is not a group, with its path (``"bench fuzz"``)."""
+    import typer
+    import typer.core
+
+    from workbench.cli.app import app
+
+    found: list[tuple[str, typer.core.TyperCommand]] = []
+
+    def walk(prefix: str, command: typer.core.TyperCommand) -> None:
+        if isinstance(command, typer.core.TyperGroup):
+            for name, sub in command.commands.items():
+                walk(f"{prefix} {name}".strip(), sub)
+        else:
+            found.append((prefix, command))
+
+    walk("", typer.main.get_command(app))
+    return found

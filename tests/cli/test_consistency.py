@@ -14,26 +14,13 @@ import typer
 import typer.core
 from typer.testing import CliRunner
 
+from tests.conftest import leaf_commands as _commands
 from workbench.cli.app import app
 from workbench.domain import load_domain
 from workbench.theory import load_theory
 
 runner = CliRunner()
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "refinement" / "runs" / "001-sem"
-
-
-def _commands() -> list[tuple[str, typer.core.TyperCommand]]:
-    found: list[tuple[str, typer.core.TyperCommand]] = []
-
-    def walk(prefix: str, command: typer.core.TyperCommand) -> None:
-        if isinstance(command, typer.core.TyperGroup):
-            for name, sub in command.commands.items():
-                walk(f"{prefix} {name}".strip(), sub)
-        else:
-            found.append((prefix, command))
-
-    walk("", typer.main.get_command(app))
-    return found
 
 
 @pytest.fixture()

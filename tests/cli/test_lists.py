@@ -9,32 +9,15 @@ import json
 from pathlib import Path
 
 import pytest
-import typer
-import typer.core
 from typer.testing import CliRunner
 
 from tests.conftest import run_main as run
+from tests.conftest import leaf_commands as _commands
 from workbench.cli.app import app
 from workbench.domain import load_domain
 
 runner = CliRunner()
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "refinement" / "runs" / "001-sem"
-
-
-
-
-def _commands() -> list[tuple[str, typer.core.TyperCommand]]:
-    found: list[tuple[str, typer.core.TyperCommand]] = []
-
-    def walk(prefix: str, command: typer.core.TyperCommand) -> None:
-        if isinstance(command, typer.core.TyperGroup):
-            for name, sub in command.commands.items():
-                walk(f"{prefix} {name}".strip(), sub)
-        else:
-            found.append((prefix, command))
-
-    walk("", typer.main.get_command(app))
-    return found
 
 
 def test_plan_takes_several_theory_files_space_separated(monkeypatch: pytest.MonkeyPatch,

@@ -58,6 +58,24 @@ def domain_flag(domain: "Domain") -> str:
     return f" --domain {reference if reference == domain.folder.name else portable_path(domain.folder)}"
 
 
+T = TypeVar("T")
+
+
+def _parser(read: Callable[[str], T], name: str) -> Callable[[Any], T]:
+    """A ``parser=`` that reads the option's text with ``read`` (one of :mod:`workbench.numbers`' readers)
+    and turns its :class:`BadInputError` into Click's usage error (exit 2, one line)."""
+    from workbench.errors import BadInputError
+
+    def parse(value: Any) -> T:
+        try:
+            return read(str(value))
+        except BadInputError as error:
+            raise typer.BadParameter(error.message) from None
+
+    parse.__name__ = name
+    return parse
+
+
 def count(low: int, high: int) -> Callable[[Any], int]:
     """The ``parser=`` of a count option (``--contexts``, ``--seed`` ...): ASCII digits in
     ``[low, high]`` (the maxima live in :mod:`workbench.limits`), anything else a usage error, exit 2.
@@ -65,33 +83,17 @@ def count(low: int, high: int) -> Callable[[Any], int]:
     Click's own ``int`` reads ``٣`` as 3 and knows no maximum; this reader is
     :func:`workbench.numbers.read_integer`, the one every file's integers go through too.
     """
-    from workbench.errors import BadInputError
     from workbench.numbers import read_integer
 
-    def parse(value: Any) -> int:
-        try:
-            return read_integer(str(value), "value", low=low, high=high)
-        except BadInputError as error:
-            raise typer.BadParameter(error.message) from None
-
-    parse.__name__ = "integer"
-    return parse
+    return _parser(lambda text: read_integer(text, "value", low=low, high=high), "integer")
 
 
 def seconds(high: float, *, low: float = 0.0) -> Callable[[Any], float]:
     """The ``parser=`` of a time-limit option: a finite number of seconds from ``low`` to ``high``, exit 2
     outside (``inf`` and ``1e309`` overflowed a deadline before)."""
-    from workbench.errors import BadInputError
     from workbench.numbers import read_seconds
 
-    def parse(value: Any) -> float:
-        try:
-            return read_seconds(str(value), "value", low=low, high=high)
-        except BadInputError as error:
-            raise typer.BadParameter(error.message) from None
-
-    parse.__name__ = "seconds"
-    return parse
+    return _parser(lambda text: read_seconds(text, "value", low=low, high=high), "seconds")
 
 
 def real(low: float, high: float) -> Callable[[Any], float]:
@@ -101,17 +103,9 @@ def real(low: float, high: float) -> Callable[[Any], float]:
     Click's own ``float`` reads Unicode digits and ``nan``; this reader is
     :func:`workbench.numbers.read_real`.
     """
-    from workbench.errors import BadInputError
     from workbench.numbers import read_real
 
-    def parse(value: Any) -> float:
-        try:
-            return read_real(str(value), "value", low=low, high=high)
-        except BadInputError as error:
-            raise typer.BadParameter(error.message) from None
-
-    parse.__name__ = "number"
-    return parse
+    return _parser(lambda text: read_real(text, "value", low=low, high=high), "number")
 
 
 #: ``context_settings`` of the app and every group: ``-h`` is ``--help`` (no command uses ``-h`` otherwise).
