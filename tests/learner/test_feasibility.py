@@ -207,3 +207,23 @@ def test_an_example_the_optimum_covers_keeps_it_without_a_search() -> None:
     again = learner.learn([agreeing, contradicting])
     assert (again.hypothesis, again.cost) == (["h(X) :- p(X).", "h(X) :- q(X)."], 4)
     assert again.timings["search"] > 0.0
+
+
+def test_a_learner_out_of_patience_takes_the_best_hypothesis_branch_and_bound_finds() -> None:
+    """With (almost) no patience the exact search is given up at once: the result is branch and
+    bound's best, never cheaper than the optimum, and it still covers every mandatory example."""
+    from pathlib import Path
+
+    from workbench.learner import read_task
+    from workbench.learner.feasibility import FeasibilityLearner
+
+    run = Path(__file__).resolve().parents[2] / "examples" / "refinement" / "runs" / "002-sem"
+    task = read_task(run / "move_ring.las")
+    answer = Example("q1", "pos", None, (), ("move(psm1,ring,red)",),
+                     "reachable(psm1,ring,red). closed_gripper(psm2). at(psm2,ring,blue).")
+    exact = FeasibilityLearner(task, max_rule_length=4, core_shrinking=True).learn([answer])
+    hurried = FeasibilityLearner(task, max_rule_length=4, core_shrinking=True, patience=1e-9).learn([answer])
+    assert exact.status == "optimal"
+    assert hurried.status in ("optimal", "best found") and hurried.hypothesis
+    assert hurried.cost >= exact.cost if hurried.status == "best found" else hurried.cost == exact.cost
+    assert "q1" not in hurried.uncovered  # the mandatory answer is covered whatever the search

@@ -96,22 +96,6 @@ def test_a_session_of_questions_logs_each_answer_and_counts_every_label(tmp_path
     assert len(result.question_seconds) == 4
 
 
-def test_a_resumed_session_asks_the_same_questions(tmp_path: Path) -> None:
-    whole = QuestionLoop(create_session(tmp_path / "whole", _config(2, seed=1)), OracleExpert(), RecordingBackend()).run()
-    oracle = OracleExpert()
-    first = [e for e in open_session(tmp_path / "whole").entries() if e.get("type") == "answer"]
-    script = ScriptedExpert(["yes" if first[0]["answer"] else "no"])  # one answer, then the script runs out
-    with pytest.raises(BadInputError, match="no answer left"):
-        QuestionLoop(create_session(tmp_path / "cut", _config(2, seed=1, expert="scripted")), script,
-                     RecordingBackend()).run()
-    resumed = QuestionLoop(open_session(tmp_path / "cut"), oracle, RecordingBackend()).run()
-    again = [e for e in open_session(tmp_path / "cut").entries() if e.get("type") == "answer"]
-    assert [(e["state"], e["action"], e["answer"]) for e in again] == [(e["state"], e["action"], e["answer"])
-                                                                        for e in first]
-    assert load_theory([resumed.final_theory]).rules == load_theory([whole.final_theory]).rules
-    assert resumed.replayed_answers == 1
-
-
 def test_the_command_line_asks_questions_without_scenarios(tmp_path: Path) -> None:
     runner = CliRunner()
     theory = str(EXAMPLE_RUN / "theory-002.lp")
@@ -215,3 +199,45 @@ def test_without_policy_drops_the_demonstrators_exclusions_only() -> None:
     assert [e.id for e in plain.examples] == [e.id for e in task.examples if not e.id.endswith("_ex")]
     assert len(plain.examples) < len(task.examples) and all(e.exclusions == () for e in plain.examples
                                                             if e.id.endswith("_in"))
+
+
+def _practice_config(budget: int, expert: str = "oracle") -> SessionConfig:
+    config = _config(budget, seed=2, expert=expert)
+    config.extra["practice"] = True
+    return config
+
+
+def test_with_practice_physics_answers_first_and_the_ledger_counts_the_simulator(tmp_path: Path) -> None:
+    """With practice (the default) the robot tries each question in the simulator: what fails or faults
+    there is the simulator's label (no expert answer spent), only what succeeds is asked; a session cut
+    after its first answer and resumed replays the answer and the tries and asks the same questions."""
+    folder = tmp_path / "session"
+    result = QuestionLoop(create_session(folder, _practice_config(2)), OracleExpert(), RecordingBackend()).run()
+    entries = open_session(folder).entries()
+    tries = [e for e in entries if e.get("type") == "attempt"]
+    asked = [e for e in entries if e.get("type") == "answer"]
+    assert len(asked) == 2 and len(tries) >= 2
+    # Every expert question was tried first and succeeded in the simulator; every other try was not asked.
+    succeeded = [(e["state"], e["action"]) for e in tries if e["status"] == "succeeded"]
+    assert [(e["state"], e["action"]) for e in asked] == succeeded
+    refused = [e for e in tries if e["status"] != "succeeded"]
+    stored = [json.loads(line) for line in (folder / "examples.jsonl").read_text().splitlines()]
+    by_simulator = [r for r in stored if r["scenario"] == "practice"]
+    assert len(by_simulator) == len(refused) and all(r["exclusions"] and not r["inclusions"] for r in by_simulator)
+    payload = json.loads(CliRunner().invoke(app, ["session", "show", str(folder), "--json"]).stdout)
+    online = {(r["source"], r["via"]): r for r in payload["supervision"]["online"]["rows"]}
+    if refused:
+        assert online[("simulator", "tried questions the simulator judged infeasible")]["negative"] == len(refused)
+    assert payload["supervision"]["expert_answers"] == 2
+    # Cut after the first expert answer and resumed: the same tries, questions and final theory.
+    script = ScriptedExpert(["yes" if asked[0]["answer"] else "no"])
+    with pytest.raises(BadInputError, match="no answer left"):
+        QuestionLoop(create_session(tmp_path / "cut", _practice_config(2, "scripted")), script, RecordingBackend()).run()
+    resumed = QuestionLoop(open_session(tmp_path / "cut"), OracleExpert(), RecordingBackend()).run()
+    again = open_session(tmp_path / "cut").entries()
+    assert [(e["state"], e["action"], e["status"]) for e in again if e.get("type") == "attempt"] == \
+        [(e["state"], e["action"], e["status"]) for e in tries]
+    assert [(e["state"], e["action"], e["answer"]) for e in again if e.get("type") == "answer"] == \
+        [(e["state"], e["action"], e["answer"]) for e in asked]
+    assert load_theory([resumed.final_theory]).rules == load_theory([result.final_theory]).rules
+    assert resumed.replayed_answers == 1

@@ -33,6 +33,13 @@ def test_the_questions_curve_counts_one_answer_per_question_and_renders(tmp_path
     assert (tmp_path / figure).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     text = render_answers(payload, "wb report answers", figure, "now")
     assert "| the learner's questions (yes / no) | 3 ± 0 |" in text
+    # The robot tried the questions in the practice simulator first (the default); what physics refused
+    # is the simulator's label, counted apart from the expert's answers.
+    assert payload["practice"] == [True]
+    refused = [c.supervision["supervision"]["online"]["totals"].get("simulator", {}).get("judgements", 0) for c in curves]
+    assert row["simulator_labels"]["mean"] == round(sum(refused) / 2, 4)
+    assert "| judgements by the practice simulator |" in text
+    assert "tried each question in the practice simulator first" in text
     assert f"![micro F1 against expert answers, per protocol]({figure})" in text
 
 

@@ -11,7 +11,7 @@ import typer
 
 from workbench.cli.common import HELP_SETTINGS, DomainOption, choice_form, cli_errors, count, domain_of, emit_json, real, stdout
 from workbench.limits import MAX_CONTEXTS, MAX_QUESTIONS, MAX_REPEAT, MAX_SEED, MAX_TEMPERATURE
-from workbench.refinement.choices import POLICY_MODES
+from workbench.refinement.choices import POLICY_MODES, SELECTIONS
 from workbench.errors import BadInputError
 
 if TYPE_CHECKING:
@@ -152,6 +152,16 @@ def bench_questions_command(
     swaps: Annotated[Optional[bool], typer.Option("--swaps/--no-swaps", help=(
         "Weigh swaps of a chosen rule among the alternatives, or only single additions and removals; default the "
         "shipped choice, --no-swaps."))] = None,
+    selection: Annotated[Optional[str], typer.Option("--selection", metavar=choice_form(SELECTIONS), help=(
+        "How a label's most disputed pair is measured: the weight on the losing side of the answer (split), or the "
+        "weight of the alternatives that flip it, each times the pool pairs it flips (impact); default the shipped "
+        "choice, split."))] = None,
+    check_every: Annotated[Optional[int], typer.Option("--check-every", parser=count(0, 1000), metavar="N", help=(
+        "Every N-th question checks a drawn allowance of the label most often wrong at checks, instead of the most "
+        "disputed pair (0: never); default the shipped choice, 10."))] = None,
+    practice: Annotated[Optional[bool], typer.Option("--practice/--no-practice", help=(
+        "Try each question in the practice simulator first and ask only what physics lets succeed (the "
+        "default, as wb refine), or ask every question."))] = None,
     score: Annotated[int, typer.Option("--score", parser=count(0, MAX_CONTEXTS), metavar="N", help=(
         "Also score the final theory on this many states of the VALIDATION stream (where knobs are chosen; "
         f"0: do not score; at most {MAX_CONTEXTS}).")) ] = 0,
@@ -175,6 +185,14 @@ def bench_questions_command(
         extra["policy_weight"] = policy_weight
     if swaps is not None:
         extra["swaps"] = swaps
+    if practice is not None:
+        extra["practice"] = practice
+    if selection is not None:
+        if selection not in SELECTIONS:
+            raise BadInputError(f"--selection takes one of {', '.join(SELECTIONS)}, got {selection!r}")
+        extra["selection"] = selection
+    if check_every is not None:
+        extra["check_every"] = check_every
     if policy is not None:
         if policy not in POLICY_MODES:
             raise BadInputError(f"--policy takes one of {', '.join(POLICY_MODES)}, got {policy!r}")
@@ -198,18 +216,26 @@ def bench_questions_command(
                           "per_head": {h: v["f1"] for h, v in scored.micro["per_head"].items()}}
     seconds = result.question_seconds
     middle = spread(seconds)
+    tries = result.practice_seconds
     total = round(time.perf_counter() - started, 2)
     if json_:
         emit_json({"questions": len(seconds), "seconds": [round(s, 4) for s in seconds], "spread": middle,
-                   "total_seconds": total, "prior": extra.get("prior", "default"),
+                   "simulator_verdicts": len(tries), "simulator_seconds": [round(s, 4) for s in tries],
+                   "simulator_spread": spread(tries), "total_seconds": total,
+                   "practice": extra.get("practice", "default"), "selection": extra.get("selection", "default"),
+                   "check_every": extra.get("check_every", "default"), "prior": extra.get("prior", "default"),
                    "temperature": extra.get("temperature", "default"),
                    "policy_weight": extra.get("policy_weight", "default"), "swaps": extra.get("swaps", "default"),
                    "policy": extra.get("policy", "default"),
                    "validation": validation})
         return
     median, iqr = middle["median"] or 0.0, middle["iqr"] or 0.0
-    stdout().print(f"{len(seconds)} questions: median {median:.3f} s per question (relearning plus the next choice), "
-                   f"IQR {iqr:.3f} s; whole session {total} s (setup, answers and the observed effects included)")
+    stdout().print(f"{len(seconds)} questions: median {median:.3f} s per question (its try in the simulator, the "
+                   f"relearning and the next choice), IQR {iqr:.3f} s; whole session {total} s (setup, answers and the "
+                   "observed effects included)")
+    if tries:
+        stdout().print(f"{len(tries)} more questions judged infeasible by the simulator (no expert answer): median "
+                       f"{spread(tries)['median']:.3f} s each (the try, the relearning and the next choice)")
     if validation is not None:
         stdout().print(f"validation stream ({score} states): micro F1 actions {validation['micro_actions']}, "
                        f"effects {validation['micro_effects']}")

@@ -44,6 +44,10 @@ def refine_command(
     seed: Annotated[int, typer.Option("--seed", parser=count(0, MAX_SEED), metavar="N", help=(
         "With --feedback state: shifts the seed of the queried states; with --feedback query: the seed of the pool "
         f"of training states the questions are chosen among (0 to {MAX_SEED}).")) ] = 0,
+    practice: Annotated[Optional[bool], typer.Option("--practice/--no-practice", help=(
+        "With --feedback query: the robot first tries each question in a practice simulator, and only what "
+        "physics lets succeed is asked of the expert (the default; the simulator's verdicts are its labels in "
+        "the ledger, not expert answers)."))] = None,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")] = False,
 ) -> None:
@@ -68,9 +72,9 @@ def refine_command(
     try:
         if resume is not None:
             if names or theory is not None or session is not None or domain_name is not None or feedback != "action" \
-                    or queries or seed:
+                    or queries or seed or practice is not None:
                 raise BadInputError("--resume continues a session as configured: no --scenario, --theory, --session, "
-                                    "--feedback, --queries, --seed or --domain")
+                                    "--feedback, --queries, --seed, --practice or --domain")
             if human:  # no spinner over the questions: progress lines only
                 result = resume_session(resume, expert, progress=lambda m: console.print(f"[dim]{m}[/dim]"))
             else:
@@ -85,15 +89,19 @@ def refine_command(
             if seed and feedback == "action":
                 raise BadInputError("--seed draws the queried states or the learner's questions: it needs --feedback "
                                     "state or query")
+            if practice is not None and feedback != "query":
+                raise BadInputError("--practice tries the learner's questions in the simulator: it needs --feedback "
+                                    "query")
+            extra: dict[str, object] | None = {"practice": practice} if practice is not None else None
             if human:
                 result = start_session(names, "human", backend, theory, session, Path.cwd(), max_actions,
                                        progress=lambda m: console.print(f"[dim]{m}[/dim]"), domain=domain,
-                                       feedback=feedback, queries=queries, seed=seed)
+                                       feedback=feedback, queries=queries, seed=seed, extra=extra)
             else:
                 with console.status("refining") as status:
                     result = start_session(names, expert or "oracle", backend, theory, session, Path.cwd(), max_actions,
                                            progress=lambda m: status.update(m), domain=domain, feedback=feedback,
-                                           queries=queries, seed=seed)
+                                           queries=queries, seed=seed, extra=extra)
     except ExpertQuit as stop:
         where = os.path.relpath(stop.session) if stop.session is not None else "the session folder"
         sys.stderr.write(f"paused: nothing unanswered was logged; continue with: wb refine --resume {where}\n")

@@ -10,7 +10,7 @@ import typer
 
 from workbench.cli.common import (HELP_SETTINGS, DomainOption, choice_form, cli_errors, count, domain_flag, domain_of,
                                   emit_json, real, spaced_list)
-from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_QUESTIONS, MAX_SEED
+from workbench.limits import MAX_CONTEXTS, MAX_EXECUTIONS, MAX_QUESTIONS, MAX_SEED, MAX_WORKERS
 from workbench.refinement.choices import BACKENDS
 from workbench.cli.offline import NoiseFilter
 
@@ -222,6 +222,9 @@ def answers_report_command(
     = Path("runs/answers"),
     out: Annotated[Optional[Path], typer.Option("--out", dir_okay=False, help=(
         "The Markdown report (the PNG goes beside it); default docs/results/answers.md.")) ] = None,
+    workers: Annotated[int, typer.Option("--workers", parser=count(1, MAX_WORKERS), metavar="N", help=(
+        f"Sessions run side by side in this many processes (1 to {MAX_WORKERS}). A question session's "
+        "relearning has a patience in seconds, so a loaded machine can change where it runs out.")) ] = 1,
     domain_name: DomainOption = None,
     json_: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
@@ -254,7 +257,7 @@ def answers_report_command(
     console = Console(stderr=True)
     with console.status("three protocols") as status:
         payload = answers_study(theory.resolve(), numbers, budget, queries, backend, runs, contexts, domain,
-                                progress=lambda m: status.update(m))
+                                progress=lambda m: status.update(m), workers=workers)
     payload["theory"] = portable_path(payload["theory"])
     for curve in payload["curves"]:
         curve["session"] = portable_path(curve["session"])

@@ -27,7 +27,7 @@ from workbench.domain import Domain
 from workbench.evaluation import TruthOn, evaluate
 from workbench.refinement.ledger import expert_answers
 from workbench.refinement.session import open_session
-from workbench.supervision import answer_judgements
+from workbench.supervision import SIMULATOR, answer_judgements
 from workbench.theory import load_theory
 
 __all__ = ["PROTOCOLS", "Curve", "run_protocol", "curve_of", "summarise", "step_at", "answers_study",
@@ -77,6 +77,15 @@ def run_protocol(protocol: str, seed: int, theory: Path, backend: str, budget: i
         start_session((), "oracle", backend, theory, folder, folder.parent, progress=say, domain=domain,
                       feedback="query", queries=budget, seed=seed)
     return folder
+
+
+def _run_job(job: tuple[str, int, str, str, int, int, str, str]) -> str:
+    """:func:`run_protocol` in a worker process (the domain is loaded there from its folder)."""
+    from workbench.domain import load_domain
+
+    protocol, seed, theory, backend, budget, queries, folder, domain_folder = job
+    return str(run_protocol(protocol, seed, Path(theory), backend, budget, queries, Path(folder),
+                            load_domain(Path(domain_folder))))
 
 
 def _versions(folder: Path, domain: Domain) -> list[tuple[int, str]]:
@@ -167,8 +176,15 @@ def summarise(curves: Sequence[Curve]) -> dict[str, dict[str, Any]]:
             "start_actions": mine[0].actions[0], "start_effects": mine[0].effects[0],
             "ground_truth_labels": spread([float(c.supervision["supervision"]["online"]["ground_truth_labels"])
                                           for c in mine]),
+            "simulator_labels": spread([float(_simulator_judgements(c.supervision)) for c in mine]),
         }
     return out
+
+
+def _simulator_judgements(supervision: dict[str, Any]) -> int:
+    """The session's judgements of actions the simulator decided (its practice verdicts)."""
+    totals = supervision["supervision"]["online"]["totals"]
+    return int(totals.get(SIMULATOR, {}).get("judgements", 0))
 
 
 #: The first line of the generated report (a file without it is never overwritten).
@@ -182,9 +198,10 @@ NAMES = {"action": "the paper's protocol (approve / forbid, scenarios 1–3)",
 
 def answers_study(theory: Path, seeds: Sequence[int], budget: int, queries: int, backend: str, root: Path,
                   contexts: int, domain: Domain, progress: Callable[[str], None] | None = None,
-                  protocols: Sequence[str] = PROTOCOLS) -> dict[str, Any]:
+                  protocols: Sequence[str] = PROTOCOLS, workers: int = 1) -> dict[str, Any]:
     """Run every protocol (the paper's once, the others per seed) into new folders under ``root`` and
-    score them on one test-stream draw that avoids every compared theory's training states."""
+    score them on one test-stream draw that avoids every compared theory's training states.
+    ``workers`` > 1 runs the sessions in that many processes (each session is one process's)."""
     from workbench.evaluation import truth_on_random
     from workbench.pipeline.offline import claim_run_dir
     from workbench.planning import ground_truth
@@ -194,15 +211,30 @@ def answers_study(theory: Path, seeds: Sequence[int], budget: int, queries: int,
     runs: list[tuple[str, int, Path]] = []
     for protocol in protocols:
         for seed in ([seeds[0]] if protocol == "action" else seeds):
-            folder = claim_run_dir(root, protocol, False) / f"seed-{seed}"  # a new folder, never reused
+            runs.append((protocol, seed, claim_run_dir(root, protocol, False) / f"seed-{seed}"))  # new, never reused
+    if workers > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
+        jobs = [(protocol, seed, str(theory), backend, budget, queries, str(folder), str(domain.folder))
+                for protocol, seed, folder in runs]
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            futures = [pool.submit(_run_job, job) for job in jobs]
+            for done, future in enumerate(as_completed(futures), 1):
+                future.result()  # a failed session fails the study
+                if progress:
+                    progress(f"{done} of {len(jobs)} sessions done ({workers} processes)")
+    else:
+        for protocol, seed, folder in runs:
             if progress:
                 progress(f"{protocol} seed {seed}: the oracle answers")
-            runs.append((protocol, seed, run_protocol(protocol, seed, theory, backend, budget, queries, folder, domain,
-                                                      progress)))
+            run_protocol(protocol, seed, theory, backend, budget, queries, folder, domain, progress)
     finals = [f for _, _, folder in runs for f in sorted(folder.glob("theory-*.lp"))]
     truth = truth_on_random(ground_truth(domain), contexts, 0, avoid=training_states(finals))
     curves = [curve_of(protocol, seed, folder, truth, domain, progress) for protocol, seed, folder in runs]
-    return {"theory": str(theory), "seeds": list(seeds), "budget": budget, "queries": queries, "backend": backend,
+    practice = sorted({bool(open_session(folder).config.extra.get("practice", False))
+                       for protocol, _, folder in runs if protocol == "query"})
+    return {"theory": str(theory), "practice": practice, "seeds": list(seeds), "budget": budget, "queries": queries, "backend": backend,
             "contexts": contexts, "avoided": truth.avoided, "stream": truth.stream,
             "curves": [c.to_dict() for c in curves], "summary": summarise(curves)}
 
@@ -277,12 +309,15 @@ def render_answers(payload: dict[str, Any], command: str, figure: str, created: 
              f"the others run with the seeds {', '.join(str(s) for s in payload['seeds'])} (mean ± sd). Knobs: "
              "the question selection's weight (exp(−ΔΓ/T)) and the offline weight were chosen on the validation stream "
              "(docs/refinement.md); nothing here was tuned on the test stream.", "",
-             "| protocol | expert answers | micro F1, actions | micro F1, effects | online labels from the ground truth |",
-             "|---|---|---|---|---|"]
+             "| protocol | expert answers | micro F1, actions | micro F1, effects | online labels from the ground truth "
+             "| judgements by the practice simulator |",
+             "|---|---|---|---|---|---|"]
     for protocol, row in summary.items():
+        simulator = row.get("simulator_labels")
         lines.append(f"| {NAMES[protocol]} | {mean_sd(row['answers'], 0)} | {row['start_actions']:.3f} → "
                      f"{mean_sd(row['actions'])} | {row['start_effects']:.3f} → {mean_sd(row['effects'])} | "
-                     f"{mean_sd(row['ground_truth_labels'], 0)} |")
+                     f"{mean_sd(row['ground_truth_labels'], 0)} | "
+                     f"{mean_sd(simulator, 0) if simulator is not None else '–'} |")
     lines += ["", f"![micro F1 against expert answers, per protocol]({figure})", ""]
     reached = {p: r["actions"]["mean"] >= TARGET for p, r in summary.items()}
     lines.append("What the numbers say (computed from the table above):")
@@ -291,6 +326,12 @@ def render_answers(payload: dict[str, Any], command: str, figure: str, created: 
         verdict = "reaches" if reached[protocol] else "does not reach"
         lines.append(f"- {NAMES[protocol]} {verdict} the target micro F1 {TARGET} on actions: "
                      f"{row['actions']['mean']:.3f} after {row['answers']['mean']:.0f} expert answers on average.")
-    lines.append("- The oracle's answers are ground-truth labels by definition; the last column counts them and, "
+    lines.append("- The oracle's answers are ground-truth labels by definition; the fifth column counts them and, "
                  "with the symbolic backend, its transitions (on the sim backend transitions are the simulator's).")
+    if True in payload.get("practice", []):
+        lines.append("- With the learner's questions the robot tried each question in the practice simulator first; "
+                     "the expert was asked only what physics let succeed.")
+    lines.append("- The last column counts the questions the robot tried in the practice simulator and physics "
+                 "refused (failed or faulted), answered no without the expert (docs/refinement.md, practice); they "
+                 "are the simulator's labels, not expert answers.")
     return "\n".join(lines) + "\n"

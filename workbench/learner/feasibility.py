@@ -62,14 +62,22 @@ CORE_GUIDED = ("--opt-strategy=usc",)
 #: The same with one core at a time, each shrunk to a minimal one: several times faster on the tasks
 #: the expert's answers make hard (docs/learner.md), the same Γ, maybe another optimum of that Γ.
 CORE_SHRINKING = ("--opt-strategy=usc,one", "--opt-usc-shrink=min")
+#: Model-guided optimisation: a hypothesis early and better ones after (the learner's patience).
+BRANCH_AND_BOUND = ("--opt-strategy=bb",)
 
 
 @dataclass
 class FeasibilityOutcome:
-    """Chosen candidate ids (sorted) and covered example indices, or ``None`` if unsatisfiable."""
+    """Chosen candidate ids (sorted) and covered example indices, or ``None`` if unsatisfiable;
+    ``optimal`` False: the best found within the learner's patience (:class:`FeasibilityLearner`)."""
 
     chosen: list[int] | None
     covered: set[int]
+    optimal: bool = True
+
+
+class _OutOfPatience(Exception):
+    """The exact search ran past the learner's patience."""
 
 
 class _Pairs:
@@ -318,12 +326,46 @@ def _collapsed_facts(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, i
 
 def _search(options: dict[int, tuple[Candidate, int]], pairs: _Pairs, instances: Sequence[Instance],
             task: LearningTask, max_length: int, check: Callable[[], None] | None,
-            core_shrinking: bool = False) -> FeasibilityOutcome:
-    solver = Solver(["--opt-mode=opt", *(CORE_SHRINKING if core_shrinking else CORE_GUIDED), "--warn=none"])
+            core_shrinking: bool = False, patience: float | None = None) -> FeasibilityOutcome:
+    """The exact optimum; with ``patience`` (seconds), an exact search that runs longer is given up
+    for branch and bound, whose best hypothesis after as long again (at least its first) is returned
+    as not optimal."""
+    facts = _collapsed_facts(options, pairs, instances, task, max_length)
+    strategy = CORE_SHRINKING if core_shrinking else CORE_GUIDED
+    if patience is None:
+        return _solve(facts, strategy, check)
+    try:
+        return _solve(facts, strategy, _impatient(check, patience, None))
+    except _OutOfPatience:
+        best: list[tuple[list[int], set[int]]] = []
+        try:
+            return _solve(facts, BRANCH_AND_BOUND, _impatient(check, patience, best), best)  # done: exact
+        except _OutOfPatience:
+            return FeasibilityOutcome(best[0][0], best[0][1], optimal=False)
+
+
+def _impatient(check: Callable[[], None] | None, patience: float,
+               found: list[tuple[list[int], set[int]]] | None) -> Callable[[], None]:
+    """``check`` that also gives up after ``patience`` seconds (with ``found``: once it holds a model)."""
+    deadline = time.perf_counter() + patience
+
+    def impatient() -> None:
+        if check is not None:
+            check()
+        if time.perf_counter() > deadline and (found is None or found):
+            raise _OutOfPatience
+
+    return impatient
+
+
+def _solve(facts: str, strategy: Sequence[str], check: Callable[[], None] | None,
+           best: list[tuple[list[int], set[int]]] | None = None) -> FeasibilityOutcome:
+    """Solve the search program with ``strategy``; ``best`` receives each better model as it is found."""
+    solver = Solver(["--opt-mode=opt", *strategy, "--warn=none"])
     solver.load(asp_path("learner", "feasibility.lp"))
-    solver.add(_collapsed_facts(options, pairs, instances, task, max_length), origin="<feasibility facts>")
+    solver.add(facts, origin="<feasibility facts>")
     solver.ground()
-    best: list[tuple[list[int], set[int]]] = []
+    best = [] if best is None else best
 
     def on_model(model: clingo.Model) -> None:
         chosen: list[int] = []
@@ -448,7 +490,7 @@ class SearchState:
 def _learn(language: _Language, examples: Sequence[Example], instances: list[Instance], started: float,
            check: Callable[[], None] | None, covered: tuple[_Pairs, dict[int, int]] | None = None,
            state: list[SearchState] | None = None, keep: tuple[list[int], int] | None = None,
-           core_shrinking: bool = False) -> LearningResult:
+           core_shrinking: bool = False, patience: float | None = None) -> LearningResult:
     """The exact search over ``language`` for ``examples`` (whose instances are given; ``covered``:
     their pairs and hits, when already known; ``state``: receives the :class:`SearchState`).
 
@@ -508,7 +550,7 @@ def _learn(language: _Language, examples: Sequence[Example], instances: list[Ins
     good = {PRECONDITION: pos_incl | neg_excl | pos_derived, CONSTRAINT: pos_excl | neg_incl}
     bad = {PRECONDITION: pos_excl | neg_incl | neg_derived, CONSTRAINT: pos_incl | neg_excl}
     options = prune_hits(options, good, bad, task.max_penalty)
-    outcome = _search(options, pairs, instances, task, task.max_penalty, check, core_shrinking)
+    outcome = _search(options, pairs, instances, task, task.max_penalty, check, core_shrinking, patience)
     timings["search"] = time.perf_counter() - t1
     return _result(language, task, outcome, started, timings, state, instances, pairs, hits)
 
@@ -557,7 +599,8 @@ def _result(language: _Language, task: LearningTask, outcome: FeasibilityOutcome
     length = sum(c.length for c in chosen)
     uncovered = [e.id for i, e in enumerate(task.examples) if i not in outcome.covered]
     penalty = sum(e.penalty or 0 for i, e in enumerate(task.examples) if i not in outcome.covered)
-    return LearningResult("optimal", hypothesis, length, penalty, length + penalty, uncovered, len(listed),
+    return LearningResult("optimal" if outcome.optimal else "best found", hypothesis, length, penalty,
+                          length + penalty, uncovered, len(listed),
                           seconds, timings, rule_lengths=[c.length for c in chosen],
                           penalties={e.id: e.penalty or 0 for e in task.examples if e.id in uncovered})
 
@@ -632,9 +675,11 @@ class FeasibilityLearner:
     """
 
     def __init__(self, task: LearningTask, *, max_rule_length: int = DEFAULT_MAX_RULE_LENGTH,
-                 constraint_length: int | None = None, core_shrinking: bool = False) -> None:
+                 constraint_length: int | None = None, core_shrinking: bool = False,
+                 patience: float | None = None) -> None:
         self.language = _language(task, max_rule_length, constraint_length)
         self.core_shrinking = core_shrinking
+        self.patience = patience  # seconds of exact search before the best of branch and bound is taken
         self.task = task
         self.base = tuple(task.examples)
         base_instances = _instances(self.language, self.base, 0, None)
@@ -678,7 +723,7 @@ class FeasibilityLearner:
         keep = (last[1], last[2]) if last is not None and extra[:len(last[0])] == last[0] else None
         searched: list[SearchState] = []
         result = _learn(self.language, examples, instances, started, None, (pairs, hits), searched, keep,
-                        self.core_shrinking)
+                        self.core_shrinking, self.patience)
         if state is not None:
             state.extend(searched)
         self._last = (extra, searched[0].chosen, result.cost) if result.status == "optimal" else None

@@ -135,13 +135,14 @@ class LearningTask:
 
 @dataclass
 class LearningResult:
-    """What a learner found: an optimal hypothesis, or ``unsatisfiable``.
+    """What a learner found: an optimal hypothesis, or ``unsatisfiable``; ``best found``: the best
+    hypothesis within a learner's patience, not proved optimal (online relearning only).
 
     ``cost`` = ``length`` (Σ rule lengths) + ``penalty`` (Σ penalties of the ``uncovered`` examples).
     Unsatisfiable is a result, not an exception: no hypothesis covers all mandatory examples.
     """
 
-    status: Literal["optimal", "unsatisfiable"]
+    status: Literal["optimal", "best found", "unsatisfiable"]
     hypothesis: list[str] = field(default_factory=list)
     length: int = 0
     penalty: int = 0

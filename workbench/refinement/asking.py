@@ -11,8 +11,16 @@ transition, which teaches every effect slot of a's kind as with state feedback (
 camera is the simulator's own observation; the symbolic backend's transitions are the ground
 truth's, and the ledger counts them so).
 
+With practice (``extra["practice"]``, on by default when the domain has a scene), the robot first
+tries each question in a practice simulator (:func:`sim.attempts.attempt`: physics and perception,
+never the ground truth). An attempt that fails or faults answers "no" without the expert: a
+mandatory example of the label, stored under :data:`PRACTICE` so the ledger counts it as the
+simulator's; only what physics lets succeed reaches the expert (the conventions physics cannot
+show). The practice simulator is not the session's backend, which runs nothing the expert has not
+allowed.
+
 Everything is deterministic given the answers (the pool, the seeded draws, the learner), so a
-resumed session replays the logged answers and relearning calls and asks the same questions.
+resumed session replays the logged answers, tries and relearning calls and asks the same questions.
 """
 
 from __future__ import annotations
@@ -20,22 +28,35 @@ from __future__ import annotations
 import random
 import time
 from pathlib import Path
+from typing import Any
 
 from workbench.learner.feasibility import SearchState
-from workbench.refinement import choices
+from workbench.refinement import choices, ledger
 from workbench.refinement.experts import ExpertQuit
 from workbench.refinement.loop import RefinementLoop, ScenarioOutcome, SessionResult
 from workbench.errors import BadInputError
-from workbench.refinement.questions import (POLICY_WEIGHT, POOL_STATES, SWAPS, TEMPERATURE, LabelQuestions,
-                                            Question, answer_example)
+from workbench.refinement.questions import (CHECK_EVERY, POLICY_WEIGHT, POOL_STATES, SELECTIONS, SWAPS,
+                                            TEMPERATURE, LabelQuestions, Question, answer_example)
 from workbench.refinement.relearning import label_learner, relearn_label
 from workbench.refinement.session import config_position
 from workbench.streams import TRAIN, random_contexts
 
-__all__ = ["QuestionLoop", "QUESTIONS", "POLICY_MODES"]
+__all__ = ["QuestionLoop", "QUESTIONS", "PRACTICE", "POLICY_MODES", "PRACTICE_PER_ANSWER", "PATIENCE"]
 
 #: The name the session's questions are logged under (in place of a scenario's).
 QUESTIONS = "questions"
+#: The name the simulator's verdicts on tried questions are stored under (examples.jsonl's scenario):
+#: the ledger counts them as the simulator's labels, not the expert's.
+PRACTICE = ledger.PRACTICE
+#: With practice, at most this many tries per expert answer of the budget (a pool whose disputed
+#: pairs are all physically impossible ends the session instead of trying forever).
+PRACTICE_PER_ANSWER = 20
+#: A relearning's seconds of exact search before the best hypothesis branch and bound finds in as long
+#: again is taken (``extra["patience"]``): a person waits for the next question, and a few answers make
+#: the exact search against the recordings' weighted exclusions take minutes (docs/refinement.md).
+PATIENCE = 5.0
+#: The largest ``extra["check_every"]`` a session accepts.
+MAX_CHECK_EVERY = 1000
 #: How the recordings' policy exclusions take part in relearning (``extra["policy"]``, the first is the
 #: default; chosen on the validation stream, docs/refinement.md): :data:`choices.POLICY_MODES`.
 POLICY_MODES = choices.POLICY_MODES
@@ -48,6 +69,9 @@ class QuestionLoop(RefinementLoop):
         super().__init__(*args, **kwargs)  # type: ignore[arg-type]
         self.question_seconds: list[float] = []  # per question: relearning plus choosing the next one
         self.asked: list[Question] = []
+        self.tries = 0  # practice attempts so far (replayed ones included)
+        self.practice_world: Any = None  # the practice simulator (a sim.stepper.Stepper), made on first use
+        self.practice_seconds: list[float] = []  # per simulator verdict: relearning plus the next choice
 
     def _state_of(self, kind: str) -> SearchState:
         """The label's last search (relearning fills it; a replayed relearning does not: search again)."""
@@ -90,6 +114,14 @@ class QuestionLoop(RefinementLoop):
         default (:data:`~workbench.refinement.questions.POLICY_WEIGHT`)."""
         return self._knob("policy_weight", POLICY_WEIGHT, 0, 1)
 
+    def _selection(self) -> str:
+        """How the most disputed pair is measured: ``extra["selection"]``, else the default."""
+        value = self.session.config.extra.get("selection", SELECTIONS[0])
+        if value not in SELECTIONS:
+            raise BadInputError(f"bad session config: extra.selection = {value!r} is not one of {', '.join(SELECTIONS)}",
+                                config_position(self.session.folder / "config.json", "selection"))
+        return str(value)
+
     def _swaps(self) -> bool:
         """Whether swaps of a chosen rule are weighed too: ``extra["swaps"]``, else the default
         (:data:`~workbench.refinement.questions.SWAPS`)."""
@@ -98,6 +130,38 @@ class QuestionLoop(RefinementLoop):
             raise BadInputError(f"bad session config: extra.swaps = {value!r} is not true or false",
                                 config_position(self.session.folder / "config.json", "swaps"))
         return value
+
+    def _practice(self) -> bool:
+        """Whether the robot first tries each question in a practice simulator: ``extra["practice"]``."""
+        value = self.session.config.extra.get("practice", False)
+        if not isinstance(value, bool):
+            raise BadInputError(f"bad session config: extra.practice = {value!r} is not true or false",
+                                config_position(self.session.folder / "config.json", "practice"))
+        return value
+
+    def _try(self, question: Question, logged: list[dict[str, Any]]) -> str:
+        """The practice simulator's verdict on the question: ``succeeded``, ``failed`` or ``faulted``
+        (:func:`sim.attempts.attempt`: physics and perception, never the ground truth). A resumed
+        session replays the logged verdicts in order; a new one is logged before the loop uses it."""
+        index = self.tries
+        self.tries += 1
+        if index < len(logged):
+            entry = logged[index]
+            if entry.get("action") != question.action or sorted(entry.get("state", [])) != sorted(question.state):
+                raise BadInputError(f"resumed session diverged at practice attempt {index + 1}",
+                                    config_position(self.session.folder / "log.jsonl", "attempt"))
+            return str(entry["status"])
+        if self.practice_world is None:
+            from sim.stepper import Stepper  # pybullet only when the robot practises
+
+            self.practice_world = Stepper(domain=self.domain, seed=self.session.config.seed)
+        from sim.attempts import attempt
+
+        outcome = attempt(self.practice_world, question.state, question.action, self.domain)
+        self.session.append({"type": "attempt", "scenario": PRACTICE, "number": index + 1,
+                             "state": sorted(question.state), "action": question.action, "status": outcome.status,
+                             "failure": outcome.failure, "faults": [f.as_dict() for f in outcome.faults]})
+        return outcome.status
 
     def _observe(self, question: Question) -> None:
         """The robot executes an allowed action from the question's state and learns its effects."""
@@ -118,25 +182,55 @@ class QuestionLoop(RefinementLoop):
             # policy exclusions predicted wrongly, before each answer was given.
             missed: dict[str, dict[bool, int]] = {kind: {True: 0, False: 0} for kind in self.domain.kind_names}
             labels: dict[str, LabelQuestions] = {}
+            every = self._knob("check_every", CHECK_EVERY, 0, MAX_CHECK_EVERY)
+            if every != int(every):
+                raise BadInputError(f"bad session config: extra.check_every = {every!r} is not a whole number",
+                                    config_position(self.session.folder / "config.json", "check_every"))
             for kind in self.domain.kind_names:
                 self.progress(f"preparing the questions about {kind}")
-                learner = label_learner(kind, self.offline_run, self.learners, self.domain, self.offline_weight)
+                learner = label_learner(kind, self.offline_run, self.learners, self.domain, self.offline_weight,
+                                        patience=self._knob("patience", PATIENCE, 0.1, 3600))
                 labels[kind] = LabelQuestions(kind, learner, pool, self.domain, self._temperature(),
-                                              self._policy_weight(), self._swaps())
+                                              self._policy_weight(), self._swaps(), self._selection(),
+                                              every > 0)
                 labels[kind].update(self._state_of(kind), rng)
-            for number in range(1, config.queries + 1):
+            practice = self._practice()
+            logged = [e for e in self.session.entries() if e.get("type") == "attempt"] if practice else []
+            number = rounds = 0
+            while number < config.queries:
                 open_questions = [q.best for q in labels.values() if q.best is not None]
                 if not open_questions:
                     break
-                question = max(open_questions, key=lambda q: (q.split, -q.margin, q.kind))
+                question = max(open_questions, key=lambda q: (q.score, -q.margin, q.kind))
+                rounds += 1
+                checks = [q.check for q in labels.values() if q.check is not None]
+                if checks and every and rounds % every == 0:
+                    question = max(checks, key=lambda q: (q.score, q.kind))
+                started = time.perf_counter()  # the try, the relearning and the next choice
+                if practice:
+                    if self.tries >= PRACTICE_PER_ANSWER * config.queries:
+                        break
+                    if self._try(question, logged) != "succeeded":
+                        # Physics said no: a label from the simulator, no expert answer spent.
+                        labels[question.kind].record(question, False)
+                        self._example(PRACTICE, answer_example(self._next_id("t"), question.state, question.action,
+                                                               False), question.kind)
+                        self.search_states.pop(question.kind, None)
+                        self._relearn(QUESTIONS, [question.kind], [], f"the simulator's verdict on try {self.tries}")
+                        labels[question.kind].update(self._state_of(question.kind), rng)
+                        self.practice_seconds.append(time.perf_counter() - started)
+                        continue
+                number += 1
                 self.asked.append(question)
                 self.expert.context = {"scenario": QUESTIONS, "number": number}
                 self.observe({"event": "question", "scenario": QUESTIONS, "step": number, "state": list(question.state),
                               "action": question.action, "predicted": question.predicted})
+                tried = time.perf_counter() - started
                 allowed = self.expert.judge(question.state, question.action, question.predicted)
                 outcome.answers += 1
-                started = time.perf_counter()
+                started = time.perf_counter() - tried  # the expert's time is not the learner's
                 kind = question.kind
+                labels[kind].record(question, allowed)
                 why = f"the expert's answer to question {number}"
                 if prequential:
                     trusted = kind not in self.without_policy
@@ -166,7 +260,9 @@ class QuestionLoop(RefinementLoop):
             raise
         finally:
             self.backend.close()
+            if self.practice_world is not None:
+                self.practice_world.close()
         return SessionResult([outcome], self.relearn_seconds, len(self.relearn_seconds), self.effect_rules_added,
                              self.start_theory, self.theory, self.session.folder, self.expert.replayed,
                              Path(config.theory), self.domain, config.feedback, config.queries,
-                             list(self.question_seconds))
+                             list(self.question_seconds), practice_seconds=list(self.practice_seconds))

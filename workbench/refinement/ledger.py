@@ -20,6 +20,11 @@ from workbench.refinement.session import SessionConfig
 from workbench.supervision import GROUND_TRUTH, SIMULATOR, Ledger, answer_judgements, example_judgements, expert_source
 from workbench.textio import read_text
 
+#: The scenario name of the labels the practice simulator gave the learner's questions
+#: (workbench/refinement/asking.py's PRACTICE; kept here too so the ledger imports no loop).
+PRACTICE = "practice"
+PRACTICE_SOURCE = (SIMULATOR, "tried questions the simulator judged infeasible")
+
 __all__ = ["session_ledger", "expert_answers", "offline_run_ledger", "transition_source"]
 
 
@@ -58,7 +63,8 @@ def session_ledger(config: SessionConfig, examples: list[dict[str, Any]], domain
             continue
         positive, negative = example_judgements(record.get("inclusions", []), record.get("exclusions", []),
                                                 domain.groundings(label))
-        ledger.add(*judge, positive=positive, negative=negative)
+        source = PRACTICE_SOURCE if record.get("scenario") == PRACTICE else judge
+        ledger.add(*source, positive=positive, negative=negative)
     if transitions:
         ledger.add(*transition_source(config.backend), transitions=transitions)
     return ledger

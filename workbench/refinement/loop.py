@@ -103,6 +103,8 @@ class SessionResult:
     feedback: str = "action"  # the expert's protocol (SessionConfig.feedback)
     queries: int = 0  # questions about unvisited states per scenario (query feedback: the budget)
     question_seconds: list[float] = field(default_factory=list)  # query feedback: relearning + next choice
+    # query feedback with practice: per simulator verdict, the try, the relearning and the next choice
+    practice_seconds: list[float] = field(default_factory=list)
 
     @property
     def actions(self) -> int:
@@ -201,7 +203,7 @@ class RefinementLoop:
             if searched:
                 self.search_states[kind] = searched[0]
             task_path = self.session.new_file(kind, ".las", write_task(task), under="tasks")
-            if result.status == "optimal":
+            if result.status in ("optimal", "best found"):
                 self.knowledge.preconditions[kind] = [with_commas(r) for r in result.hypothesis]
                 # the concepts the task's rules may use (a bias's definitions) go into the theory too
                 for definition in background_definitions([task.background], self.domain.static_signatures):

@@ -37,10 +37,11 @@ from workbench.learner.feasibility import (CONSTRAINT, PRECONDITION, Coverage, F
                                           hypothesis_masks, pool_hits)
 from workbench.learner.syntax import render_term
 from workbench.pipeline.weighting import is_policy_exclusion
+from workbench.refinement import choices
 from workbench.refinement.examples import context_text
 
 __all__ = ["Question", "Move", "LabelQuestions", "answer_example", "ANSWER_PENALTY", "POOL_STATES", "TEMPERATURE",
-           "POLICY_WEIGHT", "SWAPS"]
+           "POLICY_WEIGHT", "SWAPS", "SELECTIONS", "CHECK", "CHECK_EVERY"]
 
 #: The penalty of an answered question: far above any offline task's total, as a state answer's.
 ANSWER_PENALTY = 1_000_000
@@ -54,6 +55,16 @@ TEMPERATURE = 0.5
 POLICY_WEIGHT = 1.0
 #: Whether swaps of a chosen rule are among the alternatives (validation: without them, docs/refinement.md).
 SWAPS = False
+#: How a label's most disputed pair is measured: ``split`` (the weight on the losing side of the answer)
+#: or ``impact`` (the weight of the alternatives that flip it, each times the pool pairs it flips);
+#: the first is the default (validation, docs/refinement.md).
+SELECTIONS = choices.SELECTIONS
+#: The change a check stands for (:meth:`LabelQuestions.record`).
+CHECK = "check an allowance"
+#: Every CHECK_EVERY-th question (tries in the practice simulator included) is the check of the label
+#: with the highest estimated share of wrong allowances instead of the most disputed pair (0: never;
+#: chosen on the validation stream, docs/refinement.md).
+CHECK_EVERY = 10
 
 
 @dataclass(frozen=True)
@@ -67,6 +78,7 @@ class Question:
     split: int  # the weight on the losing side of the answer, in thousandths of the total (at most 500)
     predicted: bool  # what the current optimum says (True: allowed)
     change: str  # the change: "add precondition", "add constraint", "remove rule", "swap a constraint", ...
+    score: float = 0.0  # what the questions of all labels are ranked by (the selection's measure)
 
 
 def answer_example(example_id: str, state: Sequence[str], action: str, allowed: bool) -> Example:
@@ -90,7 +102,8 @@ class LabelQuestions:
     """One label's pool and, after each search, the cheapest change of its optimum."""
 
     def __init__(self, kind: str, learner: FeasibilityLearner, pool: Sequence[tuple[str, ...]], domain: Domain,
-                 temperature: float = TEMPERATURE, policy_weight: float = POLICY_WEIGHT, swaps: bool = SWAPS) -> None:
+                 temperature: float = TEMPERATURE, policy_weight: float = POLICY_WEIGHT, swaps: bool = SWAPS,
+                 selection: str = SELECTIONS[0], checks: bool = False) -> None:
         self.kind = kind
         self.pool = [tuple(s) for s in pool]
         groundings = domain.groundings(kind)
@@ -105,10 +118,43 @@ class LabelQuestions:
         self.temperature = temperature
         self.policy_weight = policy_weight
         self.swaps = swaps  # also weigh swaps of a chosen rule (False: the single additions and removals)
+        self.selection = selection
+        self.checks = checks  # also draw a check after each search (the loop asks every CHECK_EVERY-th)
+        # Checks of the optimum's allowances (CHECK_EVERY): how many were asked, how many were wrong.
+        self.checked = self.missed = 0
+        self.asked_bits: set[int] = set()
+        self.check: Question | None = None  # this label's next check: an allowance of the optimum, drawn
+
+    def record(self, question: Question, allowed: bool) -> None:
+        """An answer (the expert's or the simulator's) to one of this label's questions: never drawn as
+        a check again; a check's answer counts toward the label's estimated share of wrong allowances."""
+        self.asked_bits.add(self.bit_of[(self.pool.index(tuple(question.state)), question.action)])
+        if question.change == CHECK:
+            self.checked += 1
+            self.missed += not allowed
+
+    def _check(self, state: SearchState, rng: random.Random) -> Question | None:
+        """A pool pair the optimum allows, drawn uniformly among those not asked before. One-step changes
+        cannot dispute an allowance that only a rewritten rule would withdraw (a precondition that lacks a
+        literal the language can only state positively); a check finds it at the rate of such errors.
+        Its score is the label's estimated share of wrong allowances (its checks' misses, Beta(1, 1))."""
+        derived, blocked = hypothesis_masks(state.chosen, state.language.listed, self.pool_hits)
+        asked = 0
+        for bit in self.asked_bits:
+            asked |= 1 << bit
+        allowed = derived & ~blocked & ~asked
+        if not allowed:
+            return None
+        bit = rng.choice(set_bits(allowed))
+        number, action = self.pair_of[bit]
+        rate = (self.missed + 1) / (self.checked + 2)
+        return Question(self.kind, self.pool[number], action, 0, int(round(rate * 1000)), True, CHECK, rate)
 
     def update(self, state: SearchState, rng: random.Random) -> Question | None:
         """The most disputed pool pair under ``state``'s optimum and its near alternatives (``None``:
         no alternative changes any pool pair)."""
+        if self.checks:
+            self.check = self._check(state, rng)
         moves, pool_feasible = self._moves(state)
         self.best = self._disputed(moves, pool_feasible, rng)
         return self.best
@@ -123,12 +169,17 @@ class LabelQuestions:
         votes = np.zeros(size)
         total = 1.0
         width = (size + 7) // 8
+        impact = np.zeros(size)
         for delta, flipped, *_ in moves:
             weight = math.exp(-max(delta, 0) / self.temperature)
             total += weight
-            votes += weight * np.unpackbits(np.frombuffer(flipped.to_bytes(width, "little"), dtype=np.uint8),
-                                            bitorder="little")[:size]
+            bits = np.unpackbits(np.frombuffer(flipped.to_bytes(width, "little"), dtype=np.uint8),
+                                 bitorder="little")[:size]
+            votes += weight * bits
+            impact += weight * int(bits.sum()) * bits
         split = np.minimum(votes, total - votes) / total
+        if self.selection == "impact":  # the expected number of pool predictions the answer decides
+            split = impact / total
         best = float(split.max())
         if best <= 0.0:
             return None
@@ -137,7 +188,7 @@ class LabelQuestions:
         number, action = self.pair_of[bit]
         cheapest = min((m for m in moves if m.flipped >> bit & 1), key=lambda m: m.delta)
         return Question(self.kind, self.pool[number], action, int(round(cheapest.delta)), int(round(best * 1000)),
-                        bool(pool_feasible >> bit & 1), cheapest.what)
+                        bool(pool_feasible >> bit & 1), cheapest.what, best)
 
     def _weights(self, state: SearchState) -> list[float]:
         """Each example's penalty in an alternative's ΔΓ, a policy exclusion's times the policy weight."""

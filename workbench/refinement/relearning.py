@@ -259,14 +259,17 @@ def relearn_label(kind: str, offline_run: Path | None, online: Sequence[Example]
 
 
 def label_learner(kind: str, offline_run: Path | None, learners: Learners, domain: Domain,
-                  offline_weight: OfflineWeight, policy: bool = True) -> FeasibilityLearner:
+                  offline_weight: OfflineWeight, policy: bool = True,
+                  patience: float | None = None) -> FeasibilityLearner:
     """The session's learner of ``kind`` (made on first use, as :func:`relearn_label` makes it);
-    ``policy=False``: the one without the recordings' policy exclusions."""
+    ``policy=False``: the one without the recordings' policy exclusions; ``patience``: the seconds of
+    exact search per relearning before the best of branch and bound is taken (made with it only)."""
     source = _task_source(kind, offline_run, domain)
     key = weighted_key(f"{kind}:{source}", offline_weight) + ("" if policy else ":without policy")
     if key not in learners:
         learners[key] = FeasibilityLearner(_weighted(_base_task(kind, source, domain), offline_weight, policy),
-                                           max_rule_length=run_rule_length(offline_run), core_shrinking=True)
+                                           max_rule_length=run_rule_length(offline_run), core_shrinking=True,
+                                           patience=patience)
     return learners[key]
 
 

@@ -53,6 +53,9 @@ def start_session(scenarios: Sequence[str], expert: str | Expert, backend: str, 
     expert's protocol (:data:`~workbench.refinement.session.FEEDBACK`); with ``query`` the learner
     asks ``queries`` questions (``seed``: its pool and draws) and no scenario runs."""
     check_feedback(feedback, queries)
+    if feedback == "query" and "practice" not in (extra or {}):
+        # The robot tries the questions in a practice simulator first, when the domain has a scene.
+        extra = {**(extra or {}), "practice": _has_scene(domain or load_domain())}
     if backend not in BACKENDS:
         raise BadInputError(f"unknown backend {backend!r} (choose one of {', '.join(BACKENDS)})")
     domain = domain or load_domain()
@@ -95,3 +98,14 @@ def resume_session(folder: Path, expert: str | Expert | None = None,
     else:
         live = expert
     return loop_of(handle.config)(handle, live, make_backend(handle.config.backend, domain), progress, observer).run()
+
+
+def _has_scene(domain: Domain) -> bool:
+    """Whether the domain names a pybullet scene (``[sim] scene``): where its robot can practise."""
+    from sim.domain_scene import scene_file
+
+    try:
+        scene_file(domain.folder)
+    except BadInputError:
+        return False
+    return True

@@ -226,6 +226,8 @@ def _read_numbered_log(path: Path) -> list[tuple[int, dict[str, Any]]]:
 #: The log's entry types and, per type, its required fields and what each must be.
 LOG_TYPES: dict[str, dict[str, str]] = {
     "answer": {"question": "str", "state": "strings", "answer": "answer"},
+    # The practice simulator's verdict on a question the robot tried before asking (asking.py).
+    "attempt": {"scenario": "str", "number": "positive", "state": "strings", "action": "str", "status": "str"},
     "executed": {"scenario": "str", "step": "positive", "action": "str", "after": "strings"},
     "relearn": {"index": "count", "scenario": "str", "kinds": "strings", "why": "str", "calls": "objects",
                 "effects_added": "list", "theory": "str"},
@@ -236,7 +238,8 @@ LOG_TYPES: dict[str, dict[str, str]] = {
 #: What each logged question's answer is (``judge``: the learner's own yes/no question).
 _ANSWERS: dict[str, str] = {"review": "bool", "alternative": "str", "allowed": "strings", "judge": "bool"}
 _OPTIONAL = {"scenario": "str", "step": "count", "query": "count", "expert": "str", "action": "str", "reason": "str",
-             "believed": "strings", "number": "positive", "predicted": "bool"}
+             "believed": "strings", "number": "positive", "predicted": "bool", "failure": "str_or_none",
+             "faults": "objects"}
 
 
 def _is(value: Any, kind: str) -> bool:
@@ -247,6 +250,8 @@ def _is(value: Any, kind: str) -> bool:
         return isinstance(value, list) and all(isinstance(v, str) for v in value)
     if kind == "objects":
         return isinstance(value, list) and all(isinstance(v, dict) for v in value)
+    if kind == "str_or_none":
+        return value is None or isinstance(value, str)
     return isinstance(value, {"str": str, "bool": bool, "list": list}[kind])
 
 
