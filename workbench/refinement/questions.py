@@ -18,6 +18,11 @@ the single cheapest change; on the validation stream it did worse (docs/refineme
 
 An answer is a mandatory-weight example of the label (:data:`ANSWER_PENALTY`), so the next optimum
 agrees with every answer.
+
+One-step changes cannot dispute an allowance that only a rewritten rule withdraws (a precondition
+missing a literal the language states only positively, such as "the arm holds a ring"). So every
+:data:`CHECK_EVERY`-th question is a *check* instead: an allowance of the optimum drawn uniformly
+from the pool, of the label whose checks have missed most (docs/refinement.md).
 """
 
 from __future__ import annotations
@@ -169,26 +174,27 @@ class LabelQuestions:
         votes = np.zeros(size)
         total = 1.0
         width = (size + 7) // 8
-        impact = np.zeros(size)
+        impact = np.zeros(size) if self.selection == "impact" else None
         for delta, flipped, *_ in moves:
             weight = math.exp(-max(delta, 0) / self.temperature)
             total += weight
             bits = np.unpackbits(np.frombuffer(flipped.to_bytes(width, "little"), dtype=np.uint8),
                                  bitorder="little")[:size]
             votes += weight * bits
-            impact += weight * int(bits.sum()) * bits
+            if impact is not None:
+                impact += weight * int(bits.sum()) * bits
         split = np.minimum(votes, total - votes) / total
-        if self.selection == "impact":  # the expected number of pool predictions the answer decides
-            split = impact / total
-        best = float(split.max())
+        # "impact": the expected number of pool predictions the answer decides.
+        measure = split if impact is None else impact / total
+        best = float(measure.max())
         if best <= 0.0:
             return None
-        candidates = [int(i) for i in np.flatnonzero(split >= best - 1e-12)]
+        candidates = [int(i) for i in np.flatnonzero(measure >= best - 1e-12)]
         bit = rng.choice(candidates)
         number, action = self.pair_of[bit]
         cheapest = min((m for m in moves if m.flipped >> bit & 1), key=lambda m: m.delta)
-        return Question(self.kind, self.pool[number], action, int(round(cheapest.delta)), int(round(best * 1000)),
-                        bool(pool_feasible >> bit & 1), cheapest.what, best)
+        return Question(self.kind, self.pool[number], action, int(round(cheapest.delta)),
+                        int(round(float(split[bit]) * 1000)), bool(pool_feasible >> bit & 1), cheapest.what, best)
 
     def _weights(self, state: SearchState) -> list[float]:
         """Each example's penalty in an alternative's ΔΓ, a policy exclusion's times the policy weight."""
