@@ -179,24 +179,15 @@ def bench_questions_command(
     extra: dict[str, object] = {}
     if prior is not None:
         extra["prior"] = _prior(prior)
-    if temperature is not None:
-        extra["temperature"] = temperature
-    if policy_weight is not None:
-        extra["policy_weight"] = policy_weight
-    if swaps is not None:
-        extra["swaps"] = swaps
-    if practice is not None:
-        extra["practice"] = practice
-    if selection is not None:
-        if selection not in SELECTIONS:
-            raise BadInputError(f"--selection takes one of {', '.join(SELECTIONS)}, got {selection!r}")
-        extra["selection"] = selection
-    if check_every is not None:
-        extra["check_every"] = check_every
-    if policy is not None:
-        if policy not in POLICY_MODES:
-            raise BadInputError(f"--policy takes one of {', '.join(POLICY_MODES)}, got {policy!r}")
-        extra["policy"] = policy
+    knobs = {"temperature": temperature, "policy_weight": policy_weight, "swaps": swaps, "practice": practice,
+             "selection": selection, "check_every": check_every, "policy": policy}
+    allowed = {"selection": SELECTIONS, "policy": POLICY_MODES}
+    for key, value in knobs.items():
+        if value is None:
+            continue
+        if key in allowed and value not in allowed[key]:
+            raise BadInputError(f"--{key} takes one of {', '.join(allowed[key])}, got {value!r}")
+        extra[key] = value
     domain = domain_of(domain_name)
     started = time.perf_counter()
     validation: dict[str, Any] | None = None

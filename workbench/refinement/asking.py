@@ -122,21 +122,14 @@ class QuestionLoop(RefinementLoop):
                                 config_position(self.session.folder / "config.json", "selection"))
         return str(value)
 
-    def _swaps(self) -> bool:
-        """Whether swaps of a chosen rule are weighed too: ``extra["swaps"]``, else the default
-        (:data:`~workbench.refinement.questions.SWAPS`)."""
-        value = self.session.config.extra.get("swaps", SWAPS)
+    def _flag(self, key: str, default: bool) -> bool:
+        """A yes/no knob of the session's ``extra`` (``swaps``: also weigh swaps of a chosen rule, default
+        :data:`~workbench.refinement.questions.SWAPS`; ``practice``: try each question in a practice
+        simulator first, default off for sessions made before it existed), else ``default``."""
+        value = self.session.config.extra.get(key, default)
         if not isinstance(value, bool):
-            raise BadInputError(f"bad session config: extra.swaps = {value!r} is not true or false",
-                                config_position(self.session.folder / "config.json", "swaps"))
-        return value
-
-    def _practice(self) -> bool:
-        """Whether the robot first tries each question in a practice simulator: ``extra["practice"]``."""
-        value = self.session.config.extra.get("practice", False)
-        if not isinstance(value, bool):
-            raise BadInputError(f"bad session config: extra.practice = {value!r} is not true or false",
-                                config_position(self.session.folder / "config.json", "practice"))
+            raise BadInputError(f"bad session config: extra.{key} = {value!r} is not true or false",
+                                config_position(self.session.folder / "config.json", key))
         return value
 
     def _try(self, question: Question, logged: list[dict[str, Any]]) -> str:
@@ -191,10 +184,10 @@ class QuestionLoop(RefinementLoop):
                 learner = label_learner(kind, self.offline_run, self.learners, self.domain, self.offline_weight,
                                         patience=self._knob("patience", PATIENCE, 0.1, 3600))
                 labels[kind] = LabelQuestions(kind, learner, pool, self.domain, self._temperature(),
-                                              self._policy_weight(), self._swaps(), self._selection(),
+                                              self._policy_weight(), self._flag("swaps", SWAPS), self._selection(),
                                               every > 0)
                 labels[kind].update(self._state_of(kind), rng)
-            practice = self._practice()
+            practice = self._flag("practice", False)
             logged = [e for e in self.session.entries() if e.get("type") == "attempt"] if practice else []
             number = rounds = 0
             while number < config.queries:
